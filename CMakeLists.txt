@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.25)
+project(pourpack VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(POURPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(POURPACK_TESTS "Build the tests" ON)
+option(POURPACK_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(POURPACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(pourpack
+  src/packing.cpp
+  src/distributions/radius_distribution.cpp
+  src/distributions/sieve_file.cpp
+  src/distributions/normal_quantile.cpp
+  src/deposition/deposition.cpp
+  src/deposition/exact_engine.cpp
+  src/deposition/stepped_engine.cpp
+  src/contacts/contact_graph.cpp
+  src/analysis/validate.cpp
+  src/io/atomic_file.cpp
+  src/io/particles_csv.cpp
+  src/io/matrix_market.cpp
+  src/io/connectivity_txt.cpp
+)
+target_include_directories(pourpack
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pourpack PUBLIC Threads::Threads)
+
+add_executable(pourpack_cli
+  apps/pourpack/main.cpp
+  apps/pourpack/options.cpp
+  apps/pourpack/output_folder.cpp
+  apps/pourpack/cmd_generate.cpp
+  apps/pourpack/cmd_validate.cpp
+)
+set_target_properties(pourpack_cli PROPERTIES OUTPUT_NAME pourpack)
+target_include_directories(pourpack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/pourpack)
+target_link_libraries(pourpack_cli PRIVATE pourpack nlohmann_json::nlohmann_json CLI11::CLI11)
+
+if(POURPACK_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POURPACK_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+    add_subdirectory(bench)
+  endif()
+endif()

@@ -1,0 +1,47 @@
+// The contact graph of a packing: which discs touch which discs and walls,
+// within an absolute gap eps (SPEC section 2). Built from the final geometry
+// alone, with a uniform cell grid: O(n).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "pourpack/container.hpp"
+#include "pourpack/packing.hpp"
+
+namespace pourpack {
+
+/// One contact between two nodes, 0-based: discs are 0..n-1 in placement
+/// order, wall w is n + wall_index(w). Always row > col, so a wall contact has
+/// the wall as its row; as in the Matrix Market file (which adds 1 to both).
+struct Edge {
+    std::uint32_t row;
+    std::uint32_t col;
+    friend bool operator==(const Edge&, const Edge&) = default;
+};
+
+class ContactGraph {
+public:
+    ContactGraph() = default;
+    ContactGraph(std::size_t discs, std::vector<Edge> edges);
+
+    /// Every pair within r_i + r_j + eps, and every disc within r_i + eps of a
+    /// wall (the lid only when the box has one). Sorted by (row, col).
+    static ContactGraph build(const Packing& packing, double eps);
+
+    std::size_t discs() const noexcept { return discs_; }
+    std::size_t nodes() const noexcept { return discs_ + 4; }
+    const std::vector<Edge>& edges() const noexcept { return edges_; }
+
+    /// Disc-disc contacts of each disc (the paper's f_i), size n.
+    std::vector<std::uint32_t> coordination() const;
+    /// Number of discs touching each wall, indexed by wall_index.
+    std::array<std::size_t, 4> wall_contacts() const;
+
+private:
+    std::size_t discs_ = 0;
+    std::vector<Edge> edges_;
+};
+
+}  // namespace pourpack

@@ -1,0 +1,63 @@
+// Deposition by pouring (SPEC section 1): discs fall one at a time into the
+// container, roll over the discs they hit and come to rest on the floor, on
+// two discs, or on a disc and a side wall.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "pourpack/container.hpp"
+#include "pourpack/distribution.hpp"
+#include "pourpack/packing.hpp"
+
+namespace pourpack {
+
+enum class Method {
+    Exact,  ///< event-driven, closed-form contacts (the default)
+    Step,   ///< the paper's stepped fall by dy, kept as a reference
+};
+
+struct DepositionOptions {
+    Container box;
+    RadiusDistribution radii = RadiusDistribution::mono(7.0);
+    std::uint64_t seed = 1;
+    /// Stop after this many consecutive discards (a disc whose resting
+    /// position pokes above the lid).
+    std::uint64_t max_failures = 1000;
+    /// Stop once this many discs are placed; 0 = fill until max_failures.
+    std::uint64_t count = 0;
+    Method method = Method::Exact;
+    /// Step of the stepped method; 0 means 0.01 * Rmin.
+    double dy = 0.0;
+    /// Called now and then with (placed, attempts); may be empty.
+    std::function<void(std::uint64_t, std::uint64_t)> progress;
+};
+
+struct DepositionStats {
+    std::uint64_t attempts = 0;   ///< discs drawn
+    std::uint64_t discards = 0;   ///< discs that would have poked above the lid
+    std::uint64_t locked = 0;     ///< discs that came to rest only because no roll was free
+    std::uint64_t events = 0;     ///< fall and roll segments computed
+};
+
+/// Checks the options; throws InputError naming the bad value.
+void check_options(const DepositionOptions& options);
+
+class Deposition {
+public:
+    explicit Deposition(DepositionOptions options);
+
+    /// Runs the deposition (again from scratch if called twice).
+    void compute();
+
+    const Packing& packing() const noexcept { return packing_; }
+    const DepositionStats& stats() const noexcept { return stats_; }
+    const DepositionOptions& options() const noexcept { return options_; }
+
+private:
+    DepositionOptions options_;
+    Packing packing_;
+    DepositionStats stats_;
+};
+
+}  // namespace pourpack

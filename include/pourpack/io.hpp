@@ -1,0 +1,43 @@
+// Reading and writing packings (SPEC section 3). Every writer writes to a
+// temporary name beside the target and renames it into place, so that a failed
+// or interrupted run never leaves a half-written file that looks complete.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "pourpack/contacts.hpp"
+#include "pourpack/packing.hpp"
+
+namespace pourpack::io {
+
+/// particles.csv: header `id,x,y,r`, one row per disc, ids 1..n, numbers as
+/// printf("%.17g").
+void write_particles_csv(const std::string& path, const Packing& packing);
+/// Reads particles.csv into packing.x/y/r (ids must run 1..n in order); the
+/// container is left as given. Throws InputError on a malformed file, naming
+/// the file and line.
+void read_particles_csv(const std::string& path, Packing& packing);
+
+/// contacts.mtx: `%%MatrixMarket matrix coordinate pattern symmetric`, size
+/// (n+4) x (n+4), 1-based, each contact once with row > column.
+void write_contacts_mtx(const std::string& path, const ContactGraph& graph);
+/// Reads any symmetric pattern (or general/integer/real) coordinate Matrix
+/// Market file into an n+4 node graph (n = size - 4). Entries are returned
+/// with row > col, sorted, duplicates removed; diagonal entries are an error.
+ContactGraph read_contacts_mtx(const std::string& path);
+
+/// connectivity.txt: the paper's dense (n+4) x (n+4) 0/1 matrix,
+/// space-separated, one row per line; with `radius_column`, each row ends
+/// with R_i (0 for the wall rows). Loads with MATLAB `load`.
+void write_connectivity_txt(const std::string& path, const Packing& packing,
+                            const ContactGraph& graph, bool radius_column);
+
+/// Writes `text` to `path` through a temporary file and a rename.
+void write_text_file(const std::string& path, const std::string& text);
+
+/// Reads a whole text file; InputError if it cannot be read.
+std::string read_text_file(const std::string& path);
+
+}  // namespace pourpack::io

@@ -1,0 +1,43 @@
+// Private interface shared by the two deposition engines and their driver.
+#pragma once
+
+#include <cstdint>
+
+#include "pourpack/container.hpp"
+#include "pourpack/deposition.hpp"
+#include "pourpack/random.hpp"
+
+namespace pourpack::detail {
+
+/// Where a dropped disc came to rest.
+struct Placement {
+    double x;
+    double y;
+    bool locked = false;       ///< rest only because no roll was free (degenerate)
+    std::uint32_t events = 0;  ///< fall/roll segments it took
+};
+
+/// The random draws of attempt k: radius, then start abscissa x0 uniform on
+/// [R, L - R]; tie-breaking coins come from the same stream afterwards. Both
+/// engines use this, so attempt k gets the same disc whichever method runs.
+struct AttemptDraw {
+    double radius;
+    double x0;
+    SplitMix64 stream;
+};
+
+inline AttemptDraw draw_attempt(const DepositionOptions& o, std::uint64_t k) {
+    SplitMix64 g(derive_seed(o.seed, k));
+    const double r = o.radii.sample(g.uniform());
+    const double span = o.box.width - 2.0 * r;
+    const double x0 = r + span * g.uniform();
+    return {r, x0, g};
+}
+
+/// Engines implement:
+///   Engine(const Container& box, double rmax, const DepositionOptions&);
+///   Placement drop(double r, double x0, SplitMix64& coins);
+///   void insert(double x, double y, double r);   // after an accepted drop
+/// `drop` must not change the engine's state.
+
+}  // namespace pourpack::detail

@@ -1,0 +1,42 @@
+// The stability rule of SPEC section 1, step 4, shared by both engines and by
+// validate because it is the definition of "at rest", not an implementation
+// detail. A disc is at rest under gravity when the upward direction lies in
+// the cone spanned by two of its contact normals (frictionless equilibrium),
+// or when it touches the floor.
+#pragma once
+
+#include <cstddef>
+
+namespace pourpack::detail {
+
+/// A contact normal: unit-length (or any positive length) vector from the
+/// contact partner towards the disc's centre.
+struct Normal {
+    double x;
+    double y;
+};
+
+/// True when up = (0, 1) = a*n1 + b*n2 with a, b >= -tol (scaled by the
+/// normals' lengths). Parallel normals only qualify when one of them points
+/// straight up.
+inline bool up_in_cone(Normal n1, Normal n2, double tol = 0.0) noexcept {
+    const double c = n1.x * n2.y - n1.y * n2.x;  // cross(n1, n2)
+    if (c == 0.0) return (n1.x == 0.0 && n1.y > 0.0) || (n2.x == 0.0 && n2.y > 0.0);
+    // Cramer: a = cross(up, n2) / c, b = cross(n1, up) / c.
+    const double a = -n2.x / c;
+    const double b = n1.x / c;
+    return a >= -tol && b >= -tol && (a > 0.0 || b > 0.0);
+}
+
+/// True when some pair of the given normals holds the disc up. A lone contact
+/// never does (a disc exactly on top of another is an unstable equilibrium);
+/// the floor, stable on its own, is the caller's to test.
+inline bool is_supported(const Normal* normals, std::size_t count, double tol = 0.0) noexcept {
+    for (std::size_t i = 0; i < count; ++i) {
+        for (std::size_t j = i + 1; j < count; ++j)
+            if (up_in_cone(normals[i], normals[j], tol)) return true;
+    }
+    return false;
+}
+
+}  // namespace pourpack::detail

@@ -1,0 +1,30 @@
+#include "pourpack/packing.hpp"
+
+#include <algorithm>
+#include <numbers>
+
+namespace pourpack {
+
+double Packing::max_radius() const noexcept {
+    return r.empty() ? 0.0 : *std::max_element(r.begin(), r.end());
+}
+
+double Packing::min_radius() const noexcept {
+    return r.empty() ? 0.0 : *std::min_element(r.begin(), r.end());
+}
+
+double Packing::top() const noexcept {
+    double t = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) t = std::max(t, y[i] + r[i]);
+    return t;
+}
+
+double Packing::packing_fraction() const noexcept {
+    double area = 0.0;
+    for (double ri : r) area += ri * ri;
+    const double h = box.has_lid() ? box.height : top();
+    if (h <= 0.0 || box.width <= 0.0) return 0.0;
+    return std::numbers::pi * area / (box.width * h);
+}
+
+}  // namespace pourpack
