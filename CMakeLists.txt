@@ -31,6 +31,7 @@ add_library(pourpack
   src/deposition/exact_engine.cpp
   src/deposition/stepped_engine.cpp
   src/contacts/contact_graph.cpp
+  src/analysis/coordination.cpp
   src/analysis/validate.cpp
   src/io/atomic_file.cpp
   src/io/particles_csv.cpp

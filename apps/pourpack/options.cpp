@@ -1,1 +1,197 @@
-// placeholder: filled in by its owner
+#include "options.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "pourpack/error.hpp"
+
+namespace pourpack::cli {
+
+namespace {
+
+std::vector<std::string_view> split(std::string_view s, char sep) {
+    std::vector<std::string_view> parts;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t k = s.find(sep, start);
+        parts.push_back(s.substr(start, k == std::string_view::npos ? std::string_view::npos : k - start));
+        if (k == std::string_view::npos) return parts;
+        start = k + 1;
+    }
+}
+
+/// "A:B" as two numbers (or "A" as one, when single is allowed).
+std::vector<double> parse_tuple(std::string_view text, std::string_view option, std::size_t min_n,
+                                std::size_t max_n) {
+    std::vector<double> v;
+    for (std::string_view part : split(text, ':')) v.push_back(parse_number(part, option));
+    if (v.size() < min_n || v.size() > max_n)
+        throw InputError(std::string(option) + ": '" + std::string(text) + "' has " + std::to_string(v.size()) +
+                         " values, expected " + std::to_string(min_n) +
+                         (max_n > min_n ? " to " + std::to_string(max_n) : std::string()));
+    return v;
+}
+
+FractionBasis parse_basis(const std::string& by) {
+    if (by == "number") return FractionBasis::Number;
+    if (by == "area") return FractionBasis::Area;
+    throw InputError("--by: '" + by + "' is not 'number' or 'area'");
+}
+
+}  // namespace
+
+double parse_number(std::string_view text, std::string_view option) {
+    double v = 0.0;
+    const char* b = text.data();
+    const char* e = text.data() + text.size();
+    if (b != e && *b == '+') ++b;
+    const auto [ptr, ec] = std::from_chars(b, e, v);
+    if (text.empty() || ec != std::errc() || ptr != e)
+        throw InputError(std::string(option) + ": '" + std::string(text) + "' is not a number");
+    if (!std::isfinite(v))
+        throw InputError(std::string(option) + ": '" + std::string(text) + "' is not a finite number");
+    return v;
+}
+
+std::uint64_t parse_unsigned(std::string_view text, std::string_view option) {
+    std::uint64_t v = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
+        throw InputError(std::string(option) + ": '" + std::string(text) + "' is not a whole number >= 0");
+    return v;
+}
+
+RadiusDistribution make_distribution(const DistributionArgs& a) {
+    const FractionBasis basis = parse_basis(a.by);
+    const int kinds = !a.mixture.empty() + !a.sieve.empty() + !a.normal.empty() + !a.lognormal.empty();
+    if (kinds > 1) throw InputError("give only one of --mixture, --sieve, --normal, --lognormal");
+    if (!a.mixture.empty()) {
+        if (!a.radius.empty()) throw InputError("give either --radius or --mixture, not both");
+        std::vector<double> radii, fractions;
+        for (std::string_view entry : split(a.mixture, ',')) {
+            const std::vector<double> rf = parse_tuple(entry, "--mixture", 2, 2);
+            radii.push_back(rf[0]);
+            fractions.push_back(rf[1]);
+        }
+        return RadiusDistribution::mixture(radii, fractions, basis);
+    }
+    if (!a.sieve.empty()) {
+        if (!a.radius.empty()) throw InputError("give either --radius or --sieve, not both");
+        return RadiusDistribution::from_sieve_file(a.sieve, basis);
+    }
+    if (!a.normal.empty() || !a.lognormal.empty()) {
+        const bool normal = !a.normal.empty();
+        const std::string_view opt = normal ? "--normal" : "--lognormal";
+        const std::vector<double> ps = parse_tuple(normal ? a.normal : a.lognormal, opt, 2, 2);
+        double lo, hi;
+        if (!a.radius.empty()) {
+            const std::vector<double> range = parse_tuple(a.radius, "--radius", 2, 2);
+            lo = range[0];
+            hi = range[1];
+        } else if (normal) {  // default truncation: mean +- 3 sd
+            lo = ps[0] - 3.0 * ps[1];
+            hi = ps[0] + 3.0 * ps[1];
+            if (lo <= 0.0)
+                throw InputError("--normal " + a.normal + ": mean - 3 sd <= 0, give the range with --radius A:B");
+        } else {  // median * exp(+-3 sigma)
+            lo = ps[0] * std::exp(-3.0 * ps[1]);
+            hi = ps[0] * std::exp(3.0 * ps[1]);
+        }
+        return normal ? RadiusDistribution::normal(ps[0], ps[1], lo, hi)
+                      : RadiusDistribution::lognormal(ps[0], ps[1], lo, hi);
+    }
+    const std::vector<double> r = parse_tuple(a.radius.empty() ? "7" : a.radius, "--radius", 1, 2);
+    return r.size() == 1 ? RadiusDistribution::mono(r[0]) : RadiusDistribution::uniform(r[0], r[1]);
+}
+
+nlohmann::json to_json(const DistributionArgs& a) {
+    nlohmann::json j;
+    j["radius"] = a.radius.empty() && a.mixture.empty() && a.sieve.empty() && a.normal.empty() && a.lognormal.empty()
+                      ? std::string("7")
+                      : a.radius;
+    j["mixture"] = a.mixture;
+    j["by"] = a.by;
+    j["normal"] = a.normal;
+    j["lognormal"] = a.lognormal;
+    j["sieve"] = a.sieve;
+    return j;
+}
+
+DistributionArgs distribution_args_from_json(const nlohmann::json& j) {
+    DistributionArgs a;
+    auto get = [&](const char* key, std::string& out) {
+        if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
+    };
+    get("radius", a.radius);
+    get("mixture", a.mixture);
+    get("by", a.by);
+    get("normal", a.normal);
+    get("lognormal", a.lognormal);
+    get("sieve", a.sieve);
+    return a;
+}
+
+void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
+    cmd.add_option("--width", a.width, "container width L (default 512)");
+    cmd.add_option("--height", a.height, "container height H (default 512; with --count and no --height the top is open)");
+    cmd.add_option("--radius", a.radii.radius,
+                   "R (monodisperse) or RMIN:RMAX (uniform); with --normal/--lognormal the truncation range (default 7)");
+    cmd.add_option("--mixture", a.radii.mixture, "discrete mixture R:FRACTION,R:FRACTION,... (e.g. 3.5:0.7,7:0.3)");
+    cmd.add_option("--by", a.radii.by, "fractions of --mixture/--sieve are by 'number' (default) or 'area'");
+    cmd.add_option("--normal", a.radii.normal, "truncated normal MEAN:SD (range --radius, default mean +- 3 sd)");
+    cmd.add_option("--lognormal", a.radii.lognormal,
+                   "truncated log-normal MEDIAN:SIGMA of ln R (range --radius, default median * exp(+-3 sigma))");
+    cmd.add_option("--sieve", a.radii.sieve, "CSV file of a cumulative size curve: radius,cumulative fraction or %");
+    cmd.add_option("--seed", a.seed, "random seed (default 1)");
+    cmd.add_option("--eps", a.eps, "contact gap of the matrix, absolute (default 1e-6 * Rmin)");
+    cmd.add_option("--max-failures", a.max_failures, "stop after K consecutive discarded discs (default 1000)");
+    cmd.add_option("--count", a.count, "stop once N discs are placed");
+    cmd.add_option("--method", a.method, "exact (event-driven, default) or step (the paper's stepped fall)");
+    cmd.add_option("--dy", a.dy, "step of --method step (default 0.01 * Rmin)");
+    cmd.add_option("--zone", a.zone_text, "boundary zone in units of Rmax for the interior statistics (default 4)");
+    cmd.add_flag("--dense", a.dense, "write connectivity.txt whatever the size");
+    cmd.add_flag("--no-dense", a.no_dense, "never write connectivity.txt");
+    cmd.add_flag("--quiet", a.quiet, "no progress on stderr");
+    cmd.add_option("--out", a.out, "output folder")->required();
+}
+
+DepositionOptions make_deposition_options(const GenerateArgs& a) {
+    DepositionOptions o;
+    o.box.width = parse_number(a.width, "--width");
+    if (!a.height.empty()) o.box.height = parse_number(a.height, "--height");
+    else if (a.count > 0) o.box.height = std::numeric_limits<double>::infinity();
+    o.radii = make_distribution(a.radii);
+    o.seed = parse_unsigned(a.seed, "--seed");
+    if (a.max_failures < 1)
+        throw InputError("--max-failures must be at least 1, got " + std::to_string(a.max_failures));
+    if (a.count == 0 || a.count < -1) throw InputError("--count must be >= 1, got " + std::to_string(a.count));
+    o.max_failures = static_cast<std::uint64_t>(a.max_failures);
+    o.count = a.count > 0 ? static_cast<std::uint64_t>(a.count) : 0;
+    if (a.method == "exact") o.method = Method::Exact;
+    else if (a.method == "step") o.method = Method::Step;
+    else throw InputError("--method: '" + a.method + "' is not 'exact' or 'step'");
+    if (!a.dy.empty()) {
+        o.dy = parse_number(a.dy, "--dy");
+        if (o.dy <= 0.0) throw InputError("--dy must be > 0, got " + a.dy);
+    }
+    if (a.dense && a.no_dense) throw InputError("give --dense or --no-dense, not both");
+    check_options(o);
+    return o;
+}
+
+double contact_eps(const GenerateArgs& a, const RadiusDistribution& radii) {
+    if (a.eps.empty()) return 1e-6 * radii.rmin();
+    const double eps = parse_number(a.eps, "--eps");
+    if (eps < 0.0) throw InputError("--eps must be >= 0, got " + a.eps);
+    return eps;
+}
+
+double zone(const GenerateArgs& a) {
+    const double z = parse_number(a.zone_text, "--zone");
+    if (z < 0.0) throw InputError("--zone must be >= 0, got " + a.zone_text);
+    return z;
+}
+
+}  // namespace pourpack::cli

@@ -1,0 +1,62 @@
+// Command-line values turned into library objects, with errors that name the
+// option and the bad value.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+#include "pourpack/deposition.hpp"
+#include "pourpack/distribution.hpp"
+
+namespace pourpack::cli {
+
+/// A finite number, or InputError "OPTION: 'TEXT' is not a number".
+double parse_number(std::string_view text, std::string_view option);
+/// A whole number 0..2^64-1, or InputError naming the option and the text.
+std::uint64_t parse_unsigned(std::string_view text, std::string_view option);
+
+/// The size-distribution options as given, kept verbatim for summary.json so
+/// that `validate` can rebuild the same distribution.
+struct DistributionArgs {
+    std::string radius;     // "7" or "3:7"; with --normal/--lognormal the truncation range
+    std::string mixture;    // "3.5:0.7,7:0.3"
+    std::string by = "number";
+    std::string normal;     // "MEAN:SD"
+    std::string lognormal;  // "MEDIAN:SIGMA"
+    std::string sieve;      // path of a cumulative curve (CSV)
+};
+
+RadiusDistribution make_distribution(const DistributionArgs& args);
+nlohmann::json to_json(const DistributionArgs& args);
+DistributionArgs distribution_args_from_json(const nlohmann::json& j);
+
+/// Everything `generate` (and later `ensemble`) takes.
+struct GenerateArgs {
+    std::string width = "512";
+    std::string height;  // empty: 512, or open when --count is given
+    DistributionArgs radii;
+    std::string seed = "1";
+    std::string eps;     // empty: 1e-6 * Rmin
+    std::int64_t max_failures = 1000;
+    std::int64_t count = -1;  // -1: not given
+    std::string method = "exact";
+    std::string dy;      // empty: 0.01 * Rmin
+    std::string zone_text = "4";
+    bool dense = false;
+    bool no_dense = false;
+    bool quiet = false;
+    std::string out;
+};
+
+void add_generate_options(CLI::App& cmd, GenerateArgs& args);
+
+/// Checked deposition options (InputError on a bad value).
+DepositionOptions make_deposition_options(const GenerateArgs& args);
+/// The contact gap: --eps or 1e-6 * Rmin.
+double contact_eps(const GenerateArgs& args, const RadiusDistribution& radii);
+/// The boundary zone in units of Rmax (--zone, default 4).
+double zone(const GenerateArgs& args);
+
+}  // namespace pourpack::cli

@@ -1,0 +1,75 @@
+// The exact, event-driven deposition engine (SPEC section 1). A dropped disc
+// alternates between two kinds of segment, each solved in closed form:
+//   fall  - vertical, to the highest contact height among the discs within
+//           reach of its abscissa, or the floor;
+//   roll  - around a pivot disc on the circle of radius r + r_pivot, to the
+//           first event along the arc: touching another disc (circle-circle
+//           intersection), a side wall, the floor, or reaching the pivot's
+//           height, where it detaches and falls again.
+// After each contact the stability rule (geometry/support.hpp) decides whether
+// the disc rests or rolls on around the disc it just met.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "deposition/engine.hpp"
+#include "deposition/growing_grid.hpp"
+#include "geometry/vec2.hpp"
+
+namespace pourpack::detail {
+
+class ExactEngine {
+public:
+    ExactEngine(const Container& box, double rmax, const DepositionOptions& options);
+
+    Placement drop(double r, double x0, SplitMix64& coins) const;
+    void insert(double x, double y, double r);
+    void reserve(std::size_t n);
+
+private:
+    static constexpr int kMaxContacts = 24;
+    static constexpr std::uint32_t kMaxSegments = 100000;
+
+    /// Contact partner: a disc id >= 0, or a side wall (kLeftWall, kRightWall).
+    static constexpr std::int32_t kLeftWall = -2;
+    static constexpr std::int32_t kRightWall = -3;
+
+    struct Contact {
+        std::int32_t id;
+        Vec2 normal;  // unit, from the partner towards the disc centre
+    };
+    struct ContactSet {
+        bool floor = false;
+        int count = 0;
+        Contact items[kMaxContacts];
+    };
+    struct FallHit {
+        std::int32_t id;  // -1 = floor
+        double y;
+    };
+    struct RollEnd {
+        enum Kind { Disc, Wall, Floor, Detach } kind;
+        std::int32_t id;
+        Vec2 at;
+    };
+    struct Motion {
+        enum Kind { None, Fall, Roll } kind = None;
+        std::int32_t pivot = -1;
+        int dir = 0;  // +1 clockwise (towards +x), -1 anticlockwise
+    };
+
+    FallHit fall(double x, double from_y, double r) const;
+    RollEnd roll(Vec2 p0, double r, std::int32_t pivot, int dir) const;
+    ContactSet contacts_at(Vec2 p, double r) const;
+    bool supported(const ContactSet& cs) const;
+    Motion choose_motion(Vec2 p, const ContactSet& cs, std::int32_t preferred, SplitMix64& coins) const;
+
+    Container box_;
+    double rmax_;
+    double tol_;  // absolute geometric tolerance: 1e-10 * Rmax
+    GrowingGrid grid_;
+    std::vector<double> x_, y_, r_;
+};
+
+}  // namespace pourpack::detail

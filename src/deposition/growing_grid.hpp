@@ -1,0 +1,83 @@
+// The deposition engine's neighbour index: a uniform grid of square cells
+// (side >= 2 Rmax, so a disc can only touch discs in its own and the eight
+// neighbouring cells), each cell an intrusive singly linked list through one
+// int32 per disc. Rows are added as the pile grows, so an open-top run needs
+// no height up front; nothing is allocated per disc beyond amortised growth of
+// flat arrays.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace pourpack::detail {
+
+class GrowingGrid {
+public:
+    GrowingGrid(double width, double min_cell) {
+        columns_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(width / min_cell)));
+        cell_ = width / static_cast<double>(columns_);
+        inv_cell_ = 1.0 / cell_;
+        column_top_.assign(static_cast<std::size_t>(columns_), -1);
+    }
+
+    double cell() const noexcept { return cell_; }
+    std::int64_t columns() const noexcept { return columns_; }
+    std::int64_t rows() const noexcept { return rows_; }
+
+    std::int64_t column_of(double x) const noexcept {
+        const auto c = static_cast<std::int64_t>(std::floor(x * inv_cell_));
+        return std::clamp<std::int64_t>(c, 0, columns_ - 1);
+    }
+    /// Row of ordinate y, clamped to [0, rows) (-1 when the grid is empty).
+    std::int64_t row_of(double y) const noexcept {
+        const auto r = static_cast<std::int64_t>(std::floor(y * inv_cell_));
+        return std::clamp<std::int64_t>(r, 0, rows_ - 1);
+    }
+    /// Highest row holding a disc among columns [c0, c1], or -1.
+    std::int64_t top_row(std::int64_t c0, std::int64_t c1) const noexcept {
+        std::int64_t t = -1;
+        for (std::int64_t c = c0; c <= c1; ++c) t = std::max<std::int64_t>(t, column_top_[static_cast<std::size_t>(c)]);
+        return t;
+    }
+
+    void reserve(std::size_t discs) { next_.reserve(discs); }
+
+    /// Adds disc `id` (ids are consecutive from 0) with centre (x, y).
+    void insert(std::int32_t id, double x, double y) {
+        const std::int64_t c = column_of(x);
+        const auto r = static_cast<std::int64_t>(std::floor(std::max(0.0, y) * inv_cell_));
+        if (r >= rows_) {
+            rows_ = r + 1;
+            head_.resize(static_cast<std::size_t>(rows_ * columns_), -1);
+        }
+        const auto cell = static_cast<std::size_t>(r * columns_ + c);
+        if (next_.size() <= static_cast<std::size_t>(id)) next_.resize(static_cast<std::size_t>(id) + 1);
+        next_[static_cast<std::size_t>(id)] = head_[cell];
+        head_[cell] = id;
+        auto& top = column_top_[static_cast<std::size_t>(c)];
+        top = std::max<std::int64_t>(top, r);
+    }
+
+    /// Calls f(id) for every disc in the cells [c0, c1] x [r0, r1].
+    template <class F>
+    void for_each(std::int64_t c0, std::int64_t c1, std::int64_t r0, std::int64_t r1, F&& f) const {
+        for (std::int64_t r = r0; r <= r1; ++r)
+            for (std::int64_t c = c0; c <= c1; ++c)
+                for (std::int32_t id = head_[static_cast<std::size_t>(r * columns_ + c)]; id >= 0;
+                     id = next_[static_cast<std::size_t>(id)])
+                    f(id);
+    }
+
+private:
+    std::int64_t columns_ = 1;
+    std::int64_t rows_ = 0;
+    double cell_ = 1.0;
+    double inv_cell_ = 1.0;
+    std::vector<std::int32_t> head_;        // rows_ * columns_, row-major
+    std::vector<std::int32_t> next_;        // per disc
+    std::vector<std::int64_t> column_top_;  // per column, highest occupied row
+};
+
+}  // namespace pourpack::detail

@@ -1,0 +1,81 @@
+// ContactGraph::build against a brute-force O(n^2) pass over the same discs.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pourpack/contacts.hpp"
+#include "pourpack/random.hpp"
+
+using namespace pourpack;
+
+namespace {
+
+std::vector<Edge> brute_force(const Packing& p, double eps) {
+    std::vector<Edge> e;
+    const auto n = static_cast<std::uint32_t>(p.size());
+    for (std::uint32_t i = 0; i < n; ++i)
+        for (std::uint32_t j = 0; j < i; ++j)
+            if (std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j]) <= p.r[i] + p.r[j] + eps) e.push_back({i, j});
+    for (Wall w : all_walls) {
+        if (w == Wall::Lid && !p.box.has_lid()) continue;
+        for (std::uint32_t i = 0; i < n; ++i)
+            if (p.box.gap(w, p.x[i], p.y[i], p.r[i]) <= eps)
+                e.push_back({n + static_cast<std::uint32_t>(wall_index(w)), i});
+    }
+    std::sort(e.begin(), e.end(), [](Edge a, Edge b) { return a.row != b.row ? a.row < b.row : a.col < b.col; });
+    return e;
+}
+
+Packing random_discs(std::uint64_t seed, std::size_t n, double L, double H, double rmin, double rmax) {
+    Packing p;
+    p.box = {L, H};
+    SplitMix64 g(seed);
+    for (std::size_t i = 0; i < n; ++i) {
+        const double r = rmin + (rmax - rmin) * g.uniform();
+        p.push_back(r + (L - 2 * r) * g.uniform(), r + (H - 2 * r) * g.uniform(), r);
+    }
+    return p;
+}
+
+}  // namespace
+
+TEST(ContactGraph, MatchesBruteForceOnRandomDiscs) {
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+        // Dense random discs (overlapping freely) so that there are many pairs.
+        const Packing p = random_discs(seed, 400, 60, 40, 0.5, 2.0);
+        const double eps = 0.05 * static_cast<double>(seed % 4);
+        const ContactGraph g = ContactGraph::build(p, eps);
+        EXPECT_EQ(g.edges(), brute_force(p, eps)) << "seed " << seed;
+        EXPECT_GT(g.edges().size(), 400u);
+    }
+}
+
+TEST(ContactGraph, ExactTangenciesAndWallsWithinEps) {
+    Packing p;
+    p.box = {10, 10};
+    p.push_back(1, 1, 1);        // floor + left wall
+    p.push_back(3, 1, 1);        // touches disc 0 exactly, floor
+    p.push_back(9, 9, 1);        // right wall + lid
+    p.push_back(5, 5 + 1e-7, 1); // free
+    const ContactGraph g = ContactGraph::build(p, 1e-6);
+    const std::vector<Edge> want{{1, 0}, {4, 0}, {4, 1}, {5, 0}, {6, 2}, {7, 2}};
+    EXPECT_EQ(g.edges(), want);
+    EXPECT_EQ(g.nodes(), 8u);
+    EXPECT_EQ(g.coordination(), (std::vector<std::uint32_t>{1, 1, 0, 0}));
+    EXPECT_EQ(g.wall_contacts(), (std::array<std::size_t, 4>{2, 1, 1, 1}));
+}
+
+TEST(ContactGraph, OpenTopHasNoLidContacts) {
+    Packing p;
+    p.box = {10, std::numeric_limits<double>::infinity()};
+    p.push_back(5, 1, 1);
+    const ContactGraph g = ContactGraph::build(p, 1e-6);
+    EXPECT_EQ(g.edges(), (std::vector<Edge>{{1, 0}}));
+}
+
+TEST(ContactGraph, NarrowBoxWithOneColumnOfCells) {
+    const Packing p = random_discs(7, 200, 4.5, 200, 1.0, 2.0);
+    const ContactGraph g = ContactGraph::build(p, 0.01);
+    EXPECT_EQ(g.edges(), brute_force(p, 0.01));
+}

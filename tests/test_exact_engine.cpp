@@ -1,0 +1,131 @@
+// Scenario tests of the exact engine: each places a few discs by hand and
+// checks where the next one comes to rest against a hand computation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "deposition/exact_engine.hpp"
+
+using pourpack::Container;
+using pourpack::DepositionOptions;
+using pourpack::SplitMix64;
+using pourpack::detail::ExactEngine;
+using pourpack::detail::Placement;
+
+namespace {
+
+struct Scene {
+    Container box;
+    DepositionOptions options;
+    ExactEngine engine;
+    SplitMix64 coins{99};
+    Scene(double L, double H, double rmax) : box{L, H}, engine(box, rmax, options) {}
+    Placement drop(double r, double x0) { return engine.drop(r, x0, coins); }
+    Placement place(double r, double x0) {
+        const Placement p = drop(r, x0);
+        engine.insert(p.x, p.y, r);
+        return p;
+    }
+};
+
+double dist(double x1, double y1, double x2, double y2) { return std::hypot(x1 - x2, y1 - y2); }
+
+}  // namespace
+
+TEST(ExactEngine, FirstDiscLandsOnTheFloorBelowItsStart) {
+    Scene s(50, 50, 1);
+    const Placement p = s.drop(1.0, 17.25);
+    EXPECT_EQ(p.x, 17.25);
+    EXPECT_EQ(p.y, 1.0);
+    EXPECT_FALSE(p.locked);
+}
+
+TEST(ExactEngine, DeadCentreDropRollsToARandomSideOntoTheFloor) {
+    int left = 0, right = 0;
+    for (std::uint64_t seed = 0; seed < 40; ++seed) {
+        Scene s(50, 50, 1);
+        s.coins = SplitMix64(seed);
+        s.place(1.0, 20.0);
+        const Placement p = s.drop(1.0, 20.0);
+        EXPECT_DOUBLE_EQ(p.y, 1.0);
+        EXPECT_NEAR(std::abs(p.x - 20.0), 2.0, 1e-12);
+        (p.x > 20.0 ? right : left)++;
+    }
+    EXPECT_GT(left, 5);
+    EXPECT_GT(right, 5);
+}
+
+TEST(ExactEngine, RestsOnTwoDiscsWhenItsCentreIsBetweenThem) {
+    Scene s(50, 50, 1);
+    s.place(1.0, 10.0);
+    s.place(1.0, 12.0);  // touching the first
+    const Placement p = s.drop(1.0, 10.5);
+    EXPECT_NEAR(p.x, 11.0, 1e-12);
+    EXPECT_NEAR(p.y, 1.0 + std::sqrt(3.0), 1e-12);
+}
+
+TEST(ExactEngine, SymmetricDropLandsOnBothSupportsAtOnce) {
+    Scene s(50, 50, 1);
+    s.place(1.0, 10.0);
+    s.place(1.0, 13.0);
+    const Placement p = s.drop(1.0, 11.5);
+    EXPECT_EQ(p.x, 11.5);
+    EXPECT_NEAR(dist(p.x, p.y, 10.0, 1.0), 2.0, 1e-12);
+    EXPECT_NEAR(dist(p.x, p.y, 13.0, 1.0), 2.0, 1e-12);
+}
+
+TEST(ExactEngine, MeetingASecondDiscOnTheSameSideKeepsRolling) {
+    Scene s(50, 50, 1);
+    s.place(1.0, 10.0);   // A on the floor
+    s.place(0.3, 11.3);   // small C on the floor, right of A, not touching it
+    const Placement p = s.drop(1.0, 10.2);
+    // Rolls right over A, meets C left of its own centre, rolls on around C to the floor.
+    EXPECT_DOUBLE_EQ(p.y, 1.0);
+    EXPECT_NEAR(p.x, 11.3 + std::sqrt(1.3 * 1.3 - 0.7 * 0.7), 1e-12);
+}
+
+TEST(ExactEngine, RollsIntoASideWallAndRestsOnWallAndPivot) {
+    Scene s(20, 50, 1);
+    s.place(1.0, 18.5);  // gap to the right wall: 0.5
+    const Placement p = s.drop(1.0, 18.6);
+    EXPECT_EQ(p.x, 19.0);
+    EXPECT_NEAR(dist(p.x, p.y, 18.5, 1.0), 2.0, 1e-12);
+    const Placement q = s.drop(1.0, 1.4);  // nothing there: floor
+    EXPECT_EQ(q.y, 1.0);
+}
+
+TEST(ExactEngine, SmallDiscDetachesAtThePivotHeightAndFallsStraightDown) {
+    Scene s(50, 50, 2);
+    s.place(2.0, 10.0);
+    const Placement p = s.drop(0.5, 10.3);
+    EXPECT_DOUBLE_EQ(p.x, 12.5);  // detached at (x_A + r_A + r, y_A)
+    EXPECT_DOUBLE_EQ(p.y, 0.5);
+}
+
+TEST(ExactEngine, BigDiscRollingOffASmallOneLandsOnTheFloorBeforeDetaching) {
+    Scene s(50, 50, 2);
+    s.place(1.0, 10.0);
+    const Placement p = s.drop(2.0, 10.1);
+    EXPECT_DOUBLE_EQ(p.y, 2.0);
+    EXPECT_NEAR(dist(p.x, p.y, 10.0, 1.0), 3.0, 1e-12);
+    EXPECT_GT(p.x, 10.0);
+}
+
+TEST(ExactEngine, RadiusHalfTheWidthStacksInAColumn) {
+    Scene s(2, 100, 1);
+    for (int k = 0; k < 10; ++k) {
+        const Placement p = s.place(1.0, 1.0);
+        EXPECT_EQ(p.x, 1.0);
+        EXPECT_NEAR(p.y, 1.0 + 2.0 * k, 1e-12);
+        EXPECT_FALSE(p.locked);
+    }
+}
+
+TEST(ExactEngine, DropDoesNotChangeState) {
+    Scene s(50, 50, 1);
+    s.place(1.0, 10.0);
+    const Placement a = s.drop(1.0, 10.5);
+    const Placement b = s.drop(1.0, 10.5);
+    EXPECT_EQ(a.x, b.x);
+    EXPECT_EQ(a.y, b.y);
+}
