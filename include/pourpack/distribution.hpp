@@ -63,6 +63,8 @@ public:
     std::string describe() const;
 
 private:
+    double moment(int k) const;
+
     Kind kind_ = Kind::Mono;
     double rmin_ = 1.0;
     double rmax_ = 1.0;
