@@ -21,6 +21,8 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(pourpack
   src/packing.cpp
@@ -31,7 +33,11 @@ add_library(pourpack
   src/deposition/exact_engine.cpp
   src/deposition/stepped_engine.cpp
   src/contacts/contact_graph.cpp
+  src/geometry/disc_rectangle_area.cpp
   src/analysis/coordination.cpp
+  src/analysis/packing_analysis.cpp
+  src/analysis/statistics.cpp
+  src/analysis/ensemble.cpp
   src/analysis/validate.cpp
   src/io/atomic_file.cpp
   src/io/particles_csv.cpp
@@ -42,6 +48,15 @@ target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pourpack PUBLIC Threads::Threads)
+# Percolation (Newman-Ziff, clusters): its own folder and source list.
+include(src/percolation/sources.cmake)
+target_sources(pourpack PRIVATE ${POURPACK_PERCOLATION_SOURCES})
+
+# Pictures (cairo) in a library of their own, so the core needs no graphics.
+include(src/render/sources.cmake)
+add_library(pourpack_render ${POURPACK_RENDER_SOURCES})
+target_include_directories(pourpack_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(pourpack_render PUBLIC pourpack PkgConfig::CAIRO)
 
 add_executable(pourpack_cli
   apps/pourpack/main.cpp
@@ -49,10 +64,18 @@ add_executable(pourpack_cli
   apps/pourpack/output_folder.cpp
   apps/pourpack/cmd_generate.cpp
   apps/pourpack/cmd_validate.cpp
+  apps/pourpack/cmd_analyze.cpp
+  apps/pourpack/cmd_ensemble.cpp
+  apps/pourpack/cmd_paper.cpp
+  apps/pourpack/analysis_json.cpp
+  apps/pourpack/packing_folder.cpp
+  apps/pourpack/cmd_render.cpp
+  apps/pourpack/cmd_plot.cpp
+  apps/pourpack/cmd_percolate.cpp
 )
 set_target_properties(pourpack_cli PROPERTIES OUTPUT_NAME pourpack)
 target_include_directories(pourpack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/pourpack)
-target_link_libraries(pourpack_cli PRIVATE pourpack nlohmann_json::nlohmann_json CLI11::CLI11)
+target_link_libraries(pourpack_cli PRIVATE pourpack pourpack_render nlohmann_json::nlohmann_json CLI11::CLI11)
 
 if(POURPACK_TESTS)
   enable_testing()

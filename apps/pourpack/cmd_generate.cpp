@@ -2,29 +2,20 @@
 
 #include <chrono>
 #include <cstdio>
-#include <numbers>
 
 #include "commands.hpp"
 #include "output_folder.hpp"
+#include "packing_folder.hpp"
 #include "pourpack/contacts.hpp"
-#include "pourpack/coordination.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/io.hpp"
-#include "pourpack/version.hpp"
 
 namespace pourpack::cli {
 
 namespace {
 
-// The dense matrix is (n+4)^2 numbers: written by default only while small.
-constexpr std::size_t kDenseLimit = 10000;
-
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-nlohmann::json stats_json(const CoordinationStats& s) {
-    return {{"count", s.count}, {"mean", s.mean}, {"min", s.min}, {"max", s.max}};
 }
 
 }  // namespace
@@ -35,6 +26,15 @@ void Progress::operator()(std::uint64_t placed, std::uint64_t attempts) {
     if (!enabled_) return;
     std::fprintf(stderr, "\rpourpack: %llu discs placed, %llu attempts", static_cast<unsigned long long>(placed),
                  static_cast<unsigned long long>(attempts));
+    shown_ = true;
+}
+
+void Progress::bar(std::size_t k, std::size_t n, const char* what) {
+    if (!enabled_ || n == 0) return;
+    const int width = 40;
+    const int filled = static_cast<int>(static_cast<double>(width) * static_cast<double>(k) / static_cast<double>(n));
+    std::fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu", what, filled, "########################################",
+                 width - filled, "", k, n);
     shown_ = true;
 }
 
@@ -61,61 +61,23 @@ int run_generate(const GenerateArgs& args) {
 
     const auto t1 = std::chrono::steady_clock::now();
     const ContactGraph graph = ContactGraph::build(packing, eps);
-    const std::vector<std::uint32_t> f = graph.coordination();
-    const CoordinationStats all = coordination_stats(f, {});
-    const CoordinationStats interior = coordination_stats(f, interior_mask(packing, zone_width));
     const double contacts_s = seconds_since(t1);
 
     const auto t2 = std::chrono::steady_clock::now();
-    const bool poly = !options.radii.is_monodisperse();
-    io::write_particles_csv(folder.file("particles.csv"), packing);
-    io::write_contacts_mtx(folder.file("contacts.mtx"), graph);
-    const bool dense = args.dense || (!args.no_dense && graph.nodes() <= kDenseLimit);
-    if (dense) io::write_connectivity_txt(folder.file("connectivity.txt"), packing, graph, poly);
+    const bool dense = write_dense(args, graph);
+    write_packing_files(folder, packing, graph, dense);
     const double write_s = seconds_since(t2);
 
-    const auto walls = graph.wall_contacts();
-    nlohmann::json s;
-    s["version"] = version;
-    s["parameters"] = {
-        {"width", options.box.width},
-        {"height", options.box.has_lid() ? nlohmann::json(options.box.height) : nlohmann::json(nullptr)},
-        {"distribution", to_json(args.radii)},
-        {"distribution_description", options.radii.describe()},
-        {"rmin", options.radii.rmin()},
-        {"rmax", options.radii.rmax()},
-        {"seed", options.seed},
-        {"max_failures", options.max_failures},
-        {"count", options.count},
-        {"method", args.method},
-        {"dy", options.method == Method::Step ? (options.dy > 0 ? options.dy : 0.01 * options.radii.rmin()) : 0.0},
-        {"eps", eps},
-        {"zone", zone_width},
-        {"dense", dense},
-    };
-    s["n"] = packing.size();
-    s["attempts"] = deposition.stats().attempts;
-    s["discards"] = deposition.stats().discards;
-    s["locked"] = deposition.stats().locked;
-    s["segments"] = deposition.stats().events;
-    s["top"] = packing.top();
-    s["packing_fraction"] = packing.packing_fraction();
-    s["contacts"] = graph.edges().size();
-    s["wall_contacts"] = {{"floor", walls[0]}, {"left", walls[1]}, {"right", walls[2]}, {"lid", walls[3]}};
-    s["coordination_all"] = stats_json(all);
-    s["coordination_interior"] = stats_json(interior);
-    s["mean_coordination"] = all.mean;
-    s["mean_coordination_interior"] = interior.mean;
-    s["files"] = dense ? nlohmann::json{"particles.csv", "contacts.mtx", "connectivity.txt", "summary.json"}
-                       : nlohmann::json{"particles.csv", "contacts.mtx", "summary.json"};
+    nlohmann::json s = make_summary(args, options, deposition, graph, eps, zone_width, dense);
     s["timings"] = {{"deposition_s", deposition_s}, {"contacts_s", contacts_s}, {"write_s", write_s}};
     io::write_text_file(folder.file("summary.json"), s.dump(2) + "\n");
     folder.keep();
 
     if (!args.quiet)
         std::printf("%zu discs, packing fraction %.4f, mean coordination %.3f (interior %.3f over %zu discs) -> %s\n",
-                    packing.size(), packing.packing_fraction(), all.mean, interior.mean, interior.count,
-                    args.out.c_str());
+                    packing.size(), packing.packing_fraction(), s["mean_coordination"].get<double>(),
+                    s["mean_coordination_interior"].get<double>(),
+                    s["coordination_interior"]["count"].get<std::size_t>(), args.out.c_str());
     return 0;
 }
 

@@ -1,8 +1,7 @@
 #include <cstdio>
-#include <filesystem>
-#include <limits>
 
 #include "commands.hpp"
+#include "packing_folder.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/validate.hpp"
@@ -15,25 +14,12 @@ void add_validate_options(CLI::App& cmd, ValidateArgs& a) {
 }
 
 int run_validate(const ValidateArgs& a) {
-    namespace fs = std::filesystem;
-    const fs::path dir(a.dir);
-    if (!fs::is_directory(dir)) throw InputError("validate: '" + a.dir + "' is not a folder");
-    nlohmann::json summary;
-    try {
-        summary = nlohmann::json::parse(io::read_text_file((dir / "summary.json").string()));
-    } catch (const nlohmann::json::exception& e) {
-        throw InputError("validate: " + (dir / "summary.json").string() + ": " + e.what());
-    }
-    const auto& par = summary.at("parameters");
-    Packing packing;
-    packing.box.width = par.at("width").get<double>();
-    packing.box.height =
-        par.at("height").is_null() ? std::numeric_limits<double>::infinity() : par.at("height").get<double>();
-    io::read_particles_csv((dir / "particles.csv").string(), packing);
-    const ContactGraph matrix = io::read_contacts_mtx((dir / "contacts.mtx").string());
-    if (matrix.discs() != packing.size())
-        throw InputError("validate: contacts.mtx has " + std::to_string(matrix.discs()) + " disc nodes, particles.csv " +
-                         std::to_string(packing.size()) + " discs");
+    LoadedPacking loaded = load_packing_folder(a.dir);
+    if (loaded.summary.is_null()) throw InputError("validate: '" + a.dir + "' has no summary.json");
+    if (!loaded.has_matrix) throw InputError("validate: '" + a.dir + "' has no contacts.mtx");
+    const Packing& packing = loaded.packing;
+    const ContactGraph& matrix = loaded.graph;
+    const auto& par = loaded.summary.at("parameters");
 
     ValidationOptions options;
     options.eps = par.at("eps").get<double>();

@@ -18,11 +18,44 @@ struct ValidateArgs {
 void add_validate_options(CLI::App& cmd, ValidateArgs& args);
 int run_validate(const ValidateArgs& args);
 
+struct AnalyzeArgs {
+    std::string dir;
+    std::string zone = "4";
+    std::string profile_bin = "0.5";
+    std::string width, height;  // for a packing without summary.json
+    std::string eps;            // contacts from geometry when there is no contacts.mtx
+    bool json = false;
+};
+void add_analyze_options(CLI::App& cmd, AnalyzeArgs& args);
+int run_analyze(const AnalyzeArgs& args);
+
+struct EnsembleArgs {
+    GenerateArgs generate;
+    std::int64_t runs = 20;
+    std::int64_t threads = 1;
+    bool keep = false;
+};
+void add_ensemble_options(CLI::App& cmd, EnsembleArgs& args);
+int run_ensemble(const EnsembleArgs& args);
+
+struct PaperArgs {
+    std::int64_t runs = 20;
+    std::int64_t threads = 2;
+    std::string seed = "1";
+    std::string out = "paper";
+    std::string doc = "docs/paper-reproduction.md";
+    bool quiet = false;
+};
+void add_paper_options(CLI::App& cmd, PaperArgs& args);
+int run_paper(const PaperArgs& args);
+
 /// Progress on stderr, only when stderr is a terminal.
 class Progress {
 public:
     explicit Progress(bool enabled);
     void operator()(std::uint64_t placed, std::uint64_t attempts);
+    /// A bar for k of n units of work, e.g. ensemble runs.
+    void bar(std::size_t k, std::size_t n, const char* what);
     void done();
 
 private:

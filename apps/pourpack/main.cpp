@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "pourpack/error.hpp"
@@ -22,6 +23,18 @@ int main(int argc, char** argv) {
     CLI::App* val = app.add_subcommand("validate", "check every invariant of a packing folder (exit 0 when all hold)");
     add_validate_options(*val, validate);
 
+    AnalyzeArgs analyze;
+    CLI::App* ana = app.add_subcommand("analyze", "packing fraction, coordination statistics and boundary profiles of a folder");
+    add_analyze_options(*ana, analyze);
+
+    EnsembleArgs ensemble;
+    CLI::App* ens = app.add_subcommand("ensemble", "many independent packings in parallel, with pooled statistics");
+    add_ensemble_options(*ens, ensemble);
+
+    PaperArgs paper;
+    CLI::App* pap = app.add_subcommand("paper", "reproduce the paper's table (20 structures of its three cases)");
+    add_paper_options(*pap, paper);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -37,8 +50,14 @@ int main(int argc, char** argv) {
     try {
         if (gen->parsed()) return run_generate(generate);
         if (val->parsed()) return run_validate(validate);
+        if (ana->parsed()) return run_analyze(analyze);
+        if (ens->parsed()) return run_ensemble(ensemble);
+        if (pap->parsed()) return run_paper(paper);
     } catch (const pourpack::InputError& e) {
         std::fprintf(stderr, "pourpack: %s\n", e.what());
+        return 2;
+    } catch (const nlohmann::json::exception& e) {
+        std::fprintf(stderr, "pourpack: malformed JSON: %s\n", e.what());
         return 2;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "pourpack: error: %s\n", e.what());

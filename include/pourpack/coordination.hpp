@@ -18,6 +18,10 @@ namespace pourpack {
 /// surface counts as surface. With a lid the lid bounds it too.
 std::vector<std::uint8_t> interior_mask(const Packing& packing, double zone);
 
+/// The lowest point of the top surface: the minimum over columns of width
+/// 2 Rmax of the highest disc top in the column (and the lid, if lower).
+double lowest_surface(const Packing& packing);
+
 struct CoordinationStats {
     std::size_t count = 0;  ///< discs counted
     double mean = 0.0;

@@ -6,31 +6,52 @@
 
 namespace pourpack {
 
+namespace {
+
+// The top surface sampled in columns of width >= 2 Rmax: the highest disc top
+// whose centre lies in each column.
+struct Surface {
+    double width;
+    std::vector<double> height;
+    std::size_t column_of(double x) const noexcept {
+        return std::min(height.size() - 1, static_cast<std::size_t>(std::max(0.0, x / width)));
+    }
+};
+
+Surface top_surface(const Packing& p) {
+    const double L = p.box.width;
+    const auto columns = std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(L / (2.0 * p.max_radius()))));
+    Surface s{L / static_cast<double>(columns), std::vector<double>(columns, 0.0)};
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        double& h = s.height[s.column_of(p.x[i])];
+        h = std::max(h, p.y[i] + p.r[i]);
+    }
+    return s;
+}
+
+}  // namespace
+
+double lowest_surface(const Packing& p) {
+    if (p.size() == 0) return 0.0;
+    const Surface s = top_surface(p);
+    const double low = *std::min_element(s.height.begin(), s.height.end());
+    return p.box.has_lid() ? std::min(low, p.box.height) : low;
+}
+
 std::vector<std::uint8_t> interior_mask(const Packing& p, double zone) {
     const std::size_t n = p.size();
     std::vector<std::uint8_t> mask(n, 0);
     if (n == 0) return mask;
-    const double rmax = p.max_radius();
-    const double band = zone * rmax;
+    const double band = zone * p.max_radius();
     const double L = p.box.width;
-    const auto columns = std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(L / (2.0 * rmax))));
-    const double w = L / static_cast<double>(columns);
-    auto column_of = [&](double x) {
-        return std::min(columns - 1, static_cast<std::size_t>(std::max(0.0, x / w)));
-    };
-    // Surface height per column: the highest disc top whose centre is in it.
-    std::vector<double> surface(columns, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        double& s = surface[column_of(p.x[i])];
-        s = std::max(s, p.y[i] + p.r[i]);
-    }
+    const Surface surface = top_surface(p);
     const double lid = p.box.has_lid() ? p.box.height : std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
         const double x = p.x[i], y = p.y[i];
         if (x < band || x > L - band || y < band || y > lid - band) continue;
-        const std::size_t c0 = column_of(x - band), c1 = column_of(x + band);
+        const std::size_t c0 = surface.column_of(x - band), c1 = surface.column_of(x + band);
         double top = std::numeric_limits<double>::infinity();
-        for (std::size_t c = c0; c <= c1; ++c) top = std::min(top, surface[c]);
+        for (std::size_t c = c0; c <= c1; ++c) top = std::min(top, surface.height[c]);
         if (y <= top - band) mask[i] = 1;
     }
     return mask;

@@ -1,0 +1,128 @@
+#include "analysis_json.hpp"
+
+#include <cstdio>
+#include <string>
+
+namespace pourpack::cli {
+
+namespace {
+
+nlohmann::json histogram_json(const std::map<std::uint32_t, std::size_t>& h) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [f, c] : h) j[std::to_string(f)] = c;
+    return j;
+}
+
+std::string format(const char* fmt, auto... args) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, fmt, args...);
+    return buf;
+}
+
+}  // namespace
+
+nlohmann::json to_json(const CoordinationSummary& s) {
+    return {{"count", s.count}, {"mean", s.mean},  {"std", s.std},
+            {"min", s.min},     {"max", s.max},    {"histogram", histogram_json(s.histogram)}};
+}
+
+nlohmann::json to_json(const Estimate& e) {
+    return {{"mean", e.mean}, {"std", e.std}, {"ci95", e.ci95}, {"count", e.count}};
+}
+
+nlohmann::json to_json(const AnalysisResult& a) {
+    nlohmann::json j;
+    j["n"] = a.n;
+    j["width"] = a.width;
+    j["height"] = a.height;
+    j["rmin"] = a.rmin;
+    j["rmax"] = a.rmax;
+    j["polydisperse"] = a.polydisperse;
+    j["packing_fraction"] = a.packing_fraction;
+    j["packing_fraction_interior"] = a.packing_fraction_interior;
+    j["zone"] = a.zone;
+    j["window"] = {{"x0", a.window[0]}, {"x1", a.window[1]}, {"y0", a.window[2]}, {"y1", a.window[3]}};
+    j["interior_n"] = a.interior_n;
+    j["coordination"] = to_json(a.coordination);
+    j["coordination_all"] = to_json(a.coordination_all);
+    j["wall_contacts"] = {{"floor", a.wall_contacts[0]},
+                          {"left", a.wall_contacts[1]},
+                          {"right", a.wall_contacts[2]},
+                          {"lid", a.wall_contacts[3]}};
+    nlohmann::json by = nlohmann::json::array();
+    for (const RadiusClass& c : a.by_radius)
+        by.push_back({{"r_lo", c.r_lo}, {"r_hi", c.r_hi}, {"count", c.count}, {"mean_coordination", c.mean_coordination}});
+    j["by_radius"] = by;
+    nlohmann::json p;
+    p["bin_width"] = a.profiles.empty() ? 0.0 : a.profiles[0].d_hi - a.profiles[0].d_lo;
+    for (const char* k : {"d_lo", "d_hi", "packing_fraction", "count", "mean_coordination"}) p[k] = nlohmann::json::array();
+    for (const ProfileBin& b : a.profiles) {
+        p["d_lo"].push_back(b.d_lo);
+        p["d_hi"].push_back(b.d_hi);
+        p["packing_fraction"].push_back(b.packing_fraction);
+        p["count"].push_back(b.count);
+        p["mean_coordination"].push_back(b.mean_coordination);
+    }
+    j["profiles"] = p;
+    return j;
+}
+
+nlohmann::json ensemble_json(const Ensemble& e) {
+    nlohmann::json j;
+    j["runs"] = e.runs().size();
+    nlohmann::json m;
+    for (const auto& [name, est] : e.metrics()) m[name] = to_json(est);
+    j["metrics"] = m;
+    j["coordination_histogram"] = histogram_json(e.coordination_histogram());
+    nlohmann::json p;
+    for (const char* k : {"d_lo", "d_hi"}) p[k] = nlohmann::json::array();
+    for (const char* k : {"packing_fraction", "mean_coordination"})
+        p[k] = {{"mean", nlohmann::json::array()}, {"ci95", nlohmann::json::array()}, {"runs", nlohmann::json::array()}};
+    for (const PooledProfileBin& b : e.profiles()) {
+        p["d_lo"].push_back(b.d_lo);
+        p["d_hi"].push_back(b.d_hi);
+        for (auto [k, est] : {std::pair{"packing_fraction", &b.packing_fraction},
+                              std::pair{"mean_coordination", &b.mean_coordination}}) {
+            p[k]["mean"].push_back(est->mean);
+            p[k]["ci95"].push_back(est->ci95);
+            p[k]["runs"].push_back(est->count);
+        }
+    }
+    j["profiles"] = p;
+    j["boundary_width_rmax"] = {{"packing_fraction", e.boundary_width_packing_fraction()},
+                                {"coordination", e.boundary_width_coordination()}};
+    return j;
+}
+
+std::string runs_csv(const Ensemble& e) {
+    std::string s = "run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max\n";
+    for (const RunRecord& r : e.runs()) {
+        const AnalysisResult& a = r.analysis;
+        s += format("%zu,%llu,%zu,%.17g,%.17g,%.17g,%u,%u\n", r.run + 1, static_cast<unsigned long long>(r.seed), a.n,
+                    a.packing_fraction, a.packing_fraction_interior, a.coordination.mean, a.coordination.min,
+                    a.coordination.max);
+    }
+    return s;
+}
+
+std::string analysis_table(const AnalysisResult& a) {
+    std::string s;
+    s += format("discs                      %zu\n", a.n);
+    s += format("packing fraction           %.4f   (pi sum r^2 / (%g x %g))\n", a.packing_fraction, a.width, a.height);
+    s += format("interior packing fraction  %.4f   (window %.4g..%.4g x %.4g..%.4g, zone %g Rmax)\n",
+                a.packing_fraction_interior, a.window[0], a.window[1], a.window[2], a.window[3], a.zone);
+    s += format("interior coordination      mean %.3f  std %.3f  range %u..%u  over %zu discs\n", a.coordination.mean,
+                a.coordination.std, a.coordination.min, a.coordination.max, a.coordination.count);
+    s += format("all discs coordination     mean %.3f  range %u..%u\n", a.coordination_all.mean, a.coordination_all.min,
+                a.coordination_all.max);
+    s += "interior histogram        ";
+    for (const auto& [f, c] : a.coordination.histogram) s += format(" f=%u: %zu", f, c);
+    s += format("\nwall contacts              floor %zu  left %zu  right %zu  lid %zu\n", a.wall_contacts[0],
+                a.wall_contacts[1], a.wall_contacts[2], a.wall_contacts[3]);
+    for (const RadiusClass& c : a.by_radius)
+        s += format("  r in [%.4g, %.4g]: %zu interior discs, mean coordination %.3f\n", c.r_lo, c.r_hi, c.count,
+                    c.mean_coordination);
+    return s;
+}
+
+}  // namespace pourpack::cli

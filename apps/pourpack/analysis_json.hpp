@@ -1,0 +1,23 @@
+// JSON forms of analysis results (analysis.json, ensemble.json).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "pourpack/analysis.hpp"
+#include "pourpack/ensemble.hpp"
+#include "pourpack/statistics.hpp"
+
+namespace pourpack::cli {
+
+nlohmann::json to_json(const CoordinationSummary& s);
+nlohmann::json to_json(const AnalysisResult& a);
+nlohmann::json to_json(const Estimate& e);
+nlohmann::json ensemble_json(const Ensemble& e);
+
+/// runs.csv: run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max
+std::string runs_csv(const Ensemble& e);
+
+/// A short human-readable table of one analysis.
+std::string analysis_table(const AnalysisResult& a);
+
+}  // namespace pourpack::cli

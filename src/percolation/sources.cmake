@@ -1,0 +1,1 @@
+set(POURPACK_PERCOLATION_SOURCES ${CMAKE_CURRENT_LIST_DIR}/percolation_placeholder.cpp)

@@ -1,0 +1,1 @@
+set(POURPACK_RENDER_SOURCES ${CMAKE_CURRENT_LIST_DIR}/render_placeholder.cpp)
