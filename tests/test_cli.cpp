@@ -202,3 +202,43 @@ TEST(Cli, SteppedMethodRunsAndValidates) {
     const Result v = run("validate " + d.string());
     EXPECT_EQ(v.status, 0) << v.out;
 }
+
+TEST(Cli, AnalyzeWritesAnalysisJsonWithTheDocumentedKeys) {
+    const fs::path d = scratch("analyze");
+    ASSERT_EQ(run("generate --width 300 --height 300 --radius 2:5 --seed 3 --out " + d.string()).status, 0);
+    const Result r = run("analyze " + d.string() + " --zone 4");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("interior coordination"), std::string::npos) << r.out;
+    const auto j = nlohmann::json::parse(slurp(d / "analysis.json"));
+    for (const char* k : {"n", "packing_fraction", "packing_fraction_interior", "zone", "interior_n", "coordination",
+                          "coordination_all", "wall_contacts", "by_radius", "profiles"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    for (const char* k : {"mean", "min", "max", "std", "histogram"}) EXPECT_TRUE(j["coordination"].contains(k)) << k;
+    EXPECT_EQ(j["n"], summary(d)["n"]);
+    EXPECT_FALSE(j["by_radius"].empty());
+    // Interior figures agree with those generate put in summary.json.
+    EXPECT_DOUBLE_EQ(j["coordination"]["mean"].get<double>(), summary(d)["mean_coordination_interior"].get<double>());
+    // --json prints the same document.
+    const Result js = run("analyze --json " + d.string());
+    EXPECT_EQ(nlohmann::json::parse(js.out), j);
+    // A packing from elsewhere: no summary.json, no contacts.mtx.
+    fs::remove(d / "summary.json");
+    fs::remove(d / "contacts.mtx");
+    EXPECT_EQ(run("analyze " + d.string()).status, 2);  // needs the box
+    const Result foreign = run("analyze --width 300 --height 300 " + d.string());
+    EXPECT_EQ(foreign.status, 0) << foreign.err;
+    EXPECT_EQ(nlohmann::json::parse(slurp(d / "analysis.json"))["coordination"], j["coordination"]);
+}
+
+TEST(Cli, EnsembleAndPaperRejectBadCountsAndWriteTheirFiles) {
+    EXPECT_EQ(run("ensemble --runs 0 --out " + scratch("e0").string()).status, 2);
+    EXPECT_FALSE(fs::exists(scratch("e0")));
+    EXPECT_EQ(run("ensemble --runs 3 --threads 0 --out " + scratch("e1").string()).status, 2);
+    const fs::path p = scratch("paper"), doc = scratch("paper.md");
+    const Result r = run("paper --runs 2 --quiet --out " + p.string() + " --doc " + doc.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string md = slurp(doc);
+    EXPECT_NE(md.find("| monodisperse R = 7"), std::string::npos);
+    EXPECT_NE(md.find("| 1358 |"), std::string::npos);
+    for (const char* c : {"mono", "poly", "bidisperse"}) EXPECT_TRUE(fs::exists(p / c / "ensemble.json")) << c;
+}

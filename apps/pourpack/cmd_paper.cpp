@@ -142,9 +142,10 @@ int run_paper(const PaperArgs& a) {
     md += fmt("- **Bidisperse coordination.** We get f̄ = %.3f ± %.3f against the paper's 3.96, and the range "
               "widens as the paper says (large discs carry many small ones).\n",
               bi.at("f_mean").mean, bi.at("f_mean").ci95);
-    md += "- **Stop rule.** We discard a disc whose resting position pokes above the lid and stop after 1000 "
-          "consecutive discards; the paper stops when no disc \"can still be placed\". A rule that kept discs whose "
-          "centre is below the lid would add about half a row (≈ 512/(2R) discs) and raise η by about 0.01.\n";
+    md += fmt("- **Stop rule.** We discard a disc whose resting position pokes above the lid and stop after 1000 "
+              "consecutive discards; the paper stops when no disc \"can still be placed\". Both fill the box to the "
+              "lid up to the roughness of the last row; our monodisperse count differs from the paper's by %.1f %%.\n",
+              100.0 * std::abs(mono.at("n").mean - 1358.0) / 1358.0);
     md += "\n## The boundary effect, measured\n\n";
     md += "The paper (after its ref. [7]) excludes a zone of 4·Rmax next to the walls. The pooled profiles of "
           "packing fraction and mean coordination against the distance from the nearest wall or floor (bins of "
@@ -153,6 +154,22 @@ int run_paper(const PaperArgs& a) {
     for (std::size_t k = 0; k < cases.size(); ++k)
         md += fmt("| %s | %.1f Rmax | %.1f Rmax |\n", cases[k].key, results[k].boundary_width_packing_fraction(),
                   results[k].boundary_width_coordination());
+    // Which profiles settle within the paper's 4 Rmax: said from the numbers.
+    std::string within, beyond;
+    for (std::size_t k = 0; k < cases.size(); ++k)
+        for (auto [what, w] : {std::pair{"η", results[k].boundary_width_packing_fraction()},
+                               std::pair{"f̄", results[k].boundary_width_coordination()}}) {
+            std::string& list = (w >= 0 && w <= 4.0) ? within : beyond;
+            list += (list.empty() ? "" : ", ") + std::string(cases[k].key) + " " + what;
+        }
+    md += "\nWithin the paper's 4·Rmax: " + (within.empty() ? std::string("none") : within) +
+          ". Beyond it: " + (beyond.empty() ? std::string("none") : beyond) + ".";
+    if (results[0].boundary_width_coordination() > 4.0)
+        md += " In equal discs the flat floor and walls template hexagonal order, and ordered regions carry exact "
+              "third and fourth tangencies, so the monodisperse f̄ stays above its bulk value (about 4.0) for many "
+              "diameters: the paper's 4·Rmax zone is enough for disordered packings, not for the coordination of "
+              "monodisperse ones.";
+    md += "\n";
     md += "\nThe runs behind these numbers are in `" + a.out + "/<case>/runs.csv` and `ensemble.json`.\n";
     io::write_text_file(a.doc, md);
     if (!a.quiet) std::printf("%s", md.c_str());
