@@ -22,17 +22,13 @@ ExactEngine::ExactEngine(const Container& box, double rmax, const DepositionOpti
     : box_(box), rmax_(rmax), tol_(1e-10 * rmax), grid_(box.width, 2.0 * rmax) {}
 
 void ExactEngine::reserve(std::size_t n) {
-    x_.reserve(n);
-    y_.reserve(n);
-    r_.reserve(n);
+    discs_.reserve(n);
     grid_.reserve(n);
 }
 
 void ExactEngine::insert(double x, double y, double r) {
-    const auto id = static_cast<std::int32_t>(r_.size());
-    x_.push_back(x);
-    y_.push_back(y);
-    r_.push_back(r);
+    const auto id = static_cast<std::int32_t>(discs_.size());
+    discs_.push_back({x, y, r});
     grid_.insert(id, x, y);
 }
 
@@ -41,7 +37,7 @@ void ExactEngine::insert(double x, double y, double r) {
 // Rows are scanned from the column tops down; discs in row k have centres
 // below (k+1)*cell, so once the best contact is above (k+1)*cell + r + Rmax no
 // lower row can beat it: O(1) rows per fall in a dense pile.
-ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r) const {
+ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, Near& near) const {
     FallHit best{-1, r};
     const double reach = r + rmax_;
     const std::int64_t c0 = grid_.column_of(x - reach);
@@ -52,14 +48,16 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r) const 
     if (!from_top) row = std::min(row, grid_.row_of(from_y));
     const double cell = grid_.cell();
     for (; row >= 0; --row) {
-        if (best.y >= static_cast<double>(row + 1) * cell + reach) break;
+        if (best.y >= static_cast<double>(row + 1) * cell + reach + tol_) break;
         grid_.for_each(c0, c1, row, row, [&](std::int32_t id) {
-            const auto i = static_cast<std::size_t>(id);
-            const double dx = x_[i] - x;
-            const double s = r + r_[i];
+            const Disc& d = discs_[static_cast<std::size_t>(id)];
+            const double dx = d.x - x;
+            const double s = r + d.r;
+            if (std::abs(dx) > s + tol_) return;
+            near.add(id);  // may touch the landing point, even side-on
             if (std::abs(dx) >= s) return;
-            if (!from_top && y_[i] >= from_y - tol_) return;
-            double h = y_[i] + std::sqrt(s * s - dx * dx);
+            if (!from_top && d.y >= from_y - tol_) return;
+            double h = d.y + std::sqrt(s * s - dx * dx);
             if (!from_top) {
                 if (h > from_y + tol_) return;  // would already overlap: not in the way
                 h = std::min(h, from_y);
@@ -73,10 +71,10 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r) const 
 // First event of a roll around `pivot` from p0 in direction dir. Along the arc
 // from p0 down to the pivot's height the centre's y decreases monotonically,
 // so "first" is simply "highest".
-ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, std::int32_t pivot, int dir) const {
-    const auto pi = static_cast<std::size_t>(pivot);
-    const Vec2 c{x_[pi], y_[pi]};
-    const double d = r + r_[pi];
+ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, std::int32_t pivot, int dir, Near& near) const {
+    const Disc& pd = discs_[static_cast<std::size_t>(pivot)];
+    const Vec2 c{pd.x, pd.y};
+    const double d = r + pd.r;
     if (p0.y <= c.y) return {RollEnd::Detach, pivot, p0};
     RollEnd best{RollEnd::Detach, pivot, {c.x + dir * d, c.y}};
 
@@ -98,13 +96,18 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, std::int32_t pivot, in
     const std::int64_t c0 = grid_.column_of(xa - reach), c1 = grid_.column_of(xb + reach);
     if (grid_.top_row(c0, c1) < 0) return best;
     const std::int64_t r0 = grid_.row_of(c.y - reach), r1 = grid_.row_of(p0.y + reach);
+    const double ya = c.y, yb = p0.y;
     grid_.for_each(c0, c1, r0, r1, [&](std::int32_t id) {
         if (id == pivot) return;
-        const auto i = static_cast<std::size_t>(id);
-        const Vec2 q{x_[i], y_[i]};
-        const double dq = r + r_[i];
-        const Vec2 cq = q - c;
-        if (norm2(cq) > (d + dq) * (d + dq)) return;
+        const Disc& qd = discs_[static_cast<std::size_t>(id)];
+        const Vec2 q{qd.x, qd.y};
+        const double dq = r + qd.r;
+        // Only a disc within dq of the arc can stop it: the arc's bounding box
+        // widened by dq, then the annulus around the pivot.
+        if (q.x < xa - dq - tol_ || q.x > xb + dq + tol_ || q.y < ya - dq - tol_ || q.y > yb + dq + tol_) return;
+        const double reach_q = d + dq + tol_;
+        if (norm2(q - c) > reach_q * reach_q) return;
+        near.add(id);
         Vec2 pts[2];
         const int k = intersect_circles(c, d, q, dq, pts);
         for (int j = 0; j < k; ++j) {
@@ -119,24 +122,30 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, std::int32_t pivot, in
     return best;
 }
 
-ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r) const {
+// Contacts of a disc at p: the walls, and the discs within tolerance among
+// those the last segment looked at (or the grid, if that list overflowed).
+ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, const Near& near) const {
     ContactSet cs;
     cs.floor = p.y - r <= tol_;
     if (p.x - r <= tol_) cs.items[cs.count++] = {kLeftWall, {1.0, 0.0}};
     if (box_.width - p.x - r <= tol_) cs.items[cs.count++] = {kRightWall, {-1.0, 0.0}};
-    const double reach = r + rmax_ + tol_;
-    const std::int64_t c0 = grid_.column_of(p.x - reach), c1 = grid_.column_of(p.x + reach);
-    if (grid_.top_row(c0, c1) < 0) return cs;
-    const std::int64_t r0 = grid_.row_of(p.y - reach), r1 = grid_.row_of(p.y + reach);
-    grid_.for_each(c0, c1, r0, r1, [&](std::int32_t id) {
-        const auto i = static_cast<std::size_t>(id);
-        const Vec2 v = p - Vec2{x_[i], y_[i]};
-        const double s = r + r_[i] + tol_;
+    auto consider = [&](std::int32_t id) {
+        const Disc& d = discs_[static_cast<std::size_t>(id)];
+        const Vec2 v = p - Vec2{d.x, d.y};
+        const double s = r + d.r + tol_;
         const double v2 = norm2(v);
         if (v2 > s * s || cs.count >= kMaxContacts) return;
         const double len = std::sqrt(v2);
         cs.items[cs.count++] = {id, len > 0.0 ? (1.0 / len) * v : Vec2{0.0, 1.0}};
-    });
+    };
+    if (!near.overflow) {
+        for (int k = 0; k < near.count; ++k) consider(near.ids[k]);
+        return cs;
+    }
+    const double reach = r + rmax_ + tol_;
+    const std::int64_t c0 = grid_.column_of(p.x - reach), c1 = grid_.column_of(p.x + reach);
+    if (grid_.top_row(c0, c1) < 0) return cs;
+    grid_.for_each(c0, c1, grid_.row_of(p.y - reach), grid_.row_of(p.y + reach), consider);
     return cs;
 }
 
@@ -187,7 +196,7 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
         if (cs.items[k].id != preferred && try_pivot(k, m)) return m;
     bool nothing_below = true;
     for (int k = 0; k < cs.count; ++k)
-        if (cs.items[k].id >= 0 && y_[static_cast<std::size_t>(cs.items[k].id)] < p.y - tol_) nothing_below = false;
+        if (cs.items[k].id >= 0 && discs_[static_cast<std::size_t>(cs.items[k].id)].y < p.y - tol_) nothing_below = false;
     if (nothing_below) m.kind = Motion::Fall;
     return m;
 }
@@ -200,13 +209,15 @@ Placement ExactEngine::drop(double r, double x0, SplitMix64& coins) const {
     int dir = 0;
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
         std::int32_t met;
+        Near near;
         if (falling) {
-            const FallHit hit = fall(p.x, from_y, r);
+            const FallHit hit = fall(p.x, from_y, r, near);
             if (hit.id < 0) return {p.x, r, false, segment};
             p.y = hit.y;
             met = hit.id;
         } else {
-            const RollEnd end = roll(p, r, pivot, dir);
+            const RollEnd end = roll(p, r, pivot, dir, near);
+            near.add(pivot);
             p = end.at;
             if (end.kind == RollEnd::Floor) return {p.x, r, false, segment};
             if (end.kind == RollEnd::Detach) {
@@ -216,7 +227,7 @@ Placement ExactEngine::drop(double r, double x0, SplitMix64& coins) const {
             }
             met = end.kind == RollEnd::Disc ? end.id : pivot;
         }
-        const ContactSet cs = contacts_at(p, r);
+        const ContactSet cs = contacts_at(p, r, near);
         if (supported(cs)) return {p.x, p.y, false, segment};
         const Motion m = choose_motion(p, cs, met, coins);
         switch (m.kind) {

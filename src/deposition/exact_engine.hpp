@@ -29,6 +29,7 @@ public:
 
 private:
     static constexpr int kMaxContacts = 24;
+    static constexpr int kMaxNear = 96;  // candidates remembered from a segment
     static constexpr std::uint32_t kMaxSegments = 100000;
 
     /// Contact partner: a disc id >= 0, or a side wall (kLeftWall, kRightWall).
@@ -43,6 +44,18 @@ private:
         bool floor = false;
         int count = 0;
         Contact items[kMaxContacts];
+    };
+    /// The discs a segment looked at that could touch its end point: every
+    /// disc touching the end point is among them, so the contact set there
+    /// needs no second grid search. Overflow falls back to the grid.
+    struct Near {
+        int count = 0;
+        bool overflow = false;
+        std::int32_t ids[kMaxNear];
+        void add(std::int32_t id) noexcept {
+            if (count < kMaxNear) ids[count++] = id;
+            else overflow = true;
+        }
     };
     struct FallHit {
         std::int32_t id;  // -1 = floor
@@ -59,9 +72,9 @@ private:
         int dir = 0;  // +1 clockwise (towards +x), -1 anticlockwise
     };
 
-    FallHit fall(double x, double from_y, double r) const;
-    RollEnd roll(Vec2 p0, double r, std::int32_t pivot, int dir) const;
-    ContactSet contacts_at(Vec2 p, double r) const;
+    FallHit fall(double x, double from_y, double r, Near& near) const;
+    RollEnd roll(Vec2 p0, double r, std::int32_t pivot, int dir, Near& near) const;
+    ContactSet contacts_at(Vec2 p, double r, const Near& near) const;
     bool supported(const ContactSet& cs) const;
     Motion choose_motion(Vec2 p, const ContactSet& cs, std::int32_t preferred, SplitMix64& coins) const;
 
@@ -69,7 +82,13 @@ private:
     double rmax_;
     double tol_;  // absolute geometric tolerance: 1e-10 * Rmax
     GrowingGrid grid_;
-    std::vector<double> x_, y_, r_;
+    // The engine's own copy of the placed discs, one record each so that a
+    // candidate's x, y, r come in one memory access (the packing keeps the
+    // public structure of arrays).
+    struct Disc {
+        double x, y, r;
+    };
+    std::vector<Disc> discs_;
 };
 
 }  // namespace pourpack::detail
