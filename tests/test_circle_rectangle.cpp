@@ -54,3 +54,13 @@ TEST(DiscRectangleArea, MatchesNumericIntegrationOnRandomCases) {
         EXPECT_NEAR(exact, numeric(cx, cy, r, x0, x1, y0, y1), 1e-7) << k;
     }
 }
+
+TEST(LensArea, KnownValuesAndLimits) {
+    const double pi = std::numbers::pi;
+    EXPECT_NEAR(pourpack::lens_area(1, 1, 1), 2 * pi / 3 - std::sqrt(3.0) / 2, 1e-14);
+    EXPECT_EQ(pourpack::lens_area(1, 1, 2), 0.0);
+    EXPECT_NEAR(pourpack::lens_area(2, 0.5, 1.0), pi * 0.25, 1e-14);  // small disc inside
+    // Against the disc-rectangle area: a unit disc cut by its chord at x = 0.5
+    // is half of the lens of two unit discs 1 apart.
+    EXPECT_NEAR(pourpack::lens_area(1, 1, 1) / 2, pourpack::disc_rectangle_area(0, 0, 1, 0.5, 2, -2, 2), 1e-14);
+}

@@ -190,3 +190,38 @@ TEST(DepositionProperties, StopsAtTheRequestedCountAndAfterKDiscards) {
     EXPECT_EQ(b.stats().attempts, b.packing().size() + b.stats().discards);
     for (std::size_t i = 0; i < b.packing().size(); ++i) EXPECT_LE(b.packing().y[i] + 2, 100.0);
 }
+
+TEST(DepositionProperties, SetOverlapPackingsAreValidUnderTheirOwnRule) {
+    for (double neck : {0.2, 0.45}) {
+        for (std::uint64_t s = 1; s <= 5; ++s) {
+            DepositionOptions o;
+            o.box = {60, 60};
+            o.radii = s % 2 ? RadiusDistribution::mono(1.0) : RadiusDistribution::uniform(0.6, 1.2);
+            o.seed = s;
+            o.neck = neck;
+            Deposition d(o);
+            d.compute();
+            const Packing& p = d.packing();
+            const ContactGraph g = ContactGraph::build(p, 1e-6, neck);
+            ValidationOptions vo;
+            vo.eps = 1e-6;
+            vo.neck = neck;
+            const ValidationReport with_neck = validate(p, g, vo);
+            for (const auto& c : with_neck.checks)
+                EXPECT_EQ(c.failures, 0u) << "neck " << neck << " seed " << s << ": " << c.name;
+            // Judged as hard discs the same packing overlaps.
+            vo.neck = 0.0;
+            const ValidationReport hard = validate(p, g, vo);
+            bool overlap_failed = false;
+            for (const auto& c : hard.checks)
+                if (c.name == "overlap") overlap_failed = c.failures > 0;
+            EXPECT_TRUE(overlap_failed) << "neck " << neck << " seed " << s;
+            // Overlaps raise the number of discs above the hard-disc packing's.
+            DepositionOptions h = o;
+            h.neck = 0.0;
+            Deposition hd(h);
+            hd.compute();
+            EXPECT_GT(p.size(), hd.packing().size());
+        }
+    }
+}

@@ -97,7 +97,7 @@ TEST(Ensemble, CliFilesAreByteIdenticalForOneAndTwoThreads) {
     std::istringstream csv(slurp(base / "t1" / "runs.csv"));
     std::string line;
     std::getline(csv, line);
-    EXPECT_EQ(line, "run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max");
+    EXPECT_EQ(line, "run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max,packing_fraction_union");
     int rows = 0;
     while (std::getline(csv, line)) ++rows;
     EXPECT_EQ(rows, 6);

@@ -129,3 +129,21 @@ TEST(ExactEngine, DropDoesNotChangeState) {
     EXPECT_EQ(a.x, b.x);
     EXPECT_EQ(a.y, b.y);
 }
+
+TEST(ExactEngine, WithANeckDiscsTouchAtTheContactRadii) {
+    Container box{50, 50};
+    DepositionOptions o;
+    o.neck = 0.6;
+    ExactEngine e(box, 1.0, o);
+    SplitMix64 coins(3);
+    const Placement a = e.drop(1.0, 20.0, coins);
+    EXPECT_EQ(a.y, 1.0);  // the floor still meets the full radius
+    e.insert(a.x, a.y, 1.0);
+    const Placement b = e.drop(1.0, 20.0, coins);  // dead centre: rolls off
+    EXPECT_EQ(b.y, 1.0);
+    EXPECT_NEAR(std::abs(b.x - 20.0), 2.0 * 0.8, 1e-12);  // rho = sqrt(1 - 0.36) = 0.8
+    e.insert(b.x, b.y, 1.0);
+    const Placement c = e.drop(1.0, (20.0 + b.x) / 2 + 0.01, coins);  // onto both
+    EXPECT_NEAR(dist(c.x, c.y, 20.0, 1.0), 1.6, 1e-12);
+    EXPECT_NEAR(dist(c.x, c.y, b.x, 1.0), 1.6, 1e-12);
+}

@@ -1,5 +1,7 @@
 #include "analysis_json.hpp"
 
+#include "text_format.hpp"
+
 #include <cstdio>
 #include <string>
 
@@ -11,12 +13,6 @@ nlohmann::json histogram_json(const std::map<std::uint32_t, std::size_t>& h) {
     nlohmann::json j = nlohmann::json::object();
     for (const auto& [f, c] : h) j[std::to_string(f)] = c;
     return j;
-}
-
-std::string format(const char* fmt, auto... args) {
-    char buf[256];
-    std::snprintf(buf, sizeof buf, fmt, args...);
-    return buf;
 }
 
 }  // namespace
@@ -39,6 +35,7 @@ nlohmann::json to_json(const AnalysisResult& a) {
     j["rmax"] = a.rmax;
     j["polydisperse"] = a.polydisperse;
     j["packing_fraction"] = a.packing_fraction;
+    j["packing_fraction_union"] = a.packing_fraction_union;
     j["packing_fraction_interior"] = a.packing_fraction_interior;
     j["zone"] = a.zone;
     j["window"] = {{"x0", a.window[0]}, {"x1", a.window[1]}, {"y0", a.window[2]}, {"y1", a.window[3]}};
@@ -95,12 +92,12 @@ nlohmann::json ensemble_json(const Ensemble& e) {
 }
 
 std::string runs_csv(const Ensemble& e) {
-    std::string s = "run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max\n";
+    std::string s = "run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max,packing_fraction_union\n";
     for (const RunRecord& r : e.runs()) {
         const AnalysisResult& a = r.analysis;
-        s += format("%zu,%llu,%zu,%.17g,%.17g,%.17g,%u,%u\n", r.run + 1, static_cast<unsigned long long>(r.seed), a.n,
-                    a.packing_fraction, a.packing_fraction_interior, a.coordination.mean, a.coordination.min,
-                    a.coordination.max);
+        s += format("%zu,%llu,%zu,%.17g,%.17g,%.17g,%u,%u,%.17g\n", r.run + 1, static_cast<unsigned long long>(r.seed),
+                    a.n, a.packing_fraction, a.packing_fraction_interior, a.coordination.mean, a.coordination.min,
+                    a.coordination.max, a.packing_fraction_union);
     }
     return s;
 }

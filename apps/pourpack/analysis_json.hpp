@@ -14,7 +14,7 @@ nlohmann::json to_json(const AnalysisResult& a);
 nlohmann::json to_json(const Estimate& e);
 nlohmann::json ensemble_json(const Ensemble& e);
 
-/// runs.csv: run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max
+/// runs.csv: run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max,packing_fraction_union
 std::string runs_csv(const Ensemble& e);
 
 /// A short human-readable table of one analysis.

@@ -35,7 +35,8 @@ int run_analyze(const AnalyzeArgs& a) {
     if (loaded.packing.size() == 0) throw InputError("'" + a.dir + "' holds no discs");
     if (!loaded.has_matrix) {
         const double eps = a.eps.empty() ? 1e-6 * loaded.packing.min_radius() : parse_number(a.eps, "--eps");
-        loaded.graph = ContactGraph::build(loaded.packing, eps);
+        const double neck = loaded.summary.is_null() ? 0.0 : loaded.summary["parameters"].value("neck", 0.0);
+        loaded.graph = ContactGraph::build(loaded.packing, eps, neck);
     }
     PackingAnalysis analysis(options);
     analysis.compute(loaded.packing, loaded.graph);

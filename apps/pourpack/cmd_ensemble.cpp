@@ -60,6 +60,7 @@ int run_ensemble(const EnsembleArgs& a) {
                        {"count", options.base.count},
                        {"method", a.generate.method},
                        {"eps", options.eps},
+                       {"neck", options.base.neck},
                        {"zone", options.analysis.zone}};
     io::write_text_file(folder.file("ensemble.json"), j.dump(2) + "\n");
     folder.keep();

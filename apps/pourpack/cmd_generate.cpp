@@ -60,7 +60,7 @@ int run_generate(const GenerateArgs& args) {
     const Packing& packing = deposition.packing();
 
     const auto t1 = std::chrono::steady_clock::now();
-    const ContactGraph graph = ContactGraph::build(packing, eps);
+    const ContactGraph graph = ContactGraph::build(packing, eps, options.neck);
     const double contacts_s = seconds_since(t1);
 
     const auto t2 = std::chrono::steady_clock::now();

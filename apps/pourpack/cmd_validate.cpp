@@ -23,6 +23,7 @@ int run_validate(const ValidateArgs& a) {
 
     ValidationOptions options;
     options.eps = par.at("eps").get<double>();
+    options.neck = par.value("neck", 0.0);
     RadiusDistribution radii = RadiusDistribution::mono(1.0);
     bool have_radii = false;
     try {

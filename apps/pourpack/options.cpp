@@ -150,6 +150,9 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
     cmd.add_option("--count", a.count, "stop once N discs are placed");
     cmd.add_option("--method", a.method, "exact (event-driven, default) or step (the paper's stepped fall)");
     cmd.add_option("--dy", a.dy, "step of --method step (default 0.01 * Rmin)");
+    cmd.add_option("--neck", a.neck,
+                   "set overlap: touching discs share a neck of half-width r, D = sqrt(Ri^2-r^2) + sqrt(Rj^2-r^2) "
+                   "(0 <= r < Rmin; exact method)");
     cmd.add_option("--zone", a.zone_text, "boundary zone in units of Rmax for the interior statistics (default 4)");
     cmd.add_flag("--dense", a.dense, "write connectivity.txt whatever the size");
     cmd.add_flag("--no-dense", a.no_dense, "never write connectivity.txt");
@@ -176,6 +179,7 @@ DepositionOptions make_deposition_options(const GenerateArgs& a) {
         o.dy = parse_number(a.dy, "--dy");
         if (o.dy <= 0.0) throw InputError("--dy must be > 0, got " + a.dy);
     }
+    if (!a.neck.empty()) o.neck = parse_number(a.neck, "--neck");
     if (a.dense && a.no_dense) throw InputError("give --dense or --no-dense, not both");
     check_options(o);
     return o;

@@ -43,6 +43,7 @@ struct GenerateArgs {
     std::int64_t count = -1;  // -1: not given
     std::string method = "exact";
     std::string dy;      // empty: 0.01 * Rmin
+    std::string neck;    // empty: hard discs
     std::string zone_text = "4";
     bool dense = false;
     bool no_dense = false;

@@ -49,6 +49,7 @@ nlohmann::json make_summary(const GenerateArgs& args, const DepositionOptions& o
         {"method", options.method == Method::Exact ? "exact" : "step"},
         {"dy", options.method == Method::Step ? (options.dy > 0 ? options.dy : 0.01 * options.radii.rmin()) : 0.0},
         {"eps", eps},
+        {"neck", options.neck},
         {"zone", zone},
         {"dense", dense},
     };

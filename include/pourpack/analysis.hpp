@@ -53,6 +53,9 @@ struct AnalysisResult {
     double rmin = 0.0, rmax = 0.0;
     bool polydisperse = false;
     double packing_fraction = 0.0;           ///< pi * sum r^2 / (L * H)
+    /// Area of the union of the discs over L * H: overlapping pairs (a set
+    /// neck) counted once; exact while no point lies in three discs.
+    double packing_fraction_union = 0.0;
     double zone = 0.0;                       ///< in units of Rmax
     std::array<double, 4> window{};          ///< interior window x0, x1, y0, y1
     double packing_fraction_interior = 0.0;  ///< exact disc area in the window / window area
@@ -75,6 +78,10 @@ private:
     AnalysisOptions options_;
     AnalysisResult result_;
 };
+
+/// Area of the lens common to two discs of radii a and b whose centres are d
+/// apart (0 when they do not overlap).
+double lens_area(double a, double b, double d) noexcept;
 
 /// Area of the intersection of the disc (cx, cy, r) with the rectangle
 /// [x0, x1] x [y0, y1], in closed form.

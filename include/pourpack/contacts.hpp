@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -11,6 +12,15 @@
 #include "pourpack/packing.hpp"
 
 namespace pourpack {
+
+/// The contact radius of a disc of radius r in a packing with a set overlap
+/// (SPEC section 2): two discs touch at D = rho_i + rho_j, rho = sqrt(r^2 -
+/// neck^2), so that they share a neck of half-width `neck` (the radius of the
+/// particles of the percolating medium). neck = 0 gives hard discs. Walls
+/// always meet a disc at its full radius.
+inline double contact_radius(double r, double neck) noexcept {
+    return neck > 0.0 ? std::sqrt((r - neck) * (r + neck)) : r;
+}
 
 /// One contact between two nodes, 0-based: discs are 0..n-1 in placement
 /// order, wall w is n + wall_index(w). Always row > col, so a wall contact has
@@ -26,9 +36,10 @@ public:
     ContactGraph() = default;
     ContactGraph(std::size_t discs, std::vector<Edge> edges);
 
-    /// Every pair within r_i + r_j + eps, and every disc within r_i + eps of a
-    /// wall (the lid only when the box has one). Sorted by (row, col).
-    static ContactGraph build(const Packing& packing, double eps);
+    /// Every pair within rho_i + rho_j + eps (rho = contact_radius(r, neck);
+    /// r for hard discs), and every disc within r_i + eps of a wall (the lid
+    /// only when the box has one). Sorted by (row, col).
+    static ContactGraph build(const Packing& packing, double eps, double neck = 0.0);
 
     std::size_t discs() const noexcept { return discs_; }
     std::size_t nodes() const noexcept { return discs_ + 4; }

@@ -29,6 +29,9 @@ struct DepositionOptions {
     Method method = Method::Exact;
     /// Step of the stepped method; 0 means 0.01 * Rmin.
     double dy = 0.0;
+    /// Set overlap: discs touch at rho_i + rho_j, rho = sqrt(r^2 - neck^2)
+    /// (contacts.hpp); 0 <= neck < Rmin. Exact method only.
+    double neck = 0.0;
     /// Called now and then with (placed, attempts); may be empty.
     std::function<void(std::uint64_t, std::uint64_t)> progress;
 };

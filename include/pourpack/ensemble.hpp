@@ -51,7 +51,7 @@ public:
 
     const std::vector<RunRecord>& runs() const noexcept { return runs_; }
     /// Estimates over runs of: n, packing_fraction, packing_fraction_interior,
-    /// f_mean, f_min, f_max (interior coordination).
+    /// f_mean, f_min, f_max (interior coordination), packing_fraction_union.
     const std::map<std::string, Estimate>& metrics() const noexcept { return metrics_; }
     /// Interior coordination histogram summed over runs.
     const std::map<std::uint32_t, std::size_t>& coordination_histogram() const noexcept { return histogram_; }

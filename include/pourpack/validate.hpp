@@ -16,6 +16,9 @@ namespace pourpack {
 struct ValidationOptions {
     /// Contact gap of the matrix (absolute), as used to write it.
     double eps = 0.0;
+    /// Set overlap of the packing: discs touch at rho_i + rho_j
+    /// (contact_radius in contacts.hpp); 0 for hard discs.
+    double neck = 0.0;
     /// Relative tolerance for overlaps, containment and stability, in units
     /// of Rmax.
     double tolerance = 1e-9;

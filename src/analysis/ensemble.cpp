@@ -12,8 +12,9 @@
 namespace pourpack {
 
 const std::vector<std::string>& ensemble_metric_names() {
-    static const std::vector<std::string> names{"n",      "packing_fraction", "packing_fraction_interior",
-                                                "f_mean", "f_min",            "f_max"};
+    static const std::vector<std::string> names{"n",     "packing_fraction", "packing_fraction_interior",
+                                                "f_mean", "f_min",           "f_max",
+                                                "packing_fraction_union"};
     return names;
 }
 
@@ -21,7 +22,8 @@ namespace {
 
 std::vector<double> metric_values(const AnalysisResult& a) {
     return {static_cast<double>(a.n), a.packing_fraction, a.packing_fraction_interior, a.coordination.mean,
-            static_cast<double>(a.coordination.min), static_cast<double>(a.coordination.max)};
+            static_cast<double>(a.coordination.min), static_cast<double>(a.coordination.max),
+            a.packing_fraction_union};
 }
 
 // Smallest d (in units of Rmax) from which every bin stays within tolerance
@@ -68,7 +70,7 @@ void Ensemble::compute() {
                 Deposition d(o);
                 d.compute();
                 const double eps = options_.eps > 0.0 ? options_.eps : 1e-6 * o.radii.rmin();
-                const ContactGraph g = ContactGraph::build(d.packing(), eps);
+                const ContactGraph g = ContactGraph::build(d.packing(), eps, o.neck);
                 PackingAnalysis analysis(options_.analysis);
                 analysis.compute(d.packing(), g);
                 runs_[k] = {k, o.seed, d.stats().attempts, analysis.result()};

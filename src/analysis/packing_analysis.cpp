@@ -134,6 +134,11 @@ void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
     a.rmax = p.max_radius();
     a.polydisperse = a.rmin != a.rmax;
     a.packing_fraction = p.packing_fraction();
+    double lenses = 0.0;
+    for (const Edge& e : g.edges())
+        if (e.row < a.n)
+            lenses += lens_area(p.r[e.row], p.r[e.col], std::hypot(p.x[e.row] - p.x[e.col], p.y[e.row] - p.y[e.col]));
+    a.packing_fraction_union = a.packing_fraction - (a.width * a.height > 0 ? lenses / (a.width * a.height) : 0.0);
     a.zone = options_.zone;
     a.wall_contacts = g.wall_contacts();
     if (a.n == 0) return;

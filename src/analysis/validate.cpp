@@ -208,6 +208,11 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
         }
     }
 
+    // Contact radii: the radii themselves for hard discs.
+    std::vector<double> rho(p.r.begin(), p.r.end());
+    if (options.neck > 0.0)
+        for (std::size_t i = 0; i < n; ++i) rho[i] = usable[i] ? contact_radius(p.r[i], options.neck) : p.r[i];
+
     // ---------------------------------------------------------- disc pairs
     // Every pair that can be a contact (within r_i + r_j + eps, plus rounding)
     // or a support (within r_i + r_j + eps + tol) is closer than this in x
@@ -219,7 +224,7 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
             const double dx = p.x[b] - p.x[a];
             const double dy = p.y[b] - p.y[a];
             const double d = std::sqrt(dx * dx + dy * dy);
-            const double s = p.r[a] + p.r[b];
+            const double s = rho[a] + rho[b];
             if (d < s - tol)
                 overlap.fail([&] { return disc_desc(p, b) + " overlaps " + disc_desc(p, a) + " by " + num(s - d); });
             const double band =
@@ -290,7 +295,7 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
         if (e.row < n && e.col < n) {
             const double dx = p.x[e.row] - p.x[e.col];
             const double dy = p.y[e.row] - p.y[e.col];
-            return std::sqrt(dx * dx + dy * dy) - p.r[e.row] - p.r[e.col];
+            return std::sqrt(dx * dx + dy * dy) - rho[e.row] - rho[e.col];
         }
         if (e.row >= n && e.row < n + 4 && e.col < n)
             return box.gap(static_cast<Wall>(e.row - n), p.x[e.col], p.y[e.col], p.r[e.col]);

@@ -13,7 +13,7 @@ ContactGraph::ContactGraph(std::size_t discs, std::vector<Edge> edges) : discs_(
 // A static cell grid in compressed form (counting sort of the discs by cell):
 // each disc's neighbours with smaller ids are found in its own and the eight
 // surrounding cells, so edges come out already ordered by row.
-ContactGraph ContactGraph::build(const Packing& p, double eps) {
+ContactGraph ContactGraph::build(const Packing& p, double eps, double neck) {
     const std::size_t n = p.size();
     ContactGraph g;
     g.discs_ = n;
@@ -43,6 +43,12 @@ ContactGraph ContactGraph::build(const Packing& p, double eps) {
         for (std::size_t i = 0; i < n; ++i) items[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
     }
 
+    std::vector<double> rho;  // contact radii, only when discs may overlap
+    if (neck > 0.0) {
+        rho.resize(n);
+        for (std::size_t i = 0; i < n; ++i) rho[i] = contact_radius(p.r[i], neck);
+    }
+    const std::vector<double>& contact_r = neck > 0.0 ? rho : p.r;
     g.edges_.reserve(n * 3);
     std::vector<std::uint32_t> found;
     for (std::size_t i = 0; i < n; ++i) {
@@ -56,7 +62,7 @@ ContactGraph ContactGraph::build(const Packing& p, double eps) {
                     const std::uint32_t j = items[s];
                     if (j >= i) continue;
                     const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-                    const double reach = p.r[i] + p.r[j] + eps;
+                    const double reach = contact_r[i] + contact_r[j] + eps;
                     if (dx * dx + dy * dy <= reach * reach) found.push_back(j);
                 }
             }

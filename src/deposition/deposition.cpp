@@ -75,6 +75,10 @@ void check_options(const DepositionOptions& o) {
         throw InputError("radius " + num(rmax) + " is larger than half the width " + num(L / 2));
     if (o.box.has_lid() && 2.0 * rmin > H)
         throw InputError("radius " + num(rmin) + " is larger than half the height " + num(H / 2));
+    if (std::isnan(o.neck) || o.neck < 0.0 || o.neck >= rmin)
+        throw InputError("neck must be >= 0 and below Rmin " + num(rmin) + ", got " + num(o.neck));
+    if (o.neck > 0.0 && o.method != Method::Exact)
+        throw InputError("a neck (set overlap) needs the exact method, got neck " + num(o.neck) + " with the stepped one");
     if (o.max_failures == 0) throw InputError("max-failures must be at least 1, got 0");
     if (std::isnan(o.dy) || o.dy < 0.0 || std::isinf(o.dy)) throw InputError("dy must be > 0, got " + num(o.dy));
     if (o.count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))

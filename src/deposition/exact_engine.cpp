@@ -6,6 +6,7 @@
 
 #include "geometry/circle_intersection.hpp"
 #include "geometry/support.hpp"
+#include "pourpack/contacts.hpp"
 
 namespace pourpack::detail {
 
@@ -18,8 +19,8 @@ Vec2 roll_tangent(Vec2 n, int dir) noexcept {
 }
 }  // namespace
 
-ExactEngine::ExactEngine(const Container& box, double rmax, const DepositionOptions&)
-    : box_(box), rmax_(rmax), tol_(1e-10 * rmax), grid_(box.width, 2.0 * rmax) {}
+ExactEngine::ExactEngine(const Container& box, double rmax, const DepositionOptions& options)
+    : box_(box), rmax_(rmax), tol_(1e-10 * rmax), neck_(options.neck), grid_(box.width, 2.0 * rmax) {}
 
 void ExactEngine::reserve(std::size_t n) {
     discs_.reserve(n);
@@ -28,7 +29,7 @@ void ExactEngine::reserve(std::size_t n) {
 
 void ExactEngine::insert(double x, double y, double r) {
     const auto id = static_cast<std::int32_t>(discs_.size());
-    discs_.push_back({x, y, r});
+    discs_.push_back({x, y, contact_radius(r, neck_)});
     grid_.insert(id, x, y);
 }
 
@@ -37,7 +38,7 @@ void ExactEngine::insert(double x, double y, double r) {
 // Rows are scanned from the column tops down; discs in row k have centres
 // below (k+1)*cell, so once the best contact is above (k+1)*cell + r + Rmax no
 // lower row can beat it: O(1) rows per fall in a dense pile.
-ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, Near& near) const {
+ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double rho, Near& near) const {
     FallHit best{-1, r};
     const double reach = r + rmax_;
     const std::int64_t c0 = grid_.column_of(x - reach);
@@ -52,7 +53,7 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, Near& 
         grid_.for_each(c0, c1, row, row, [&](std::int32_t id) {
             const Disc& d = discs_[static_cast<std::size_t>(id)];
             const double dx = d.x - x;
-            const double s = r + d.r;
+            const double s = rho + d.rho;
             if (std::abs(dx) > s + tol_) return;
             near.add(id);  // may touch the landing point, even side-on
             if (std::abs(dx) >= s) return;
@@ -71,10 +72,11 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, Near& 
 // First event of a roll around `pivot` from p0 in direction dir. Along the arc
 // from p0 down to the pivot's height the centre's y decreases monotonically,
 // so "first" is simply "highest".
-ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, std::int32_t pivot, int dir, Near& near) const {
+ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32_t pivot, int dir,
+                                       Near& near) const {
     const Disc& pd = discs_[static_cast<std::size_t>(pivot)];
     const Vec2 c{pd.x, pd.y};
-    const double d = r + pd.r;
+    const double d = rho + pd.rho;
     if (p0.y <= c.y) return {RollEnd::Detach, pivot, p0};
     RollEnd best{RollEnd::Detach, pivot, {c.x + dir * d, c.y}};
 
@@ -101,7 +103,7 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, std::int32_t pivot, in
         if (id == pivot) return;
         const Disc& qd = discs_[static_cast<std::size_t>(id)];
         const Vec2 q{qd.x, qd.y};
-        const double dq = r + qd.r;
+        const double dq = rho + qd.rho;
         // Only a disc within dq of the arc can stop it: the arc's bounding box
         // widened by dq, then the annulus around the pivot.
         if (q.x < xa - dq - tol_ || q.x > xb + dq + tol_ || q.y < ya - dq - tol_ || q.y > yb + dq + tol_) return;
@@ -124,7 +126,7 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, std::int32_t pivot, in
 
 // Contacts of a disc at p: the walls, and the discs within tolerance among
 // those the last segment looked at (or the grid, if that list overflowed).
-ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, const Near& near) const {
+ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, const Near& near) const {
     ContactSet cs;
     cs.floor = p.y - r <= tol_;
     if (p.x - r <= tol_) cs.items[cs.count++] = {kLeftWall, {1.0, 0.0}};
@@ -132,7 +134,7 @@ ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, const Near& n
     auto consider = [&](std::int32_t id) {
         const Disc& d = discs_[static_cast<std::size_t>(id)];
         const Vec2 v = p - Vec2{d.x, d.y};
-        const double s = r + d.r + tol_;
+        const double s = rho + d.rho + tol_;
         const double v2 = norm2(v);
         if (v2 > s * s || cs.count >= kMaxContacts) return;
         const double len = std::sqrt(v2);
@@ -202,6 +204,7 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
 }
 
 Placement ExactEngine::drop(double r, double x0, SplitMix64& coins) const {
+    const double rho = contact_radius(r, neck_);  // disc-disc contacts; walls and floor meet r
     Vec2 p{x0, kInf};
     double from_y = kInf;
     bool falling = true;
@@ -211,12 +214,12 @@ Placement ExactEngine::drop(double r, double x0, SplitMix64& coins) const {
         std::int32_t met;
         Near near;
         if (falling) {
-            const FallHit hit = fall(p.x, from_y, r, near);
+            const FallHit hit = fall(p.x, from_y, r, rho, near);
             if (hit.id < 0) return {p.x, r, false, segment};
             p.y = hit.y;
             met = hit.id;
         } else {
-            const RollEnd end = roll(p, r, pivot, dir, near);
+            const RollEnd end = roll(p, r, rho, pivot, dir, near);
             near.add(pivot);
             p = end.at;
             if (end.kind == RollEnd::Floor) return {p.x, r, false, segment};
@@ -227,7 +230,7 @@ Placement ExactEngine::drop(double r, double x0, SplitMix64& coins) const {
             }
             met = end.kind == RollEnd::Disc ? end.id : pivot;
         }
-        const ContactSet cs = contacts_at(p, r, near);
+        const ContactSet cs = contacts_at(p, r, rho, near);
         if (supported(cs)) return {p.x, p.y, false, segment};
         const Motion m = choose_motion(p, cs, met, coins);
         switch (m.kind) {

@@ -72,21 +72,23 @@ private:
         int dir = 0;  // +1 clockwise (towards +x), -1 anticlockwise
     };
 
-    FallHit fall(double x, double from_y, double r, Near& near) const;
-    RollEnd roll(Vec2 p0, double r, std::int32_t pivot, int dir, Near& near) const;
-    ContactSet contacts_at(Vec2 p, double r, const Near& near) const;
+    // r: the moving disc's radius (walls, floor); rho: its contact radius.
+    FallHit fall(double x, double from_y, double r, double rho, Near& near) const;
+    RollEnd roll(Vec2 p0, double r, double rho, std::int32_t pivot, int dir, Near& near) const;
+    ContactSet contacts_at(Vec2 p, double r, double rho, const Near& near) const;
     bool supported(const ContactSet& cs) const;
     Motion choose_motion(Vec2 p, const ContactSet& cs, std::int32_t preferred, SplitMix64& coins) const;
 
     Container box_;
     double rmax_;
     double tol_;  // absolute geometric tolerance: 1e-10 * Rmax
+    double neck_;
     GrowingGrid grid_;
     // The engine's own copy of the placed discs, one record each so that a
     // candidate's x, y, r come in one memory access (the packing keeps the
     // public structure of arrays).
     struct Disc {
-        double x, y, r;
+        double x, y, rho;  // rho: contact radius (the radius, for hard discs)
     };
     std::vector<Disc> discs_;
 };

@@ -1,4 +1,5 @@
-// Exact area of a disc inside an axis-aligned rectangle, by inclusion and
+// Exact areas for the analysis: a lens of two discs, and a disc inside an
+// axis-aligned rectangle, by inclusion and
 // exclusion of the quadrant areas F(X, Y) = |disc ∩ {x <= X, y <= Y}|, each
 // an integral of chord lengths in closed form.
 #include <algorithm>
@@ -42,6 +43,16 @@ double quadrant_area(double X, double Y, double R) noexcept {
 }
 
 }  // namespace
+
+double lens_area(double a, double b, double d) noexcept {
+    if (d >= a + b) return 0.0;
+    const double small = std::min(a, b);
+    if (d <= std::abs(a - b)) return std::numbers::pi * small * small;
+    const double ca = std::clamp((d * d + a * a - b * b) / (2 * d * a), -1.0, 1.0);
+    const double cb = std::clamp((d * d + b * b - a * a) / (2 * d * b), -1.0, 1.0);
+    const double k = (-d + a + b) * (d + a - b) * (d - a + b) * (d + a + b);
+    return a * a * std::acos(ca) + b * b * std::acos(cb) - 0.5 * std::sqrt(std::max(0.0, k));
+}
 
 double disc_rectangle_area(double cx, double cy, double r, double x0, double x1, double y0, double y1) noexcept {
     if (!(r > 0.0) || x1 <= x0 || y1 <= y0) return 0.0;
