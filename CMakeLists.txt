@@ -43,6 +43,7 @@ add_library(pourpack
   src/io/particles_csv.cpp
   src/io/matrix_market.cpp
   src/io/connectivity_txt.cpp
+  src/io/npy.cpp
 )
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

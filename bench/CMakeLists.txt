@@ -1,2 +1,6 @@
 add_executable(pourpack_bench bench_pourpack.cpp)
 target_link_libraries(pourpack_bench PRIVATE pourpack benchmark::benchmark)
+
+# The scale benchmark of scripts/bench: a plain main (no Google Benchmark).
+add_executable(pourpack_bench_scale bench_scale.cpp)
+target_link_libraries(pourpack_bench_scale PRIVATE pourpack)

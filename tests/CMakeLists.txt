@@ -20,6 +20,7 @@ set(POURPACK_TEST_FILES
   test_render
   test_plot
   test_percolation
+  test_npy
 )
 foreach(name IN LISTS POURPACK_TEST_FILES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)

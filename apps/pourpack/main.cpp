@@ -5,6 +5,7 @@
 #include <exception>
 #include <nlohmann/json.hpp>
 
+#include "cmd_percolate.hpp"
 #include "commands.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/version.hpp"
@@ -35,6 +36,11 @@ int main(int argc, char** argv) {
     CLI::App* pap = app.add_subcommand("paper", "reproduce the paper's table (20 structures of its three cases)");
     add_paper_options(*pap, paper);
 
+    PercolateArgs percolate;
+    CLI::App* perc = app.add_subcommand(
+        "percolate", "site/bond percolation on a contact network (Newman-Ziff): thresholds, curves, clusters, fractal dimension");
+    add_percolate_options(*perc, percolate);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -53,6 +59,7 @@ int main(int argc, char** argv) {
         if (ana->parsed()) return run_analyze(analyze);
         if (ens->parsed()) return run_ensemble(ensemble);
         if (pap->parsed()) return run_paper(paper);
+        if (perc->parsed()) return run_percolate(percolate);
     } catch (const pourpack::InputError& e) {
         std::fprintf(stderr, "pourpack: %s\n", e.what());
         return 2;

@@ -1,0 +1,489 @@
+// NumPy .npy writer and strict reader (format version 1.0; see
+// https://numpy.org/doc/stable/reference/generated/numpy.lib.format.html).
+
+#include "pourpack/npy.hpp"
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+#include <vector>
+
+#include "io/atomic_file.hpp"
+#include "pourpack/error.hpp"
+
+namespace pourpack::io {
+
+namespace {
+
+constexpr std::string_view kMagic{"\x93NUMPY", 6};
+constexpr std::size_t kAlign = 64;
+// numpy >= 1.23 leaves room in the header for the first axis to grow to this
+// many digits, so that a file can be appended to in place.
+constexpr std::size_t kGrowthDigits = 21;
+constexpr std::size_t kChunkBytes = std::size_t{1} << 20;
+
+// ---------------------------------------------------------------- bytes
+
+// Little-endian stores and loads. On a little-endian host these are plain
+// memcpy (one move each); elsewhere the bytes are swapped.
+inline void store_u64(char* out, std::uint64_t v) noexcept {
+    if constexpr (std::endian::native == std::endian::little) {
+        std::memcpy(out, &v, 8);
+    } else {
+        for (int k = 0; k < 8; ++k) out[k] = static_cast<char>(v >> (8 * k));
+    }
+}
+inline void store_u32(char* out, std::uint32_t v) noexcept {
+    if constexpr (std::endian::native == std::endian::little) {
+        std::memcpy(out, &v, 4);
+    } else {
+        for (int k = 0; k < 4; ++k) out[k] = static_cast<char>(v >> (8 * k));
+    }
+}
+inline std::uint64_t load_u64(const unsigned char* in) noexcept {
+    std::uint64_t v = 0;
+    if constexpr (std::endian::native == std::endian::little) {
+        std::memcpy(&v, in, 8);
+    } else {
+        for (int k = 0; k < 8; ++k) v |= std::uint64_t{in[k]} << (8 * k);
+    }
+    return v;
+}
+inline std::uint32_t load_u32(const unsigned char* in) noexcept {
+    std::uint32_t v = 0;
+    if constexpr (std::endian::native == std::endian::little) {
+        std::memcpy(&v, in, 4);
+    } else {
+        for (int k = 0; k < 4; ++k) v |= std::uint32_t{in[k]} << (8 * k);
+    }
+    return v;
+}
+inline void store_double(char* out, double v) noexcept { store_u64(out, std::bit_cast<std::uint64_t>(v)); }
+inline double load_double(const unsigned char* in) noexcept { return std::bit_cast<double>(load_u64(in)); }
+
+std::string number(double v) {
+    char buf[32];
+    const auto res = std::to_chars(buf, buf + sizeof buf, v);
+    return std::string(buf, res.ptr);
+}
+
+// ---------------------------------------------------------------- reading
+
+[[noreturn]] void malformed(const std::string& path, const std::string& what) {
+    throw InputError(path + ": " + what);
+}
+
+/// A binary input file with its size (when it is a regular file).
+class InputFile {
+public:
+    explicit InputFile(const std::string& path) : path_(path) {
+        errno = 0;
+        file_ = std::fopen(path.c_str(), "rb");
+        if (file_ == nullptr) fail(errno);
+        struct stat st {};
+        if (::fstat(::fileno(file_), &st) != 0) fail(errno);
+        if (S_ISDIR(st.st_mode)) fail(EISDIR);
+        if (S_ISREG(st.st_mode)) {
+            regular_ = true;
+            size_ = static_cast<std::uint64_t>(st.st_size);
+        }
+    }
+    ~InputFile() {
+        if (file_ != nullptr) std::fclose(file_);
+    }
+    InputFile(const InputFile&) = delete;
+    InputFile& operator=(const InputFile&) = delete;
+
+    /// Reads up to `size` bytes; returns how many (fewer only at the end).
+    std::size_t read(void* data, std::size_t size) {
+        errno = 0;
+        const std::size_t got = std::fread(data, 1, size, file_);
+        if (got < size && std::ferror(file_) != 0) fail(errno);
+        return got;
+    }
+    bool at_end() {
+        unsigned char c;
+        return read(&c, 1) == 0;
+    }
+    bool regular() const noexcept { return regular_; }
+    std::uint64_t size() const noexcept { return size_; }
+    const std::string& path() const noexcept { return path_; }
+
+private:
+    [[noreturn]] void fail(int error_number) {
+        throw InputError("cannot read '" + path_ + "': " +
+                         std::generic_category().message(error_number != 0 ? error_number : EIO));
+    }
+
+    std::string path_;
+    std::FILE* file_ = nullptr;
+    bool regular_ = false;
+    std::uint64_t size_ = 0;
+};
+
+struct Header {
+    std::string descr;
+    bool fortran_order = false;
+    std::vector<std::uint64_t> shape;
+    std::uint64_t data_offset = 0;
+};
+
+/// A strict parser of the header dict: a Python literal of exactly the keys
+/// 'descr' (a string), 'fortran_order' (True/False) and 'shape' (a tuple of
+/// non-negative integers), in any order, followed only by spaces and '\n'.
+class DictParser {
+public:
+    DictParser(const std::string& path, std::string_view text) : path_(path), text_(text) {}
+
+    Header parse() {
+        Header h;
+        bool have_descr = false, have_order = false, have_shape = false;
+        skip_blanks();
+        expect('{');
+        for (;;) {
+            skip_blanks();
+            if (peek() == '}') break;
+            const std::string key = string_literal();
+            skip_blanks();
+            expect(':');
+            skip_blanks();
+            if (key == "descr") {
+                if (have_descr) fail("key 'descr' appears twice");
+                have_descr = true;
+                h.descr = string_literal();
+            } else if (key == "fortran_order") {
+                if (have_order) fail("key 'fortran_order' appears twice");
+                have_order = true;
+                h.fortran_order = boolean();
+            } else if (key == "shape") {
+                if (have_shape) fail("key 'shape' appears twice");
+                have_shape = true;
+                h.shape = tuple();
+            } else {
+                fail("unexpected key '" + key + "' (expected descr, fortran_order, shape)");
+            }
+            skip_blanks();
+            if (peek() == ',') {
+                ++pos_;
+                continue;
+            }
+            if (peek() != '}') fail("expected ',' or '}' after the value of '" + key + "'");
+        }
+        ++pos_;  // '}'
+        if (!have_descr) fail("key 'descr' is missing");
+        if (!have_order) fail("key 'fortran_order' is missing");
+        if (!have_shape) fail("key 'shape' is missing");
+        // The padding: spaces, then the final '\n' (the caller checked it).
+        for (; pos_ < text_.size(); ++pos_)
+            if (text_[pos_] != ' ' && text_[pos_] != '\n' && text_[pos_] != '\t')
+                fail("unexpected text after the header dict");
+        return h;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& what) { malformed(path_, "malformed .npy header: " + what); }
+
+    char peek() const noexcept { return pos_ < text_.size() ? text_[pos_] : '\0'; }
+    void skip_blanks() noexcept {
+        while (pos_ < text_.size() && (text_[pos_] == ' ' || text_[pos_] == '\t')) ++pos_;
+    }
+    void expect(char c) {
+        if (peek() != c) fail(std::string("expected '") + c + "'");
+        ++pos_;
+    }
+    std::string string_literal() {
+        const char quote = peek();
+        if (quote != '\'' && quote != '"') fail("expected a quoted string");
+        const std::size_t end = text_.find(quote, pos_ + 1);
+        if (end == std::string_view::npos) fail("unterminated string");
+        std::string s(text_.substr(pos_ + 1, end - pos_ - 1));
+        if (s.find('\\') != std::string::npos) fail("escape sequences are not supported");
+        pos_ = end + 1;
+        return s;
+    }
+    bool boolean() {
+        if (text_.substr(pos_, 4) == "True") {
+            pos_ += 4;
+            return true;
+        }
+        if (text_.substr(pos_, 5) == "False") {
+            pos_ += 5;
+            return false;
+        }
+        fail("fortran_order is not True or False");
+    }
+    std::vector<std::uint64_t> tuple() {
+        std::vector<std::uint64_t> dims;
+        expect('(');
+        for (;;) {
+            skip_blanks();
+            if (peek() == ')') break;
+            const std::size_t start = pos_;
+            while (pos_ < text_.size() && text_[pos_] >= '0' && text_[pos_] <= '9') ++pos_;
+            std::uint64_t v = 0;
+            if (!detail::parse_uint(text_.substr(start, pos_ - start), v))
+                fail("shape holds something other than non-negative integers");
+            dims.push_back(v);
+            skip_blanks();
+            if (peek() == ',') {
+                ++pos_;
+                continue;
+            }
+            if (peek() != ')') fail("expected ',' or ')' in the shape");
+        }
+        ++pos_;  // ')'
+        return dims;
+    }
+
+    const std::string& path_;
+    std::string_view text_;
+    std::size_t pos_ = 0;
+};
+
+Header read_header(InputFile& in) {
+    const std::string& path = in.path();
+    unsigned char pre[12];
+    const std::size_t got = in.read(pre, 8);
+    if (got == 0) malformed(path, "empty file, expected a NumPy .npy file");
+    if (got < 8 || std::memcmp(pre, kMagic.data(), kMagic.size()) != 0)
+        malformed(path, "not a NumPy .npy file (no \\x93NUMPY magic)");
+    const unsigned major = pre[6], minor = pre[7];
+    std::uint64_t header_len = 0;
+    std::uint64_t prefix = 0;
+    if (major == 1 && minor == 0) {
+        if (in.read(pre + 8, 2) != 2) malformed(path, "truncated .npy header");
+        header_len = std::uint64_t{pre[8]} | std::uint64_t{pre[9]} << 8;
+        prefix = 10;
+    } else if (major == 2 && minor == 0) {  // same layout, 4-byte header length
+        if (in.read(pre + 8, 4) != 4) malformed(path, "truncated .npy header");
+        header_len = load_u32(pre + 8);
+        prefix = 12;
+    } else {
+        malformed(path, "unsupported .npy format version " + std::to_string(major) + "." + std::to_string(minor) +
+                            " (expected 1.0)");
+    }
+    // A header of ours is ~120 bytes; refuse absurd lengths before allocating.
+    if (header_len > (std::uint64_t{1} << 20)) malformed(path, "implausible .npy header length " + std::to_string(header_len));
+    if (in.regular() && prefix + header_len > in.size()) malformed(path, "truncated .npy header");
+    std::string text(static_cast<std::size_t>(header_len), '\0');
+    if (in.read(text.data(), text.size()) != text.size()) malformed(path, "truncated .npy header");
+    if (text.empty() || text.back() != '\n') malformed(path, "malformed .npy header: it does not end with '\\n'");
+    for (const char c : text)
+        if (static_cast<unsigned char>(c) >= 0x80 || c == '\0') malformed(path, "malformed .npy header: not ASCII");
+    Header h = DictParser(path, text).parse();
+    h.data_offset = prefix + header_len;
+    return h;
+}
+
+/// Checks dtype, order and a shape (rows, cols); returns rows.
+std::uint64_t check_header(const std::string& path, const Header& h, std::initializer_list<std::string_view> dtypes,
+                           const char* dtype_text, std::uint64_t cols) {
+    if (std::find(dtypes.begin(), dtypes.end(), h.descr) == dtypes.end())
+        malformed(path, "dtype '" + h.descr + "' is not " + dtype_text);
+    if (h.fortran_order) malformed(path, "fortran_order is True; only C order is supported");
+    std::string shape = "(";
+    for (std::size_t k = 0; k < h.shape.size(); ++k)
+        shape += (k ? ", " : "") + std::to_string(h.shape[k]);
+    shape += h.shape.size() == 1 ? ",)" : ")";
+    if (h.shape.size() != 2 || h.shape[1] != cols)
+        malformed(path, "shape " + shape + " is not (n, " + std::to_string(cols) + ")");
+    return h.shape[0];
+}
+
+/// Reads the data, `rows` rows of `row_bytes`, in chunks, handing each chunk
+/// of whole rows to decode(first_row, bytes, count). Rejects a truncated file
+/// and trailing bytes.
+template <class Decode>
+void read_rows(InputFile& in, const Header& h, std::uint64_t rows, std::size_t row_bytes, Decode decode) {
+    const std::string& path = in.path();
+    if (rows > std::numeric_limits<std::uint64_t>::max() / row_bytes)
+        malformed(path, "shape (" + std::to_string(rows) + ", ...) is too large");
+    const std::uint64_t data_bytes = rows * row_bytes;
+    if (in.regular()) {
+        const std::uint64_t have = in.size() - h.data_offset;  // >= 0: the header was read
+        if (have < data_bytes)
+            malformed(path, "truncated: the shape needs " + std::to_string(data_bytes) + " bytes of data, the file has " +
+                                std::to_string(have));
+        if (have > data_bytes)
+            malformed(path, std::to_string(have - data_bytes) + " trailing bytes after the data");
+    }
+    const std::size_t chunk_rows = std::max<std::size_t>(1, kChunkBytes / row_bytes);
+    std::vector<unsigned char> buffer(chunk_rows * row_bytes);
+    for (std::uint64_t done = 0; done < rows;) {
+        const std::size_t count = static_cast<std::size_t>(std::min<std::uint64_t>(chunk_rows, rows - done));
+        if (in.read(buffer.data(), count * row_bytes) != count * row_bytes)
+            malformed(path, "truncated: the data ends before row " + std::to_string(done + 1) + " of " +
+                                std::to_string(rows) + " is complete");
+        decode(done, buffer.data(), count);
+        done += count;
+    }
+    if (!in.at_end()) malformed(path, "trailing bytes after the data");
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------- header
+
+std::string npy_header(const std::string& descr, std::uint64_t rows, std::uint64_t cols) {
+    for (const char c : descr)
+        if (c == '\'' || c == '\\' || static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x80)
+            throw std::invalid_argument("npy_header: bad dtype descr");
+    const std::string rows_text = std::to_string(rows);
+    // Exactly what numpy's _write_array_header builds (keys sorted, repr of
+    // the values, a trailing ", " before '}'), then the growth room.
+    std::string dict = "{'descr': '" + descr + "', 'fortran_order': False, 'shape': (" + rows_text + ", " +
+                       std::to_string(cols) + "), }";
+    if (rows_text.size() < kGrowthDigits) dict.append(kGrowthDigits - rows_text.size(), ' ');
+    // numpy's _wrap_header: spaces, then '\n', so that magic (6) + version (2)
+    // + length (2) + header is a multiple of 64; when the text alone already
+    // is, numpy still adds a full 64 spaces, and so do we.
+    const std::size_t text = dict.size() + 1;
+    const std::size_t pad = kAlign - (kMagic.size() + 4 + text) % kAlign;
+    const std::size_t header_len = text + pad;
+    if (header_len > 0xFFFF) throw std::invalid_argument("npy_header: header too long for format 1.0");
+    std::string out;
+    out.reserve(kMagic.size() + 4 + header_len);
+    out.append(kMagic);
+    out.push_back('\x01');
+    out.push_back('\x00');
+    out.push_back(static_cast<char>(header_len & 0xFF));
+    out.push_back(static_cast<char>(header_len >> 8));
+    out += dict;
+    out.append(pad, ' ');
+    out.push_back('\n');
+    return out;
+}
+
+// ---------------------------------------------------------------- particles
+
+void write_particles_npy(const std::string& path, const Packing& packing) {
+    const std::size_t n = packing.size();
+    if (packing.x.size() != n || packing.y.size() != n)
+        throw std::invalid_argument("write_particles_npy: x, y and r differ in size");
+    constexpr std::size_t row_bytes = 4 * sizeof(double);
+    detail::AtomicFile file(path);
+    file.append(npy_header("<f8", n, 4));
+    // Whole rows straight into the writer's buffer, a buffer-full at a time.
+    const std::size_t chunk_rows = file.buffer_size() / row_bytes;
+    for (std::size_t i = 0; i < n;) {
+        const std::size_t count = std::min(chunk_rows, n - i);
+        char* out = file.reserve(count * row_bytes);
+        for (std::size_t k = 0; k < count; ++k, ++i, out += row_bytes) {
+            store_double(out, static_cast<double>(i + 1));  // exact below 2^53
+            store_double(out + 8, packing.x[i]);
+            store_double(out + 16, packing.y[i]);
+            store_double(out + 24, packing.r[i]);
+        }
+        file.advance(count * row_bytes);
+    }
+    file.commit();
+}
+
+void read_particles_npy(const std::string& path, Packing& packing) {
+    InputFile in(path);
+    const Header h = read_header(in);
+    const std::uint64_t rows = check_header(path, h, {"<f8"}, "'<f8' (little-endian float64)", 4);
+    std::vector<double> x, y, r;
+    // Reserve only what the file can hold (a lying header must not allocate).
+    const std::uint64_t fits = in.regular() ? (in.size() - h.data_offset) / 32 : 0;
+    const auto hint = static_cast<std::size_t>(std::min(rows, fits));
+    x.reserve(hint);
+    y.reserve(hint);
+    r.reserve(hint);
+    static constexpr const char* names[4] = {"id", "x", "y", "r"};
+    read_rows(in, h, rows, 32, [&](std::uint64_t first, const unsigned char* data, std::size_t count) {
+        for (std::size_t k = 0; k < count; ++k, data += 32) {
+            const std::uint64_t row = first + k + 1;
+            double v[4];
+            for (int c = 0; c < 4; ++c) v[c] = load_double(data + 8 * c);
+            const auto where = [&] { return path + " row " + std::to_string(row) + ": "; };
+            if (v[0] != static_cast<double>(row))
+                throw InputError(where() + "id " + number(v[0]) + " out of order, expected " + std::to_string(row));
+            for (int c = 1; c < 4; ++c)
+                if (!std::isfinite(v[c])) throw InputError(where() + names[c] + " " + number(v[c]) + " is not finite");
+            if (!(v[3] > 0.0)) throw InputError(where() + "radius " + number(v[3]) + " is not positive");
+            x.push_back(v[1]);
+            y.push_back(v[2]);
+            r.push_back(v[3]);
+        }
+    });
+    packing.x = std::move(x);
+    packing.y = std::move(y);
+    packing.r = std::move(r);
+}
+
+// ---------------------------------------------------------------- contacts
+
+void write_contacts_npy(const std::string& path, const ContactGraph& graph) {
+    const auto& edges = graph.edges();
+    const std::uint64_t nodes = std::uint64_t{graph.discs()} + 4;
+    // int32 is what numpy and scipy index with; past 2^31 - 1 nodes (never
+    // reached in memory) the same bytes are declared unsigned.
+    const char* descr = nodes <= std::uint64_t{std::numeric_limits<std::int32_t>::max()} ? "<i4" : "<u4";
+    constexpr std::size_t row_bytes = 8;
+    detail::AtomicFile file(path);
+    file.append(npy_header(descr, edges.size(), 2));
+    const std::size_t chunk_rows = file.buffer_size() / row_bytes;
+    for (std::size_t i = 0; i < edges.size();) {
+        const std::size_t count = std::min(chunk_rows, edges.size() - i);
+        char* out = file.reserve(count * row_bytes);
+        for (std::size_t k = 0; k < count; ++k, ++i, out += row_bytes) {
+            store_u32(out, edges[i].row + 1);
+            store_u32(out + 4, edges[i].col + 1);
+        }
+        file.advance(count * row_bytes);
+    }
+    file.commit();
+}
+
+ContactGraph read_contacts_npy(const std::string& path, std::size_t discs) {
+    if (discs > std::size_t{std::numeric_limits<std::uint32_t>::max()} - 4)
+        throw std::invalid_argument("read_contacts_npy: too many discs");
+    InputFile in(path);
+    const Header h = read_header(in);
+    const std::uint64_t rows = check_header(path, h, {"<i4", "<u4"}, "'<i4' or '<u4' (little-endian 32-bit integers)", 2);
+    const bool is_signed = h.descr == "<i4";
+    const std::uint64_t n = discs, nodes = n + 4;
+    std::vector<Edge> edges;
+    const std::uint64_t fits = in.regular() ? (in.size() - h.data_offset) / 8 : 0;
+    edges.reserve(static_cast<std::size_t>(std::min(rows, fits)));
+    read_rows(in, h, rows, 8, [&](std::uint64_t first, const unsigned char* data, std::size_t count) {
+        for (std::size_t k = 0; k < count; ++k, data += 8) {
+            const std::uint32_t raw_row = load_u32(data), raw_col = load_u32(data + 4);
+            const std::uint64_t at = first + k + 1;
+            const auto where = [&] { return path + " row " + std::to_string(at) + ": "; };
+            std::int64_t row = raw_row, col = raw_col;
+            if (is_signed) {
+                row = static_cast<std::int32_t>(raw_row);
+                col = static_cast<std::int32_t>(raw_col);
+            }
+            const auto pair = [&] { return "(" + std::to_string(row) + ", " + std::to_string(col) + ")"; };
+            if (row < 1 || col < 1 || static_cast<std::uint64_t>(row) > nodes || static_cast<std::uint64_t>(col) > nodes)
+                throw InputError(where() + "index " + pair() + " out of range 1.." + std::to_string(nodes));
+            if (row <= col) throw InputError(where() + "pair " + pair() + " does not have row > col");
+            if (static_cast<std::uint64_t>(col) > n)
+                throw InputError(where() + "pair " + pair() + " joins two walls (nodes " + std::to_string(n + 1) + ".." +
+                                 std::to_string(nodes) + ")");
+            edges.push_back(Edge{static_cast<std::uint32_t>(row - 1), static_cast<std::uint32_t>(col - 1)});
+        }
+    });
+    const auto less = [](const Edge& a, const Edge& b) noexcept {
+        return a.row != b.row ? a.row < b.row : a.col < b.col;
+    };
+    if (!std::is_sorted(edges.begin(), edges.end(), less)) std::sort(edges.begin(), edges.end(), less);
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    return ContactGraph(discs, std::move(edges));
+}
+
+}  // namespace pourpack::io

@@ -1,0 +1,538 @@
+// Newman-Ziff percolation (M. E. J. Newman, R. M. Ziff, Phys. Rev. E 64,
+// 016706, 2001): the sites (or bonds) are occupied one at a time in a random
+// order and clusters are merged with a union-find, so one sweep gives the
+// microcanonical observables at every number k of occupied elements.
+// Averaging over runs and convolving with binomial weights gives the
+// canonical curves at any p.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "percolation/fractal.hpp"
+#include "percolation/random_order.hpp"
+#include "pourpack/statistics.hpp"
+#include "percolation/union_find.hpp"
+#include "pourpack/error.hpp"
+#include "pourpack/percolation.hpp"
+#include "pourpack/random.hpp"
+
+namespace pourpack {
+
+using namespace percolation_detail;
+
+const char* mode_name(PercolationMode m) noexcept { return m == PercolationMode::Site ? "site" : "bond"; }
+
+const char* direction_name(SpanDirection d) noexcept {
+    return d == SpanDirection::Vertical ? "vertical" : "horizontal";
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::array<std::uint8_t, 2> kSpanBits{kVerticalBits, kHorizontalBits};
+constexpr std::uint64_t kSandboxStream = 0x5A4DB0C5EED5A4DBULL;
+
+std::size_t dir_index(SpanDirection d) noexcept { return static_cast<std::size_t>(d); }
+
+/// The graph in the form the sweep wants: disc-disc adjacency (CSR), each
+/// disc's wall contacts as bits, and the list of bonds. A bond (a, b) with
+/// b >= n is a contact of disc a with wall b - n.
+struct Network {
+    std::size_t n = 0;
+    std::vector<std::uint32_t> start;  // n + 1
+    std::vector<std::uint32_t> adjacent;
+    std::vector<std::uint8_t> walls;
+    std::vector<std::array<std::uint32_t, 2>> bonds;
+    std::size_t disc_edges = 0;
+};
+
+Network make_network(const ContactGraph& g) {
+    Network net;
+    const std::size_t n = g.discs();
+    if (n >= std::numeric_limits<std::uint32_t>::max() - 4)
+        throw std::invalid_argument("percolation: too many discs");
+    net.n = n;
+    net.walls.assign(n, 0);
+    net.start.assign(n + 1, 0);
+    const auto& edges = g.edges();
+    std::vector<bool> seen_wall(n * 4, false);
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+        const Edge& ed = edges[e];
+        if (ed.row >= n + 4 || ed.col >= ed.row)
+            throw std::invalid_argument("percolation: edge (" + std::to_string(ed.row) + ", " +
+                                        std::to_string(ed.col) + ") is not row > col inside the graph");
+        if (ed.col >= n) continue;  // wall-wall: walls never conduct
+        if (ed.row >= n) {
+            const std::size_t w = ed.row - n;
+            if (seen_wall[ed.col * 4 + w]) continue;  // duplicate
+            seen_wall[ed.col * 4 + w] = true;
+            net.walls[ed.col] |= static_cast<std::uint8_t>(1u << w);
+            net.bonds.push_back({ed.col, ed.row});
+            continue;
+        }
+        // The constructor sorted the edges, so a duplicate is the previous one.
+        if (e > 0 && edges[e - 1] == ed) continue;
+        ++net.start[ed.row + 1];
+        ++net.start[ed.col + 1];
+        net.bonds.push_back({ed.row, ed.col});
+        ++net.disc_edges;
+    }
+    for (std::size_t i = 0; i < n; ++i) net.start[i + 1] += net.start[i];
+    net.adjacent.resize(net.start[n]);
+    std::vector<std::uint32_t> fill(net.start.begin(), net.start.end() - 1);
+    for (const auto& b : net.bonds) {
+        if (b[1] >= n) continue;
+        net.adjacent[fill[b[0]]++] = b[1];
+        net.adjacent[fill[b[1]]++] = b[0];
+    }
+    return net;
+}
+
+/// One random order, swept step by step.
+class Sweep {
+public:
+    Sweep(const Network& net, PercolationMode mode, std::uint64_t seed)
+        : net_(net), site_(mode == PercolationMode::Site), uf_(net.n) {
+        SplitMix64 rng(seed);
+        order_.resize(site_ ? net.n : net.bonds.size());
+        for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<std::uint32_t>(i);
+        shuffle(order_, rng);
+        if (site_) {
+            present_.assign(net.n, 0);
+        } else {
+            for (std::size_t i = 0; i < net.n; ++i) uf_.make(static_cast<std::uint32_t>(i), 0);
+            sum_sq_ = net.n;
+            largest_ = net.n > 0 ? 1 : 0;
+            present_count_ = net.n;
+        }
+    }
+
+    std::size_t total() const noexcept { return order_.size(); }
+    std::size_t done() const noexcept { return k_; }
+
+    /// Occupies the next element; returns the walls now touched by the
+    /// cluster that changed (the only one whose walls can have changed).
+    std::uint8_t step() noexcept {
+        const std::uint32_t item = order_[k_++];
+        std::uint32_t root;
+        if (site_) {
+            const std::uint32_t i = item;
+            uf_.make(i, net_.walls[i]);
+            present_[i] = 1;
+            ++present_count_;
+            ++sum_sq_;
+            root = i;
+            for (std::uint32_t s = net_.start[i]; s < net_.start[i + 1]; ++s) {
+                const std::uint32_t j = net_.adjacent[s];
+                if (!present_[j]) continue;
+                const std::uint32_t rj = uf_.find(j);
+                if (rj != root) root = merge(root, rj);
+            }
+        } else {
+            const auto& b = net_.bonds[item];
+            root = uf_.find(b[0]);
+            if (b[1] >= net_.n) {
+                uf_.add_walls(root, static_cast<std::uint8_t>(1u << (b[1] - net_.n)));
+            } else {
+                const std::uint32_t rb = uf_.find(b[1]);
+                if (rb != root) root = merge(root, rb);
+            }
+        }
+        if (uf_.size(root) > largest_) {
+            largest_ = uf_.size(root);
+            largest_root_ = root;
+        }
+        return uf_.walls(root);
+    }
+
+    std::uint32_t largest() const noexcept { return largest_; }
+
+    /// S: sum of s^2 over s over every cluster but the largest.
+    double mean_finite() const noexcept {
+        const std::uint64_t rest = present_count_ - largest_;
+        if (rest == 0) return 0.0;
+        const std::uint64_t big = std::uint64_t{largest_} * largest_;
+        return static_cast<double>(sum_sq_ - big) / static_cast<double>(rest);
+    }
+
+    bool present(std::uint32_t i) const noexcept { return !site_ || present_[i] != 0; }
+
+    /// Adds one to counts[s] for every cluster of s discs; returns the number
+    /// of clusters.
+    std::size_t histogram(std::vector<std::uint64_t>& counts) {
+        std::size_t clusters = 0;
+        for (std::uint32_t i = 0; i < net_.n; ++i) {
+            if (!present(i) || uf_.find(i) != i) continue;
+            ++counts[uf_.size(i)];
+            ++clusters;
+        }
+        return clusters;
+    }
+
+    /// The discs of the largest cluster (empty when nothing is occupied).
+    std::vector<std::uint32_t> largest_members() {
+        std::vector<std::uint32_t> m;
+        if (largest_ == 0) return m;
+        const std::uint32_t root = uf_.find(largest_root_);
+        m.reserve(largest_);
+        for (std::uint32_t i = 0; i < net_.n; ++i)
+            if (present(i) && uf_.find(i) == root) m.push_back(i);
+        return m;
+    }
+
+private:
+    std::uint32_t merge(std::uint32_t ra, std::uint32_t rb) noexcept {
+        // (a + b)^2 - a^2 - b^2
+        sum_sq_ += 2 * std::uint64_t{uf_.size(ra)} * uf_.size(rb);
+        return uf_.unite_roots(ra, rb);
+    }
+
+    const Network& net_;
+    bool site_;
+    UnionFind uf_;
+    std::vector<std::uint32_t> order_;
+    std::vector<std::uint8_t> present_;
+    std::size_t k_ = 0;
+    std::uint64_t present_count_ = 0;
+    std::uint64_t sum_sq_ = 0;
+    std::uint32_t largest_ = 0;
+    std::uint32_t largest_root_ = 0;
+};
+
+/// Binomial weights C(N,k) p^k (1-p)^(N-k) over k = 0..N, by the ratio
+/// recursion outwards from the mode (no factorials, no underflow of the
+/// terms that matter); terms below 1e-20 of the mode are dropped.
+void binomial_weights(std::size_t N, double p, std::vector<double>& w, std::size_t& lo, std::size_t& hi) {
+    w.assign(N + 1, 0.0);
+    if (p <= 0.0) {
+        w[0] = 1.0;
+        lo = hi = 0;
+        return;
+    }
+    if (p >= 1.0) {
+        w[N] = 1.0;
+        lo = hi = N;
+        return;
+    }
+    const double q = 1.0 - p;
+    const auto mode = std::min(N, static_cast<std::size_t>(std::floor(static_cast<double>(N + 1) * p)));
+    constexpr double cut = 1e-20;
+    w[mode] = 1.0;
+    double sum = 1.0;
+    hi = mode;
+    for (std::size_t k = mode; k < N; ++k) {
+        const double next = w[k] * static_cast<double>(N - k) / static_cast<double>(k + 1) * (p / q);
+        if (next < cut) break;
+        w[k + 1] = next;
+        sum += next;
+        hi = k + 1;
+    }
+    lo = mode;
+    for (std::size_t k = mode; k > 0; --k) {
+        const double next = w[k] * static_cast<double>(k) / static_cast<double>(N - k + 1) * (q / p);
+        if (next < cut) break;
+        w[k - 1] = next;
+        sum += next;
+        lo = k - 1;
+    }
+    for (std::size_t k = lo; k <= hi; ++k) w[k] /= sum;
+}
+
+void check_probability(double p, const char* name) {
+    if (!std::isnan(p) && !(p >= 0.0 && p <= 1.0))
+        throw InputError(std::string("percolation: ") + name + " " + std::to_string(p) + " is not in [0, 1]");
+}
+
+void check_options(const PercolationOptions& o) {
+    if (o.runs == 0) throw InputError("percolation: runs must be at least 1");
+    if (o.points < 2) throw InputError("percolation: points " + std::to_string(o.points) + " is below 2");
+    if (o.directions.empty()) throw InputError("percolation: no direction asked");
+    if (o.directions.size() == 2 && o.directions[0] == o.directions[1])
+        throw InputError(std::string("percolation: direction ") + direction_name(o.directions[0]) + " given twice");
+    if (o.directions.size() > 2) throw InputError("percolation: more than two directions");
+    check_probability(o.cluster_sizes_at, "cluster_sizes_at");
+    check_probability(o.fractal_at, "fractal_at");
+    if (!(o.fit_min > 0.0) || !std::isfinite(o.fit_min))
+        throw InputError("percolation: fit_min " + std::to_string(o.fit_min) + " is not a positive number");
+    if (!(o.fit_max > 0.0 && o.fit_max <= 1.0))
+        throw InputError("percolation: fit_max " + std::to_string(o.fit_max) + " is not in (0, 1]");
+}
+
+std::size_t occupied_for(double p, std::size_t N) {
+    return std::min(N, static_cast<std::size_t>(std::llround(p * static_cast<double>(N))));
+}
+
+}  // namespace
+
+Percolation::Percolation(PercolationOptions options) : options_(std::move(options)) { check_options(options_); }
+
+bool Percolation::measured(SpanDirection d) const noexcept {
+    return std::find(options_.directions.begin(), options_.directions.end(), d) != options_.directions.end();
+}
+
+const ThresholdEstimate& Percolation::threshold() const noexcept { return threshold(options_.directions[0]); }
+
+const ThresholdEstimate& Percolation::threshold(SpanDirection d) const noexcept {
+    return thresholds_[dir_index(d)];
+}
+
+const std::vector<double>& Percolation::run_thresholds(SpanDirection d) const noexcept {
+    return run_thresholds_[dir_index(d)];
+}
+
+void Percolation::compute(const ContactGraph& graph, std::span<const double> x, std::span<const double> y) {
+    const bool have_positions = !x.empty() || !y.empty();
+    if (have_positions && (x.size() != graph.discs() || y.size() != graph.discs()))
+        throw InputError("percolation: positions of " + std::to_string(x.size()) + " and " +
+                         std::to_string(y.size()) + " discs for a graph of " + std::to_string(graph.discs()));
+    const Network net = make_network(graph);
+    const bool site = options_.mode == PercolationMode::Site;
+    const std::size_t N = site ? net.n : net.bonds.size();
+    const std::size_t M = options_.runs;
+    discs_ = net.n;
+    elements_ = N;
+
+    std::array<bool, 2> asked{measured(SpanDirection::Vertical), measured(SpanDirection::Horizontal)};
+    for (std::size_t d = 0; d < 2; ++d) {
+        thresholds_[d] = ThresholdEstimate{};
+        run_thresholds_[d].assign(asked[d] ? M : 0, kNaN);
+    }
+
+    // Pass 1: the microcanonical sums and the first spanning of every run.
+    std::vector<double> largest_sum(N + 1, 0.0), finite_sum(N + 1, 0.0);
+    std::array<std::vector<std::uint64_t>, 2> first_count;  // runs first spanning at k
+    for (std::size_t d = 0; d < 2; ++d)
+        if (asked[d]) first_count[d].assign(N + 1, 0);
+    for (std::size_t run = 0; run < M; ++run) {
+        Sweep sweep(net, options_.mode, derive_seed(options_.seed, run));
+        largest_sum[0] += sweep.largest();
+        finite_sum[0] += sweep.mean_finite();
+        std::array<bool, 2> spanned{!asked[0], !asked[1]};
+        for (std::size_t k = 1; k <= N; ++k) {
+            const std::uint8_t walls = sweep.step();
+            for (std::size_t d = 0; d < 2; ++d) {
+                if (spanned[d] || (walls & kSpanBits[d]) != kSpanBits[d]) continue;
+                spanned[d] = true;
+                ++first_count[d][k];
+                run_thresholds_[d][run] = static_cast<double>(k) / static_cast<double>(N);
+            }
+            largest_sum[k] += sweep.largest();
+            finite_sum[k] += sweep.mean_finite();
+        }
+    }
+
+    for (std::size_t d = 0; d < 2; ++d) {
+        if (!asked[d]) continue;
+        std::vector<double> v;
+        for (double t : run_thresholds_[d])
+            if (!std::isnan(t)) v.push_back(t);
+        ThresholdEstimate& est = thresholds_[d];
+        est.runs = v.size();
+        // Every run ends with the same, fully occupied network, so either all
+        // runs span or none does.
+        est.defined = !v.empty() && v.size() == M;
+        if (!est.defined) continue;
+        const Estimate s = estimate(v);
+        est.mean = s.mean;
+        est.sd = s.count > 1 ? s.std : std::numeric_limits<double>::quiet_NaN();
+        est.ci95 = s.count > 1 ? s.ci95 : std::numeric_limits<double>::quiet_NaN();
+        est.min = *std::min_element(v.begin(), v.end());
+        est.max = *std::max_element(v.begin(), v.end());
+    }
+
+    // Microcanonical averages.
+    const double inv_runs = 1.0 / static_cast<double>(M);
+    const double inv_discs = net.n > 0 ? 1.0 / static_cast<double>(net.n) : 0.0;
+    micro_ = PercolationCurve{};
+    micro_.p.resize(N + 1);
+    micro_.largest.resize(N + 1);
+    micro_.mean_finite.resize(N + 1);
+    for (std::size_t k = 0; k <= N; ++k) {
+        micro_.p[k] = N > 0 ? static_cast<double>(k) / static_cast<double>(N) : 0.0;
+        micro_.largest[k] = largest_sum[k] * inv_runs * inv_discs;
+        micro_.mean_finite[k] = finite_sum[k] * inv_runs;
+    }
+    for (std::size_t d = 0; d < 2; ++d) {
+        if (!asked[d]) continue;
+        micro_.spanning[d].resize(N + 1);
+        std::uint64_t cumulative = 0;
+        for (std::size_t k = 0; k <= N; ++k) {
+            cumulative += first_count[d][k];
+            micro_.spanning[d][k] = static_cast<double>(cumulative) * inv_runs;
+        }
+    }
+
+    // Canonical curves.
+    curve_ = PercolationCurve{};
+    const std::size_t P = options_.points;
+    curve_.p.resize(P);
+    curve_.largest.assign(P, 0.0);
+    curve_.mean_finite.assign(P, 0.0);
+    for (std::size_t d = 0; d < 2; ++d)
+        if (asked[d]) curve_.spanning[d].assign(P, 0.0);
+    std::vector<double> w;
+    for (std::size_t i = 0; i < P; ++i) {
+        const double p = i + 1 == P ? 1.0 : static_cast<double>(i) / static_cast<double>(P - 1);
+        curve_.p[i] = p;
+        std::size_t lo = 0, hi = 0;
+        binomial_weights(N, p, w, lo, hi);
+        for (std::size_t k = lo; k <= hi; ++k) {
+            curve_.largest[i] += w[k] * micro_.largest[k];
+            curve_.mean_finite[i] += w[k] * micro_.mean_finite[k];
+            for (std::size_t d = 0; d < 2; ++d)
+                if (asked[d]) curve_.spanning[d][i] += w[k] * micro_.spanning[d][k];
+        }
+    }
+
+    // Pass 2: the same orders again (same seeds), stopped at the p of the
+    // cluster statistics, which needs the mean threshold of pass 1.
+    // The p of the cluster statistics: the first asked direction that spans.
+    ThresholdEstimate primary;
+    for (SpanDirection d : options_.directions) {
+        if (!threshold(d).defined) continue;
+        primary = threshold(d);
+        break;
+    }
+    sizes_ = ClusterSizeDistribution{};
+    fractal_ = FractalDimension{};
+    const double p_sizes = std::isnan(options_.cluster_sizes_at) ? primary.mean : options_.cluster_sizes_at;
+    double p_fractal = std::isnan(options_.fractal_at) ? primary.mean : options_.fractal_at;
+
+    // Fit range from the geometry: spacing = mean contact length; the window
+    // is the positions' bounding box grown by half a spacing.
+    double spacing = kNaN, extent = 0.0;
+    double window[4] = {0.0, 0.0, 0.0, 0.0};
+    if (have_positions && net.disc_edges > 0) {
+        double sum = 0.0;
+        for (const auto& b : net.bonds) {
+            if (b[1] >= net.n) continue;
+            sum += std::hypot(x[b[0]] - x[b[1]], y[b[0]] - y[b[1]]);
+        }
+        spacing = sum / static_cast<double>(net.disc_edges);
+        const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
+        const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
+        window[0] = *xmin - 0.5 * spacing;
+        window[1] = *ymin - 0.5 * spacing;
+        window[2] = *xmax + 0.5 * spacing;
+        window[3] = *ymax + 0.5 * spacing;
+        extent = std::min(window[2] - window[0], window[3] - window[1]);
+    }
+    const std::vector<double> scales =
+        std::isfinite(spacing) && spacing > 0.0
+            ? geometric_scales(options_.fit_min * spacing, options_.fit_max * extent)
+            : std::vector<double>{};
+    if (scales.size() < 2) p_fractal = kNaN;
+
+    const bool want_sizes = !std::isnan(p_sizes);
+    const bool want_fractal = !std::isnan(p_fractal);
+    if (!want_sizes && !want_fractal) return;
+    const std::size_t k_sizes = want_sizes ? occupied_for(p_sizes, N) : 0;
+    const std::size_t k_fractal = want_fractal ? occupied_for(p_fractal, N) : 0;
+    const std::size_t k_end = std::max(k_sizes, k_fractal);
+
+    // Per fit: the run-summed profile, and each run's own slope.
+    struct Accumulator {
+        std::vector<double> sum, count, slopes;
+    };
+    const std::size_t S = scales.size();
+    Accumulator sandbox{std::vector<double>(S, 0.0), std::vector<double>(S, 0.0), {}};
+    Accumulator centre{std::vector<double>(S, 0.0), std::vector<double>(S, 0.0), {}};
+    Accumulator boxes{std::vector<double>(S, 0.0), std::vector<double>(S, 0.0), {}};
+    auto add_run = [&](Accumulator& acc, const std::vector<double>& profile, double sign) {
+        for (std::size_t j = 0; j < S; ++j) {
+            acc.sum[j] += profile[j];
+            acc.count[j] += 1.0;
+        }
+        const LineFit f = fit_log_log(scales, profile);
+        if (std::isfinite(f.slope)) acc.slopes.push_back(sign * f.slope);
+    };
+
+    std::vector<std::uint64_t> counts(want_sizes ? net.n + 1 : 0, 0);
+    double largest_at_sizes = 0.0, clusters_at_sizes = 0.0;
+    std::vector<double> profile, run_sum, run_count, cx, cy;
+    double mass_total = 0.0;
+    std::size_t fractal_runs = 0;
+    for (std::size_t run = 0; run < M; ++run) {
+        Sweep sweep(net, options_.mode, derive_seed(options_.seed, run));
+        for (std::size_t k = 0;; ++k) {
+            if (want_sizes && k == k_sizes) {
+                clusters_at_sizes += static_cast<double>(sweep.histogram(counts));
+                largest_at_sizes += sweep.largest();
+            }
+            if (want_fractal && k == k_fractal) {
+                const std::vector<std::uint32_t> members = sweep.largest_members();
+                if (!members.empty()) {
+                    cx.resize(members.size());
+                    cy.resize(members.size());
+                    for (std::size_t i = 0; i < members.size(); ++i) {
+                        cx[i] = x[members[i]];
+                        cy[i] = y[members[i]];
+                    }
+                    ++fractal_runs;
+                    mass_total += static_cast<double>(members.size());
+                    run_sum.assign(S, 0.0);
+                    run_count.assign(S, 0.0);
+                    // Centres from a stream of their own, apart from the order's.
+                    const std::vector<std::size_t> picked = sample_indices(
+                        members.size(), options_.sandbox_centres, derive_seed(options_.seed ^ kSandboxStream, run));
+                    sandbox_profile(cx, cy, window, scales, picked, run_sum, run_count);
+                    for (std::size_t j = 0; j < S; ++j) {
+                        sandbox.sum[j] += run_sum[j];
+                        sandbox.count[j] += run_count[j];
+                        run_sum[j] = run_count[j] > 0.0 ? run_sum[j] / run_count[j] : 0.0;
+                    }
+                    const LineFit fs = fit_log_log(scales, run_sum);
+                    if (std::isfinite(fs.slope)) sandbox.slopes.push_back(fs.slope);
+                    mass_profile(cx, cy, scales, profile);
+                    add_run(centre, profile, 1.0);
+                    box_profile(cx, cy, window[0], window[1], scales, profile);
+                    add_run(boxes, profile, -1.0);
+                }
+            }
+            if (k == k_end) break;
+            sweep.step();
+        }
+    }
+
+    if (want_sizes) {
+        sizes_.defined = true;
+        sizes_.p = p_sizes;
+        sizes_.occupied = k_sizes;
+        sizes_.mean_largest = largest_at_sizes * inv_runs;
+        sizes_.mean_clusters = clusters_at_sizes * inv_runs;
+        for (std::size_t s = 1; s < counts.size(); ++s) {
+            if (counts[s] == 0) continue;
+            sizes_.size.push_back(s);
+            sizes_.count.push_back(counts[s]);
+            sizes_.n_s.push_back(static_cast<double>(counts[s]) * inv_runs * inv_discs);
+        }
+    }
+    if (want_fractal && fractal_runs > 0) {
+        fractal_.p = p_fractal;
+        fractal_.occupied = k_fractal;
+        fractal_.spacing = spacing;
+        fractal_.mean_mass = mass_total / static_cast<double>(fractal_runs);
+        auto finish = [&](PowerLawFit& f, const Accumulator& acc, double sign) {
+            f.scale = scales;
+            f.value.resize(S);
+            for (std::size_t j = 0; j < S; ++j) f.value[j] = acc.count[j] > 0.0 ? acc.sum[j] / acc.count[j] : 0.0;
+            const LineFit line = fit_log_log(f.scale, f.value);
+            f.defined = std::isfinite(line.slope);
+            f.exponent = sign * line.slope;
+            f.error = line.error;
+            const Estimate s = estimate(acc.slopes);
+            f.runs_mean = s.count ? s.mean : std::numeric_limits<double>::quiet_NaN();
+            f.runs_ci95 = s.count > 1 ? s.ci95 : std::numeric_limits<double>::quiet_NaN();
+            f.runs_fitted = acc.slopes.size();
+        };
+        finish(fractal_.mass_radius, sandbox, 1.0);
+        finish(fractal_.mass_radius_centre, centre, 1.0);
+        finish(fractal_.box_counting, boxes, -1.0);
+        fractal_.defined =
+            fractal_.mass_radius.defined || fractal_.mass_radius_centre.defined || fractal_.box_counting.defined;
+    }
+}
+
+}  // namespace pourpack
