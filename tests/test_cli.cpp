@@ -10,38 +10,17 @@
 #include <sstream>
 #include <string>
 
+#include "test_support.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-    int status;
-    std::string err;
-    std::string out;
-};
+using Result = pourpack::testing::CliResult;
+using pourpack::testing::slurp;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
-
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("pourpack-cli-" + std::to_string(getpid())) / name;
-    fs::remove_all(d);
-    fs::create_directories(d.parent_path());
-    return d;
-}
-
-Result run(const std::string& args) {
-    const fs::path base = scratch("_io");
-    fs::create_directories(base);
-    const std::string cmd = std::string(POURPACK_CLI) + " " + args + " >" + (base / "out").string() + " 2>" +
-                            (base / "err").string() + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(base / "err"), slurp(base / "out")};
-}
+fs::path scratch(const std::string& name) { return pourpack::testing::scratch("cli", name); }
+Result run(const std::string& args) { return pourpack::testing::run_cli("cli", args); }
 
 nlohmann::json summary(const fs::path& dir) { return nlohmann::json::parse(slurp(dir / "summary.json")); }
 

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pourpack/ensemble.hpp"
+#include "test_support.hpp"
 #include "pourpack/random.hpp"
 
 using namespace pourpack;
@@ -25,12 +26,7 @@ EnsembleOptions small(unsigned threads) {
     return o;
 }
 
-std::string slurp(const std::filesystem::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
+using pourpack::testing::slurp;
 
 }  // namespace
 

@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "percolation/random_order.hpp"
+#include "test_support.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/percolation.hpp"
@@ -32,18 +33,13 @@ namespace {
 constexpr double kSquareSite = 0.592746;  // Newman & Ziff 2000
 constexpr std::uint32_t kFloor = 0, kLeft = 1, kRight = 2, kLid = 3;
 
+using pourpack::testing::slurp;
+
+// A fresh, existing folder.
 fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("pourpack-perc-" + std::to_string(getpid())) / name;
-    fs::remove_all(d);
+    const fs::path d = pourpack::testing::scratch("perc", name);
     fs::create_directories(d);
     return d;
-}
-
-std::string slurp(const fs::path& p) {
-    std::ifstream f(p, std::ios::binary);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
 }
 
 Edge edge(std::uint32_t a, std::uint32_t b) { return {std::max(a, b), std::min(a, b)}; }
@@ -533,11 +529,8 @@ struct Result {
 };
 
 Result cli(const std::string& args) {
-    const fs::path io = scratch("_io");
-    const std::string cmd = std::string(POURPACK_CLI) + " " + args + " >" + (io / "out").string() + " 2>" +
-                            (io / "err").string() + " </dev/null";
-    const int raw = std::system(cmd.c_str());
-    return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(io / "out"), slurp(io / "err")};
+    const pourpack::testing::CliResult r = pourpack::testing::run_cli("perc", args);
+    return {r.status, r.out, r.err};
 }
 
 std::size_t lines(const std::string& s) { return static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n')); }

@@ -37,8 +37,10 @@ int run_ensemble(const EnsembleArgs& a) {
             std::snprintf(name, sizeof name, "run-%04zu", run + 1);
             OutputFolder run_folder((out / name).string());
             const bool dense = write_dense(a.generate, g);
-            write_packing_files(run_folder, d.packing(), g, dense);
-            const nlohmann::json s = make_summary(a.generate, d.options(), d, g, options.eps, options.analysis.zone, dense);
+            std::vector<std::string> files = write_packing_files(run_folder, d.packing(), g, dense, a.generate.format);
+            nlohmann::json s = make_summary(a.generate, d.options(), d, g, options.eps, options.analysis.zone, dense);
+            files.emplace_back("summary.json");
+            s["files"] = files;
             io::write_text_file(run_folder.file("summary.json"), s.dump(2) + "\n");
             run_folder.keep();
         };

@@ -65,10 +65,12 @@ int run_generate(const GenerateArgs& args) {
 
     const auto t2 = std::chrono::steady_clock::now();
     const bool dense = write_dense(args, graph);
-    write_packing_files(folder, packing, graph, dense);
+    std::vector<std::string> files = write_packing_files(folder, packing, graph, dense, args.format);
     const double write_s = seconds_since(t2);
 
     nlohmann::json s = make_summary(args, options, deposition, graph, eps, zone_width, dense);
+    files.emplace_back("summary.json");
+    s["files"] = files;
     s["timings"] = {{"deposition_s", deposition_s}, {"contacts_s", contacts_s}, {"write_s", write_s}};
     io::write_text_file(folder.file("summary.json"), s.dump(2) + "\n");
     folder.keep();

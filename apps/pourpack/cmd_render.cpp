@@ -1,1 +1,104 @@
-// placeholder: filled in by its owner
+#include "cmd_render.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "options.hpp"
+#include "output_folder.hpp"
+#include "packing_folder.hpp"
+#include "pourpack/error.hpp"
+#include "pourpack/io.hpp"
+#include "pourpack/render.hpp"
+
+namespace fs = std::filesystem;
+
+namespace pourpack::cli {
+
+void add_render_options(CLI::App& cmd, RenderArgs& a) {
+    cmd.add_option("dir", a.dir, "a packing folder (particles.csv, contacts.mtx, summary.json)")->required();
+    cmd.add_option("--out", a.out, "picture FILE.png|.svg|.pdf; with --frames, a folder")->required();
+    cmd.add_option("--color", a.color, "none|radius|coordination|order|cluster (default none)");
+    cmd.add_flag("--contacts", a.contacts, "draw the contact network (centre to centre, and to the walls)");
+    cmd.add_option("--scale", a.scale, "pixels per length unit (default: the box's longer side at 1024 px)");
+    cmd.add_option("--width-px", a.width_px, "picture width in pixels (the height follows the box)");
+    cmd.add_option("--frames", a.frames, "K PNG snapshots of the filling process, plus contact_sheet.png");
+    cmd.add_flag("--no-legend", a.no_legend, "no legend or colour bar");
+    cmd.add_flag("--quiet", a.quiet, "print nothing on success");
+}
+
+int run_render(const RenderArgs& a) {
+    const auto start = std::chrono::steady_clock::now();
+    render::RenderOptions options;
+    options.coloring = render::parse_coloring(a.color);
+    options.contacts = a.contacts;
+    options.legend = !a.no_legend;
+    if (!a.scale.empty()) {
+        options.scale = parse_number(a.scale, "--scale");
+        if (!(options.scale > 0.0)) throw InputError("--scale: '" + a.scale + "' is not a positive number");
+    }
+    if (!a.width_px.empty()) {
+        const std::uint64_t w = parse_unsigned(a.width_px, "--width-px");
+        if (w < 64 || w > 32767) throw InputError("--width-px: '" + a.width_px + "' is not in 64..32767");
+        options.width_px = static_cast<int>(w);
+    }
+    int frames = 0;
+    if (!a.frames.empty()) {
+        const std::uint64_t k = parse_unsigned(a.frames, "--frames");
+        if (k < 1 || k > 999) throw InputError("--frames: '" + a.frames + "' is not in 1..999");
+        frames = static_cast<int>(k);
+        if (fs::exists(a.out) && !fs::is_directory(a.out))
+            throw InputError("--out: '" + a.out + "' is a file; --frames writes a folder");
+    } else {
+        render::image_format(a.out);  // a bad extension fails before any reading
+    }
+
+    LoadedPacking in = load_packing_folder(a.dir);
+    const bool need_graph = options.contacts || options.coloring == render::Coloring::Coordination ||
+                            options.coloring == render::Coloring::Cluster;
+    if (need_graph && !in.has_matrix) {
+        // No contacts.mtx: the contacts from the geometry, with the run's gap.
+        double eps = 1e-6 * in.packing.min_radius();
+        if (in.summary.is_object() && in.summary.contains("parameters") && in.summary["parameters"].contains("eps"))
+            eps = in.summary["parameters"]["eps"].get<double>();
+        in.graph = ContactGraph::build(in.packing, eps);
+    }
+    if (!need_graph && !in.has_matrix) in.graph = ContactGraph(in.packing.size(), {});
+    if (in.summary.is_object() && in.summary.contains("parameters")) {
+        // Colour radii on the requested range, not just the one drawn.
+        const auto& par = in.summary["parameters"];
+        if (par.contains("rmin") && par["rmin"].is_number() && par.contains("rmax") && par["rmax"].is_number()) {
+            options.radius_lo = par["rmin"].get<double>();
+            options.radius_hi = par["rmax"].get<double>();
+        }
+    }
+    const render::ImageLayout layout = render::image_layout(in.packing, options);  // checks the size
+
+    if (frames == 0) {
+        const fs::path out(a.out);
+        if (out.has_parent_path() && !fs::exists(out.parent_path())) {
+            std::error_code ec;
+            fs::create_directories(out.parent_path(), ec);
+            if (ec) throw InputError("--out: cannot create '" + out.parent_path().string() + "': " + ec.message());
+        }
+        render::write_image(in.packing, in.graph, options, a.out);
+    } else {
+        OutputFolder folder(a.out);
+        render::render_frames(
+            in.packing, in.graph, options, frames,
+            [&](const std::string& name, const std::string& bytes) { io::write_text_file(folder.file(name), bytes); });
+        folder.keep();
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!a.quiet) {
+        if (frames == 0)
+            std::printf("%s: %zu discs, %d x %d px, %.2f s\n", a.out.c_str(), in.packing.size(), layout.width,
+                        layout.height, seconds);
+        else
+            std::printf("%s: %d frames of %d x %d px and contact_sheet.png, %zu discs, %.2f s\n", a.out.c_str(), frames,
+                        layout.width, layout.height, in.packing.size(), seconds);
+    }
+    return 0;
+}
+
+}  // namespace pourpack::cli

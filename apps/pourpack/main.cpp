@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "cmd_percolate.hpp"
+#include "cmd_plot.hpp"
+#include "cmd_render.hpp"
 #include "commands.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/version.hpp"
@@ -36,6 +38,14 @@ int main(int argc, char** argv) {
     CLI::App* pap = app.add_subcommand("paper", "reproduce the paper's table (20 structures of its three cases)");
     add_paper_options(*pap, paper);
 
+    RenderArgs render;
+    CLI::App* ren = app.add_subcommand("render", "picture of a packing folder (PNG, SVG, PDF), or the filling process");
+    add_render_options(*ren, render);
+
+    PlotArgs plot;
+    CLI::App* plo = app.add_subcommand("plot", "plots of a packing or ensemble folder: coordination, profile, radius");
+    add_plot_options(*plo, plot);
+
     PercolateArgs percolate;
     CLI::App* perc = app.add_subcommand(
         "percolate", "site/bond percolation on a contact network (Newman-Ziff): thresholds, curves, clusters, fractal dimension");
@@ -60,6 +70,8 @@ int main(int argc, char** argv) {
         if (ens->parsed()) return run_ensemble(ensemble);
         if (pap->parsed()) return run_paper(paper);
         if (perc->parsed()) return run_percolate(percolate);
+        if (ren->parsed()) return run_render(render);
+        if (plo->parsed()) return run_plot(plot);
     } catch (const pourpack::InputError& e) {
         std::fprintf(stderr, "pourpack: %s\n", e.what());
         return 2;

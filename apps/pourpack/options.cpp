@@ -154,6 +154,8 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
                    "set overlap: touching discs share a neck of half-width r, D = sqrt(Ri^2-r^2) + sqrt(Rj^2-r^2) "
                    "(0 <= r < Rmin; exact method)");
     cmd.add_option("--zone", a.zone_text, "boundary zone in units of Rmax for the interior statistics (default 4)");
+    cmd.add_option("--format", a.format,
+                   "csv (particles.csv + contacts.mtx, default), npy (particles.npy + contacts.npy) or both");
     cmd.add_flag("--dense", a.dense, "write connectivity.txt whatever the size");
     cmd.add_flag("--no-dense", a.no_dense, "never write connectivity.txt");
     cmd.add_flag("--quiet", a.quiet, "no progress on stderr");
@@ -180,6 +182,8 @@ DepositionOptions make_deposition_options(const GenerateArgs& a) {
         if (o.dy <= 0.0) throw InputError("--dy must be > 0, got " + a.dy);
     }
     if (!a.neck.empty()) o.neck = parse_number(a.neck, "--neck");
+    if (a.format != "csv" && a.format != "npy" && a.format != "both")
+        throw InputError("--format: '" + a.format + "' is not 'csv', 'npy' or 'both'");
     if (a.dense && a.no_dense) throw InputError("give --dense or --no-dense, not both");
     check_options(o);
     return o;

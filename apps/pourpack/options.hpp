@@ -45,6 +45,7 @@ struct GenerateArgs {
     std::string dy;      // empty: 0.01 * Rmin
     std::string neck;    // empty: hard discs
     std::string zone_text = "4";
+    std::string format = "csv";  // csv (particles.csv + contacts.mtx), npy, or both
     bool dense = false;
     bool no_dense = false;
     bool quiet = false;

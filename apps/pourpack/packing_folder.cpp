@@ -6,6 +6,7 @@
 #include "pourpack/coordination.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
+#include "pourpack/npy.hpp"
 #include "pourpack/version.hpp"
 
 namespace fs = std::filesystem;
@@ -66,15 +67,27 @@ nlohmann::json make_summary(const GenerateArgs& args, const DepositionOptions& o
     s["coordination_interior"] = stats_json(interior);
     s["mean_coordination"] = all.mean;
     s["mean_coordination_interior"] = interior.mean;
-    s["files"] = dense ? nlohmann::json{"particles.csv", "contacts.mtx", "connectivity.txt", "summary.json"}
-                       : nlohmann::json{"particles.csv", "contacts.mtx", "summary.json"};
     return s;
 }
 
-void write_packing_files(OutputFolder& folder, const Packing& packing, const ContactGraph& graph, bool dense) {
-    io::write_particles_csv(folder.file("particles.csv"), packing);
-    io::write_contacts_mtx(folder.file("contacts.mtx"), graph);
-    if (dense) io::write_connectivity_txt(folder.file("connectivity.txt"), packing, graph, packing.min_radius() != packing.max_radius());
+std::vector<std::string> write_packing_files(OutputFolder& folder, const Packing& packing, const ContactGraph& graph,
+                                             bool dense, const std::string& format) {
+    std::vector<std::string> names;
+    auto add = [&](const char* name) {
+        names.emplace_back(name);
+        return folder.file(name);
+    };
+    if (format != "npy") {
+        io::write_particles_csv(add("particles.csv"), packing);
+        io::write_contacts_mtx(add("contacts.mtx"), graph);
+    }
+    if (format != "csv") {
+        io::write_particles_npy(add("particles.npy"), packing);
+        io::write_contacts_npy(add("contacts.npy"), graph);
+    }
+    if (dense)
+        io::write_connectivity_txt(add("connectivity.txt"), packing, graph, packing.min_radius() != packing.max_radius());
+    return names;
 }
 
 LoadedPacking load_packing_folder(const std::string& dir_name, std::optional<double> width,
@@ -100,14 +113,21 @@ LoadedPacking load_packing_folder(const std::string& dir_name, std::optional<dou
     }
     if (width) out.packing.box.width = *width;
     if (height) out.packing.box.height = *height;
-    io::read_particles_csv((dir / "particles.csv").string(), out.packing);
-    const fs::path mtx = dir / "contacts.mtx";
+    const fs::path csv = dir / "particles.csv", npy = dir / "particles.npy";
+    if (!fs::exists(csv) && fs::exists(npy))
+        io::read_particles_npy(npy.string(), out.packing);
+    else
+        io::read_particles_csv(csv.string(), out.packing);
+    const fs::path mtx = dir / "contacts.mtx", cnpy = dir / "contacts.npy";
     if (fs::exists(mtx)) {
         out.graph = io::read_contacts_mtx(mtx.string());
         out.has_matrix = true;
         if (out.graph.discs() != out.packing.size())
-            throw InputError(mtx.string() + " has " + std::to_string(out.graph.discs()) + " disc nodes, particles.csv " +
+            throw InputError(mtx.string() + " has " + std::to_string(out.graph.discs()) + " disc nodes, particles " +
                              std::to_string(out.packing.size()) + " discs");
+    } else if (fs::exists(cnpy)) {
+        out.graph = io::read_contacts_npy(cnpy.string(), out.packing.size());
+        out.has_matrix = true;
     }
     return out;
 }

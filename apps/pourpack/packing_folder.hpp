@@ -20,8 +20,11 @@ nlohmann::json make_summary(const GenerateArgs& args, const DepositionOptions& o
 /// Whether connectivity.txt is written: --dense, --no-dense, else while small.
 bool write_dense(const GenerateArgs& args, const ContactGraph& graph);
 
-/// Writes particles.csv, contacts.mtx and (if dense) connectivity.txt.
-void write_packing_files(OutputFolder& folder, const Packing& packing, const ContactGraph& graph, bool dense);
+/// Writes particles.csv and contacts.mtx (format "csv"), particles.npy and
+/// contacts.npy ("npy"), or all four ("both"), and connectivity.txt if dense.
+/// Returns the names written.
+std::vector<std::string> write_packing_files(OutputFolder& folder, const Packing& packing, const ContactGraph& graph,
+                                             bool dense, const std::string& format = "csv");
 
 struct LoadedPacking {
     Packing packing;
@@ -30,8 +33,8 @@ struct LoadedPacking {
     nlohmann::json summary;   ///< null when there is no summary.json
 };
 
-/// Reads a folder: summary.json (if present) for the box, particles.csv, and
-/// contacts.mtx (if present). width/height override or replace the summary's
+/// Reads a folder: summary.json (if present) for the box, particles.csv (or
+/// particles.npy), and contacts.mtx (or contacts.npy) if present. width/height override or replace the summary's
 /// box (a packing from elsewhere); an open top is height = infinity.
 LoadedPacking load_packing_folder(const std::string& dir, std::optional<double> width = {},
                                   std::optional<double> height = {});

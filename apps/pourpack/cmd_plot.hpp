@@ -1,0 +1,22 @@
+// `pourpack plot DIR --what coordination|profile|radius --out FILE`: the plots
+// of a packing folder (from its analysis.json) or of an ensemble folder (from
+// its ensemble.json, pooled, with error bars).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace pourpack::cli {
+
+struct PlotArgs {
+    std::string dir;
+    std::string out;
+    std::string what = "coordination";
+    std::string width_px = "900";
+    std::string bins;  // radius histogram; empty: automatic
+    bool quiet = false;
+};
+void add_plot_options(CLI::App& cmd, PlotArgs& args);
+int run_plot(const PlotArgs& args);
+
+}  // namespace pourpack::cli

@@ -1,0 +1,25 @@
+// `pourpack render DIR --out FILE.png|.svg|.pdf`: the picture of a packing
+// folder; with --frames K, a folder of K snapshots of the filling process and
+// their contact sheet.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace pourpack::cli {
+
+struct RenderArgs {
+    std::string dir;
+    std::string out;
+    std::string color = "none";
+    bool contacts = false;
+    std::string scale;     // empty: the default size rule
+    std::string width_px;  // empty: from the scale
+    std::string frames;    // empty: one picture
+    bool no_legend = false;
+    bool quiet = false;
+};
+void add_render_options(CLI::App& cmd, RenderArgs& args);
+int run_render(const RenderArgs& args);
+
+}  // namespace pourpack::cli

@@ -1,0 +1,99 @@
+#include "scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "cairo_canvas.hpp"
+#include "encode.hpp"
+#include "pourpack/error.hpp"
+#include "pourpack/io.hpp"
+#include "svg_canvas.hpp"
+
+namespace pourpack::render {
+
+namespace detail {
+
+namespace {
+
+constexpr Colour kContactsOnPlain = 0xB2182B;
+constexpr Colour kContactsOnColour = 0x1A1A1A;
+
+void draw_walls(Canvas& c, const Packing& p, const ImageLayout& l) {
+    const double t = 3.0 * l.ui;  // bands just outside the box
+    const double x0 = l.px(0.0), x1 = l.px(l.box_width);
+    const double y_top = l.py(l.box_height), y_bot = l.py(0.0);
+    const bool lid = p.box.has_lid();
+    const double side_top = lid ? y_top - t : y_top;
+    c.wall(x0 - t, y_bot + t / 2.0, x1 + t, y_bot + t / 2.0, t, "floor");
+    c.wall(x0 - t / 2.0, y_bot + t, x0 - t / 2.0, side_top, t, "left");
+    c.wall(x1 + t / 2.0, y_bot + t, x1 + t / 2.0, side_top, t, "right");
+    if (lid) c.wall(x0 - t, y_top - t / 2.0, x1 + t, y_top - t / 2.0, t, "lid");
+}
+
+}  // namespace
+
+void check_graph(const Packing& packing, const ContactGraph& graph, const RenderOptions& o) {
+    const bool needed = o.contacts || o.coloring == Coloring::Coordination || o.coloring == Coloring::Cluster;
+    if (needed && graph.discs() != packing.size())
+        throw InputError("render: the contact graph has " + std::to_string(graph.discs()) + " discs, the packing " +
+                         std::to_string(packing.size()) + " (is contacts.mtx from another packing?)");
+}
+
+void draw_scene(Canvas& c, const Packing& shown, const ContactGraph& graph, const DiscStyle& style,
+                const ImageLayout& l, bool contacts, bool legend) {
+    c.fill_rect(0.0, 0.0, l.width, l.height, kBackground);
+    draw_walls(c, shown, l);
+    const double rmin_px = shown.min_radius() * l.scale;
+    // A thin outline separates touching discs of one colour; on discs of a
+    // pixel or two it would cover the fill, so they get none.
+    const double outline = rmin_px < 1.5 ? 0.0 : std::min(l.ui, std::max(0.4, 0.06 * rmin_px));
+    c.discs({shown, shown.size(), style.colours, l, outline});
+    if (contacts) {
+        const double width = std::clamp(0.16 * rmin_px, 0.4, 1.6 * l.ui);
+        const bool plain = style.legend.kind == Legend::Kind::None;
+        c.contacts({shown, graph, l, width, plain ? kContactsOnPlain : kContactsOnColour, 1.0});
+    }
+    if (legend && l.legend_height > 0) {
+        const double top = std::round(l.box_height * l.scale + 2.0 * l.margin);
+        draw_legend(c, style.legend, l.margin, top, l.box_width * l.scale, l.legend_height - 0.5 * l.margin, l.ui);
+    }
+}
+
+}  // namespace detail
+
+std::vector<Colour> disc_colours(const Packing& packing, const ContactGraph& graph, Coloring coloring) {
+    RenderOptions o;
+    o.coloring = coloring;
+    detail::check_graph(packing, graph, o);
+    return detail::style_discs(packing, graph, detail::colour_scale(packing, o)).colours;
+}
+
+std::string render_image(const Packing& packing, const ContactGraph& graph, const RenderOptions& options,
+                         ImageFormat format) {
+    using namespace detail;
+    check_graph(packing, graph, options);
+    const ImageLayout layout = image_layout(packing, options);
+    const DiscStyle style = style_discs(packing, graph, colour_scale(packing, options));
+    if (format == ImageFormat::Svg) {
+        SvgCanvas canvas(layout.width, layout.height);
+        draw_scene(canvas, packing, graph, style, layout, options.contacts, options.legend);
+        return canvas.finish();
+    }
+    EncodedSurface surface(format, layout.width, layout.height);
+    {
+        ContextPtr cr(cairo_create(surface.surface()));
+        CairoCanvas canvas(cr.get());
+        draw_scene(canvas, packing, graph, style, layout, options.contacts, options.legend);
+        check_cairo(cairo_status(cr.get()), "drawing the packing");
+    }
+    return surface.finish();
+}
+
+void write_image(const Packing& packing, const ContactGraph& graph, const RenderOptions& options,
+                 const std::string& path) {
+    const ImageFormat format = image_format(path);
+    io::write_text_file(path, render_image(packing, graph, options, format));
+}
+
+}  // namespace pourpack::render

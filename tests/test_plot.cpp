@@ -1,0 +1,353 @@
+// Plots of the analysis: the bars and points each figure holds, where they are
+// drawn (checked on decoded PNG pixels), and the `pourpack plot` command.
+#include <cairo.h>
+#include <gtest/gtest.h>
+
+#include "test_support.hpp"
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+#include <string>
+
+#include "pourpack/error.hpp"
+#include "pourpack/io.hpp"
+#include "pourpack/render.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace pourpack;
+using namespace pourpack::render;
+
+namespace {
+
+/// analysis.json as `pourpack analyze` writes it (the keys plot reads).
+json analysis_fixture() {
+    return json::parse(R"({
+      "n": 120, "rmin": 7, "rmax": 7, "zone": 4, "packing_fraction": 0.79,
+      "packing_fraction_interior": 0.81,
+      "coordination": {"count": 100, "mean": 4.0, "std": 0.45, "min": 3, "max": 5,
+                       "histogram": {"3": 10, "4": 80, "5": 10}},
+      "coordination_all": {"count": 120, "mean": 3.8, "std": 0.6, "min": 2, "max": 5,
+                           "histogram": {"2": 15, "3": 15, "4": 80, "5": 10}},
+      "profiles": {"d_lo": [0, 3.5, 7, 10.5], "d_hi": [3.5, 7, 10.5, 14],
+                   "packing_fraction": [0.4, 0.7, 0.85, 0.8],
+                   "mean_coordination": [0, 2.5, 3.9, 4.0],
+                   "count": [0, 12, 20, 18]}
+    })");
+}
+
+json ensemble_fixture() {
+    return json::parse(R"({
+      "runs": 4,
+      "metrics": {"f_mean": {"mean": 3.95, "ci95": 0.02, "std": 0.01, "count": 4},
+                  "packing_fraction_interior": {"mean": 0.81, "ci95": 0.004, "std": 0.003, "count": 4}},
+      "coordination_histogram": {"2": 5, "3": 20, "4": 70, "5": 4, "6": 1},
+      "profiles": {"d_lo": [0, 3.5, 7], "d_hi": [3.5, 7, 10.5],
+                   "packing_fraction": {"mean": [0.4, 0.7, 0.8], "ci95": [0.01, 0.02, 0.01], "runs": [4, 4, 4]},
+                   "mean_coordination": {"mean": [0, 2.6, 3.9], "ci95": [0, 0.1, 0.05], "runs": [0, 4, 4]}},
+      "parameters": {"zone": 4, "distribution": {"radius": "7"}}
+    })");
+}
+
+class Png {
+public:
+    explicit Png(const std::string& bytes) : bytes_(bytes) {
+        surface_ = cairo_image_surface_create_from_png_stream(read, this);
+    }
+    ~Png() { cairo_surface_destroy(surface_); }
+    Png(const Png&) = delete;
+    Png& operator=(const Png&) = delete;
+    bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
+    int width() const { return cairo_image_surface_get_width(surface_); }
+    int height() const { return cairo_image_surface_get_height(surface_); }
+    Colour at(double x, double y) const {
+        const unsigned char* data = cairo_image_surface_get_data(surface_);
+        const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(std::floor(y)) *
+                                                                            cairo_image_surface_get_stride(surface_));
+        return row[static_cast<int>(std::floor(x))] & 0xFFFFFF;
+    }
+
+private:
+    static cairo_status_t read(void* closure, unsigned char* data, unsigned int length) {
+        auto* self = static_cast<Png*>(closure);
+        if (self->pos_ + length > self->bytes_.size()) return CAIRO_STATUS_READ_ERROR;
+        std::memcpy(data, self->bytes_.data() + self->pos_, length);
+        self->pos_ += length;
+        return CAIRO_STATUS_SUCCESS;
+    }
+    std::string bytes_;
+    std::size_t pos_ = 0;
+    cairo_surface_t* surface_ = nullptr;
+};
+
+using pourpack::testing::CliResult;
+using pourpack::testing::slurp;
+
+fs::path scratch(const std::string& name) { return pourpack::testing::scratch("plot", name); }
+CliResult run(const std::string& args) { return pourpack::testing::run_cli("plot", args); }
+
+}  // namespace
+
+// ------------------------------------------------------------------ figures
+
+TEST(PlotFigures, CoordinationHasOneBarPerHistogramEntry) {
+    const Figure f = coordination_figure(analysis_fixture());
+    ASSERT_EQ(f.panels.size(), 1u);
+    const PlotPanel& p = f.panels[0];
+    ASSERT_EQ(p.bars.size(), 3u);
+    EXPECT_DOUBLE_EQ(p.bars[0].x0, 2.6);
+    EXPECT_DOUBLE_EQ(p.bars[0].x1, 3.4);
+    EXPECT_DOUBLE_EQ(p.bars[0].y, 0.1);
+    EXPECT_DOUBLE_EQ(p.bars[1].y, 0.8);
+    EXPECT_DOUBLE_EQ(p.bars[2].y, 0.1);
+    for (const PlotBar& b : p.bars) EXPECT_EQ(b.err, 0.0);
+    ASSERT_EQ(p.guides.size(), 1u);
+    EXPECT_DOUBLE_EQ(p.guides[0].value, 4.0);
+}
+
+TEST(PlotFigures, HistogramKeysAreSortedAsNumbers) {
+    json doc = analysis_fixture();
+    doc["coordination"]["histogram"] = {{"10", 1}, {"9", 1}, {"2", 2}};
+    const Figure f = coordination_figure(doc);
+    ASSERT_EQ(f.panels[0].bars.size(), 3u);
+    EXPECT_DOUBLE_EQ(f.panels[0].bars[0].x0, 1.6);
+    EXPECT_DOUBLE_EQ(f.panels[0].bars[2].x0, 9.6);
+}
+
+TEST(PlotFigures, EnsembleCoordinationIsPooledWithErrorBars) {
+    const Figure f = coordination_figure(ensemble_fixture());
+    const PlotPanel& p = f.panels[0];
+    ASSERT_EQ(p.bars.size(), 5u);
+    double total = 0.0;
+    for (const PlotBar& b : p.bars) {
+        total += b.y;
+        EXPECT_GT(b.err, 0.0);
+    }
+    EXPECT_NEAR(total, 1.0, 1e-12);
+    EXPECT_NEAR(p.bars[2].err, 1.96 * std::sqrt(0.7 * 0.3 / 100.0), 1e-12);
+}
+
+TEST(PlotFigures, ProfileHasTwoPanelsAndSkipsEmptyCoordinationBins) {
+    const Figure f = profile_figure(analysis_fixture());
+    ASSERT_EQ(f.panels.size(), 2u);
+    EXPECT_TRUE(f.share_x);
+    const PlotSeries& eta = f.panels[0].series.at(0);
+    const PlotSeries& z = f.panels[1].series.at(0);
+    EXPECT_EQ(eta.y.size(), 4u);
+    EXPECT_EQ(z.y.size(), 3u);  // the first band holds no disc centre
+    EXPECT_DOUBLE_EQ(eta.x[0], 1.75);
+    EXPECT_TRUE(eta.err.empty());
+    // Guides: the interior value and the boundary zone, 4 Rmax = 28.
+    ASSERT_EQ(f.panels[0].guides.size(), 2u);
+    EXPECT_DOUBLE_EQ(f.panels[0].guides[0].value, 0.81);
+    EXPECT_DOUBLE_EQ(f.panels[0].guides[1].value, 28.0);
+}
+
+TEST(PlotFigures, EnsembleProfileCarriesConfidenceIntervals) {
+    json doc = ensemble_fixture();
+    doc["parameters"]["rmax"] = 7.0;  // as `pourpack plot` adds it
+    const Figure f = profile_figure(doc);
+    ASSERT_EQ(f.panels.size(), 2u);
+    const PlotSeries& eta = f.panels[0].series.at(0);
+    EXPECT_EQ(eta.y.size(), 3u);
+    ASSERT_EQ(eta.err.size(), 3u);
+    EXPECT_DOUBLE_EQ(eta.err[1], 0.02);
+    EXPECT_EQ(f.panels[1].series.at(0).y.size(), 2u);  // no run had a disc in the first band
+    EXPECT_DOUBLE_EQ(f.panels[0].guides.back().value, 28.0);
+}
+
+TEST(PlotFigures, RadiusHistogramOfAContinuousDistributionWithExpectedCounts) {
+    const RadiusDistribution d = RadiusDistribution::uniform(3.0, 7.0);
+    std::vector<double> radii;
+    for (int i = 0; i < 400; ++i) radii.push_back(3.0 + 4.0 * (i + 0.5) / 400.0);
+    const Figure f = radius_figure(radii, &d, "uniform:3:7", 8);
+    const PlotPanel& p = f.panels.at(0);
+    ASSERT_EQ(p.bars.size(), 8u);
+    double sum = 0.0;
+    for (const PlotBar& b : p.bars) {
+        sum += b.y;
+        EXPECT_DOUBLE_EQ(b.y, 50.0);
+        EXPECT_NEAR(b.x1 - b.x0, 0.5, 1e-12);
+    }
+    EXPECT_DOUBLE_EQ(sum, 400.0);
+    ASSERT_EQ(p.series.size(), 1u);
+    ASSERT_EQ(p.series[0].y.size(), 8u);
+    for (double e : p.series[0].y) EXPECT_NEAR(e, 50.0, 1e-9);
+    EXPECT_EQ(radius_figure(radii, &d, "uniform:3:7").panels[0].bars.size(), 20u);  // round(sqrt 400)
+}
+
+TEST(PlotFigures, RadiusHistogramOfAMixtureHasOneBarPerRadius) {
+    const RadiusDistribution d = RadiusDistribution::mixture({3.5, 7.0}, {0.7, 0.3});
+    std::vector<double> radii(70, 3.5);
+    radii.insert(radii.end(), 30, 7.0);
+    const Figure f = radius_figure(radii, &d, d.describe());
+    const PlotPanel& p = f.panels.at(0);
+    ASSERT_EQ(p.bars.size(), 2u);
+    EXPECT_DOUBLE_EQ(p.bars[0].y, 70.0);
+    EXPECT_DOUBLE_EQ(p.bars[1].y, 30.0);
+    ASSERT_EQ(p.series.at(0).y.size(), 2u);
+    EXPECT_NEAR(p.series[0].y[0], 70.0, 1e-9);
+    EXPECT_NEAR(p.series[0].y[1], 30.0, 1e-9);
+    // Pooled over runs: Poisson error bars.
+    const Figure pooled = radius_figure(radii, &d, d.describe(), 0, 5);
+    EXPECT_NEAR(pooled.panels[0].bars[0].err, 1.96 * std::sqrt(70.0), 1e-12);
+}
+
+TEST(PlotFigures, MalformedInputIsAnInputError) {
+    EXPECT_THROW(coordination_figure(json::object()), InputError);
+    EXPECT_THROW(coordination_figure(json::parse(R"({"coordination": {"histogram": {"x": 1}}})")), InputError);
+    EXPECT_THROW(coordination_figure(json::parse(R"({"coordination": {"histogram": {}}})")), InputError);
+    EXPECT_THROW(profile_figure(json::parse(R"({"profiles": {"d_lo": [1], "d_hi": []}})")), InputError);
+    EXPECT_THROW(radius_figure({}, nullptr, ""), InputError);
+    EXPECT_THROW(parse_plot_kind("pie"), InputError);
+    EXPECT_EQ(parse_plot_kind("profile"), PlotKind::Profile);
+}
+
+// ------------------------------------------------------------------ drawing
+
+TEST(PlotDrawing, GeometryPlacesBarsProportionallyInsideTheArea) {
+    const Figure f = coordination_figure(analysis_fixture());
+    const auto g = figure_geometry(f, 900, figure_height(f, 900));
+    ASSERT_EQ(g.size(), 1u);
+    ASSERT_EQ(g[0].bars.size(), 3u);
+    const PlotRect& a = g[0].area;
+    for (const PlotRect& b : g[0].bars) {
+        EXPECT_GE(b.x, a.x);
+        EXPECT_LE(b.x + b.w, a.x + a.w + 1e-9);
+        EXPECT_NEAR(b.y + b.h, a.y + a.h, 1e-9);  // bars stand on the x axis
+    }
+    EXPECT_NEAR(g[0].bars[1].h / g[0].bars[0].h, 8.0, 1e-9);
+    EXPECT_NEAR(g[0].bars[0].w, g[0].bars[2].w, 1e-9);
+}
+
+TEST(PlotDrawing, ALegendThatMeetsTheTitleGetsALineOfItsOwn) {
+    Figure f = coordination_figure(analysis_fixture());
+    const double short_top = figure_geometry(f, 900, 600)[0].area.y;
+    f.panels[0].title = std::string(90, 'x');
+    const auto g = figure_geometry(f, 900, 600);
+    EXPECT_GT(g[0].area.y, short_top);
+    EXPECT_EQ(g[0].bars.size(), 3u);
+}
+
+TEST(PlotDrawing, PngHasTheSizeAndTheBarColourWhereTheGeometrySays) {
+    const Figure f = coordination_figure(analysis_fixture());
+    const int h = figure_height(f, 900);
+    const Png png(render_figure(f, ImageFormat::Png, 900));
+    ASSERT_TRUE(png.ok());
+    EXPECT_EQ(png.width(), 900);
+    EXPECT_EQ(png.height(), h);
+    const auto g = figure_geometry(f, 900, h);
+    const PlotPanel& p = f.panels[0];
+    for (std::size_t i : {0u, 2u}) {  // bars 3 and 5, away from the mean's dashed line
+        const PlotRect& b = g[0].bars[i];
+        char want[16], got[16];
+        std::snprintf(want, sizeof want, "#%06x", p.bar_colour);
+        std::snprintf(got, sizeof got, "#%06x", png.at(b.x + b.w / 2, b.y + b.h / 2));
+        EXPECT_STREQ(got, want) << "bar " << i;
+    }
+    // Between two bars, just above the axis: background.
+    const double gap = 0.5 * (g[0].bars[0].x + g[0].bars[0].w + g[0].bars[1].x);
+    EXPECT_EQ(png.at(gap, g[0].area.y + g[0].area.h - 5.0), kBackground);
+}
+
+TEST(PlotDrawing, SvgAndPdfAreVectorDocuments) {
+    const Figure f = profile_figure(analysis_fixture());
+    const std::string svg = render_figure(f, ImageFormat::Svg, 700);
+    EXPECT_NE(svg.find("<svg"), std::string::npos);
+    const std::string pdf = render_figure(f, ImageFormat::Pdf, 700);
+    EXPECT_EQ(pdf.substr(0, 5), "%PDF-");
+    EXPECT_THROW(render_figure(f, ImageFormat::Png, 50), InputError);
+}
+
+// ------------------------------------------------------------------ command line
+
+class PlotCli : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir_ = scratch("packing");
+        const CliResult r =
+            run("generate --width 200 --height 150 --radius 3:7 --seed 2 --quiet --out " + dir_.string());
+        ASSERT_EQ(r.status, 0) << r.err;
+    }
+    static fs::path dir_;
+};
+fs::path PlotCli::dir_;
+
+TEST_F(PlotCli, WithoutAnalysisJsonItAsksForAnalyze) {
+    const fs::path out = scratch("coord.png");
+    const CliResult r = run("plot " + dir_.string() + " --what coordination --out " + out.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("pourpack analyze"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(PlotCli, PlotsEachKindFromAFolder) {
+    const fs::path d = scratch("with-analysis");
+    fs::copy(dir_, d);
+    io::write_text_file((d / "analysis.json").string(), analysis_fixture().dump());
+    for (const char* what : {"coordination", "profile", "radius"}) {
+        const fs::path out = scratch(std::string(what) + ".png");
+        const CliResult r = run("plot " + d.string() + " --what " + what + " --out " + out.string());
+        ASSERT_EQ(r.status, 0) << what << ": " << r.err;
+        const Png png(slurp(out));
+        ASSERT_TRUE(png.ok()) << what;
+        EXPECT_EQ(png.width(), 900) << what;
+    }
+    const fs::path svg = scratch("radius.svg");
+    ASSERT_EQ(run("plot " + d.string() + " --what radius --bins 12 --width-px 640 --out " + svg.string()).status, 0);
+    EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
+}
+
+TEST_F(PlotCli, AnalyzeThenPlot) {
+    const fs::path d = scratch("analyzed");
+    fs::copy(dir_, d);
+    const CliResult a = run("analyze " + d.string());
+    ASSERT_EQ(a.status, 0) << a.err;
+    const fs::path out = scratch("profile.png");
+    const CliResult r = run("plot " + d.string() + " --what profile --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(Png(slurp(out)).ok());
+}
+
+TEST_F(PlotCli, EnsembleFolderPlotsPooledResults) {
+    const fs::path d = scratch("ensemble");
+    fs::create_directories(d);
+    io::write_text_file((d / "ensemble.json").string(), ensemble_fixture().dump());
+    for (const char* what : {"coordination", "profile"}) {
+        const fs::path out = scratch(std::string("ens-") + what + ".png");
+        const CliResult r = run("plot " + d.string() + " --what " + what + " --out " + out.string());
+        ASSERT_EQ(r.status, 0) << what << ": " << r.err;
+        EXPECT_TRUE(Png(slurp(out)).ok());
+    }
+    const CliResult radius = run("plot " + d.string() + " --what radius --out " + scratch("ens-r.png").string());
+    EXPECT_EQ(radius.status, 2);  // no runs kept
+    EXPECT_NE(radius.err.find("--keep"), std::string::npos) << radius.err;
+}
+
+TEST_F(PlotCli, BadOptionsExitTwoNamingTheValue) {
+    const fs::path out = scratch("bad.png");
+    struct Case {
+        std::string args, needle;
+    };
+    const Case cases[] = {
+        {"--what pie", "pie"},
+        {"--what radius --width-px 12", "12"},
+        {"--what radius --bins 0", "--bins"},
+    };
+    for (const Case& c : cases) {
+        const CliResult r = run("plot " + dir_.string() + " " + c.args + " --out " + out.string());
+        EXPECT_EQ(r.status, 2) << c.args;
+        EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << ": " << r.err;
+        EXPECT_FALSE(fs::exists(out));
+    }
+    const CliResult ext = run("plot " + dir_.string() + " --what radius --out " + scratch("r.gif").string());
+    EXPECT_EQ(ext.status, 2);
+}
