@@ -221,3 +221,12 @@ TEST(Cli, EnsembleAndPaperRejectBadCountsAndWriteTheirFiles) {
     EXPECT_NE(md.find("| 1358 |"), std::string::npos);
     for (const char* c : {"mono", "poly", "bidisperse"}) EXPECT_TRUE(fs::exists(p / c / "ensemble.json")) << c;
 }
+
+TEST(Cli, ARunTooBigForMemoryIsRefusedUpFront) {
+    const fs::path d = scratch("huge");
+    const Result r = run("generate --width 1e6 --radius 1 --count 2000000000 --out " + d.string());
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("too big for memory"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("2000000000"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(d));
+}

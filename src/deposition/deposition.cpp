@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -93,10 +94,12 @@ void check_options(const DepositionOptions& o) {
     }
     const double need = discs * kBytesPerDisc;
     const double have = physical_memory_bytes();
-    if (have > 0.0 && need > 0.8 * have)
-        throw InputError("run too big for memory: up to " + num(std::round(discs)) + " discs need about " +
-                         num(std::round(need / 1e9 * 10) / 10) + " GB, this machine has " +
-                         num(std::round(have / 1e9 * 10) / 10) + " GB");
+    if (have > 0.0 && need > 0.8 * have) {
+        char msg[160];
+        std::snprintf(msg, sizeof msg, "run too big for memory: up to %.0f discs need about %.1f GB, this machine has %.1f GB",
+                      discs, need / 1e9, have / 1e9);
+        throw InputError(msg);
+    }
 }
 
 Deposition::Deposition(DepositionOptions options) : options_(std::move(options)) {
