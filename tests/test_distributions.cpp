@@ -18,6 +18,7 @@
 #include "pourpack/distribution.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/random.hpp"
+#include "test_support.hpp"
 
 using pourpack::FractionBasis;
 using pourpack::InputError;
@@ -105,18 +106,7 @@ std::vector<Named> all_kinds() {
     };
 }
 
-// Runs f and checks that it throws InputError whose message contains every
-// one of the given pieces.
-void expect_input_error(const std::function<void()>& f, const std::vector<std::string>& pieces) {
-    try {
-        f();
-        ADD_FAILURE() << "no InputError thrown; expected a message with '" << pieces.front() << "'";
-    } catch (const InputError& e) {
-        const std::string msg = e.what();
-        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-        for (const auto& p : pieces) EXPECT_NE(msg.find(p), std::string::npos) << "message: " << msg << "\nlacks: " << p;
-    }
-}
+using pourpack::testing::expect_input_error;
 
 class TempFile {
 public:

@@ -24,6 +24,7 @@
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/error.hpp"
+#include "test_support.hpp"
 #include "pourpack/npy.hpp"
 #include "pourpack/random.hpp"
 
@@ -32,67 +33,13 @@ using namespace pourpack;
 
 namespace {
 
-class TempDir {
-public:
-    TempDir() {
-        static int counter = 0;
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        std::string name = "pourpack_test_npy_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
-        if (info != nullptr) name += std::string("_") + info->name();
-        for (char& c : name)
-            if (c == '/') c = '_';
-        path_ = fs::temp_directory_path() / name;
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    std::string file(const std::string& name) const { return (path_ / name).string(); }
-
-    std::vector<std::string> listing() const {
-        std::vector<std::string> names;
-        for (const auto& e : fs::directory_iterator(path_)) names.push_back(e.path().filename().string());
-        std::sort(names.begin(), names.end());
-        return names;
-    }
-
-private:
-    fs::path path_;
+struct TempDir : pourpack::testing::TempDir {
+    TempDir() : pourpack::testing::TempDir("npy") {}
 };
-
-std::string slurp(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void spit(const std::string& path, const std::string& bytes) {
-    std::ofstream out(path, std::ios::binary);
-    out << bytes;
-}
-
-void expect_input_error(const std::function<void()>& f, const std::vector<std::string>& needles) {
-    try {
-        f();
-        ADD_FAILURE() << "no InputError thrown";
-    } catch (const InputError& e) {
-        const std::string what = e.what();
-        for (const auto& needle : needles)
-            EXPECT_NE(what.find(needle), std::string::npos) << "message '" << what << "' lacks '" << needle << "'";
-    } catch (const std::exception& e) {
-        ADD_FAILURE() << "wrong exception type: " << e.what();
-    }
-}
-
-bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-    if (a.size() != b.size()) return false;
-    for (std::size_t i = 0; i < a.size(); ++i)
-        if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
-    return true;
-}
+using pourpack::testing::expect_input_error;
+using pourpack::testing::same_bits;
+using pourpack::testing::slurp;
+using pourpack::testing::spit;
 
 // Little-endian encodings, written out byte by byte (independent of the
 // writer's code path).

@@ -1,15 +1,24 @@
 // Helpers shared by the test suites that work with files and the `pourpack`
-// program: read a file, a fresh scratch folder, run the CLI.
+// program: read and write files, temporary folders, run the CLI, expect an
+// InputError, compare doubles bit for bit.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include "pourpack/error.hpp"
 
 namespace pourpack::testing {
 
@@ -42,6 +51,69 @@ inline CliResult run_cli(const std::string& suite, const std::string& args) {
                             (io / "err").string() + " </dev/null";
     const int raw = std::system(cmd.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(io / "err"), slurp(io / "out")};
+}
+
+inline void spit(const std::filesystem::path& p, const std::string& bytes) {
+    std::ofstream out(p, std::ios::binary);
+    out << bytes;
+}
+
+/// A folder of its own for the running test, removed at the end.
+class TempDir {
+public:
+    explicit TempDir(const std::string& suite) {
+        static int counter = 0;
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        std::string name = "pourpack_test_" + suite + "_" + std::to_string(::getpid()) + "_" + std::to_string(counter++);
+        if (info != nullptr) name += std::string("_") + info->name();
+        std::replace(name.begin(), name.end(), '/', '_');
+        path_ = std::filesystem::temp_directory_path() / name;
+        std::filesystem::remove_all(path_);
+        std::filesystem::create_directories(path_);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+    const std::filesystem::path& path() const { return path_; }
+
+    /// Names of everything in the folder, sorted.
+    std::vector<std::string> listing() const {
+        std::vector<std::string> names;
+        for (const auto& e : std::filesystem::directory_iterator(path_)) names.push_back(e.path().filename().string());
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
+private:
+    std::filesystem::path path_;
+};
+
+/// Runs `f`, expects an InputError with a one-line message that contains
+/// every `needle`.
+inline void expect_input_error(const std::function<void()>& f, const std::vector<std::string>& needles) {
+    try {
+        f();
+        ADD_FAILURE() << "no InputError thrown" << (needles.empty() ? "" : "; expected a message with '" + needles.front() + "'");
+    } catch (const InputError& e) {
+        const std::string what = e.what();
+        EXPECT_EQ(what.find('\n'), std::string::npos) << "not one line: " << what;
+        for (const auto& needle : needles)
+            EXPECT_NE(what.find(needle), std::string::npos) << "message '" << what << "' lacks '" << needle << "'";
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << "wrong exception type: " << e.what();
+    }
+}
+
+inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+        if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+    return true;
 }
 
 }  // namespace pourpack::testing
