@@ -3,7 +3,10 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "cmd_percolate.hpp"
 #include "cmd_plot.hpp"
@@ -18,38 +21,36 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", pourpack::version);
     app.require_subcommand(1);
 
+    // Each command: its options on a subcommand, and the function that runs it.
+    std::vector<std::pair<CLI::App*, std::function<int()>>> commands;
+    auto add = [&](const char* name, const char* help, auto& args, auto add_options, auto run) {
+        CLI::App* cmd = app.add_subcommand(name, help);
+        add_options(*cmd, args);
+        commands.emplace_back(cmd, [&args, run] { return run(args); });
+    };
     GenerateArgs generate;
-    CLI::App* gen = app.add_subcommand("generate", "pour discs into a box and write the packing and its contacts");
-    add_generate_options(*gen, generate);
-
     ValidateArgs validate;
-    CLI::App* val = app.add_subcommand("validate", "check every invariant of a packing folder (exit 0 when all hold)");
-    add_validate_options(*val, validate);
-
     AnalyzeArgs analyze;
-    CLI::App* ana = app.add_subcommand("analyze", "packing fraction, coordination statistics and boundary profiles of a folder");
-    add_analyze_options(*ana, analyze);
-
     EnsembleArgs ensemble;
-    CLI::App* ens = app.add_subcommand("ensemble", "many independent packings in parallel, with pooled statistics");
-    add_ensemble_options(*ens, ensemble);
-
     PaperArgs paper;
-    CLI::App* pap = app.add_subcommand("paper", "reproduce the paper's table (20 structures of its three cases)");
-    add_paper_options(*pap, paper);
-
     RenderArgs render;
-    CLI::App* ren = app.add_subcommand("render", "picture of a packing folder (PNG, SVG, PDF), or the filling process");
-    add_render_options(*ren, render);
-
     PlotArgs plot;
-    CLI::App* plo = app.add_subcommand("plot", "plots of a packing or ensemble folder: coordination, profile, radius");
-    add_plot_options(*plo, plot);
-
     PercolateArgs percolate;
-    CLI::App* perc = app.add_subcommand(
-        "percolate", "site/bond percolation on a contact network (Newman-Ziff): thresholds, curves, clusters, fractal dimension");
-    add_percolate_options(*perc, percolate);
+    add("generate", "pour discs into a box and write the packing and its contacts", generate, add_generate_options,
+        run_generate);
+    add("validate", "check every invariant of a packing folder (exit 0 when all hold)", validate, add_validate_options,
+        run_validate);
+    add("analyze", "packing fraction, coordination statistics and boundary profiles of a folder", analyze,
+        add_analyze_options, run_analyze);
+    add("ensemble", "many independent packings in parallel, with pooled statistics", ensemble, add_ensemble_options,
+        run_ensemble);
+    add("paper", "reproduce the paper's table (20 structures of its three cases)", paper, add_paper_options, run_paper);
+    add("render", "picture of a packing folder (PNG, SVG, PDF), or the filling process", render, add_render_options,
+        run_render);
+    add("plot", "plots of a packing or ensemble folder: coordination, profile, radius", plot, add_plot_options, run_plot);
+    add("percolate",
+        "site/bond percolation on a contact network (Newman-Ziff): thresholds, curves, clusters, fractal dimension",
+        percolate, add_percolate_options, run_percolate);
 
     try {
         app.parse(argc, argv);
@@ -64,14 +65,8 @@ int main(int argc, char** argv) {
         return 2;
     }
     try {
-        if (gen->parsed()) return run_generate(generate);
-        if (val->parsed()) return run_validate(validate);
-        if (ana->parsed()) return run_analyze(analyze);
-        if (ens->parsed()) return run_ensemble(ensemble);
-        if (pap->parsed()) return run_paper(paper);
-        if (perc->parsed()) return run_percolate(percolate);
-        if (ren->parsed()) return run_render(render);
-        if (plo->parsed()) return run_plot(plot);
+        for (const auto& [cmd, run] : commands)
+            if (cmd->parsed()) return run();
     } catch (const pourpack::InputError& e) {
         std::fprintf(stderr, "pourpack: %s\n", e.what());
         return 2;
