@@ -26,6 +26,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(pourpack
   src/packing.cpp
+  src/memory/huge_pages.cpp
   src/distributions/radius_distribution.cpp
   src/distributions/sieve_file.cpp
   src/distributions/normal_quantile.cpp

@@ -3,7 +3,17 @@
 #include <algorithm>
 #include <numbers>
 
+#include "memory/huge_pages.hpp"
+
 namespace pourpack {
+
+void Packing::reserve(std::size_t n) {
+    for (std::vector<double>* v : {&x, &y, &r}) {
+        const bool fresh = v->capacity() < n;
+        v->reserve(n);
+        if (fresh) detail::advise_huge_pages(v->data(), n * sizeof(double));
+    }
+}
 
 double Packing::max_radius() const noexcept {
     return r.empty() ? 0.0 : *std::max_element(r.begin(), r.end());

@@ -18,11 +18,8 @@ struct Packing {
 
     std::size_t size() const noexcept { return r.size(); }
 
-    void reserve(std::size_t n) {
-        x.reserve(n);
-        y.reserve(n);
-        r.reserve(n);
-    }
+    /// Room for n discs (large arrays are asked to be on huge pages).
+    void reserve(std::size_t n);
 
     void push_back(double xi, double yi, double ri) {
         x.push_back(xi);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "geometry/circle_intersection.hpp"
 #include "geometry/support.hpp"
@@ -24,7 +25,12 @@ ExactEngine::ExactEngine(const Container& box, double rmax, const DepositionOpti
 
 void ExactEngine::reserve(std::size_t n) {
     discs_.reserve(n);
-    grid_.reserve(n);
+    // Rows for n discs of the largest size at a packing fraction of 1/2 at
+    // least: an upper estimate, reserved (not touched) up front so the cell
+    // array is not copied as the pile grows.
+    const double height = static_cast<double>(n) * std::numbers::pi * rmax_ * rmax_ / (0.5 * box_.width);
+    const double rows = std::min(height, box_.height) / grid_.cell() + 2.0;
+    grid_.reserve(n, static_cast<std::size_t>(std::min(rows, 1e12)));
 }
 
 void ExactEngine::insert(double x, double y, double r) {
@@ -45,25 +51,27 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
     const std::int64_t c1 = grid_.column_of(x + reach);
     std::int64_t row = grid_.top_row(c0, c1);
     if (row < 0) return best;
-    const bool from_top = from_y == kInf;
-    if (!from_top) row = std::min(row, grid_.row_of(from_y));
+    // A fall from the top has from_y = +inf, for which every from_y test
+    // below passes: one code path.
+    if (from_y != kInf) row = std::min(row, grid_.row_of(from_y));
     const double cell = grid_.cell();
+    const double below = from_y - tol_, cap = from_y + tol_;
+    const Disc* const discs = discs_.data();
     for (; row >= 0; --row) {
         if (best.y >= static_cast<double>(row + 1) * cell + reach + tol_) break;
         grid_.for_each(c0, c1, row, row, [&](std::int32_t id) {
-            const Disc& d = discs_[static_cast<std::size_t>(id)];
+            const Disc& d = discs[id];
             const double dx = d.x - x;
             const double s = rho + d.rho;
             if (std::abs(dx) > s + tol_) return;
             near.add(id);  // may touch the landing point, even side-on
-            if (std::abs(dx) >= s) return;
-            if (!from_top && d.y >= from_y - tol_) return;
-            double h = d.y + std::sqrt(s * s - dx * dx);
-            if (!from_top) {
-                if (h > from_y + tol_) return;  // would already overlap: not in the way
-                h = std::min(h, from_y);
-            }
-            if (h > best.y) best = {id, h};
+            // Met from above: centre below the start, not side-on, and not
+            // already overlapping at the start (h <= from_y). Branch-free.
+            const double top = d.y + std::sqrt(std::max(s * s - dx * dx, 0.0));
+            const double h = std::min(top, from_y);
+            const bool hit = (std::abs(dx) < s) & (d.y < below) & (top <= cap) & (h > best.y);
+            best.y = hit ? h : best.y;
+            best.id = hit ? id : best.id;
         });
     }
     return best;
@@ -96,31 +104,43 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
     const double reach = r + rmax_;
     const double xa = std::min(p0.x, c.x + dir * d), xb = std::max(p0.x, c.x + dir * d);
     const std::int64_t c0 = grid_.column_of(xa - reach), c1 = grid_.column_of(xb + reach);
-    if (grid_.top_row(c0, c1) < 0) return best;
-    const std::int64_t r0 = grid_.row_of(c.y - reach), r1 = grid_.row_of(p0.y + reach);
-    const double ya = c.y, yb = p0.y;
+    // Rows above the column tops are empty: stop at the highest occupied one.
+    const std::int64_t top = grid_.top_row(c0, c1);
+    if (top < 0) return best;
+    const std::int64_t r0 = grid_.row_of(c.y - reach), r1 = std::min(top, grid_.row_of(p0.y + reach));
+    // Only a disc within rho + Rmax of the arc's bounding box can stop it
+    // (one branch: the four tests are unpredictable), then only one in the
+    // annulus around the pivot.
+    const double bx0 = xa - rho - rmax_ - tol_, bx1 = xb + rho + rmax_ + tol_;
+    const double by0 = c.y - rho - rmax_ - tol_, by1 = p0.y + rho + rmax_ + tol_;
+    const Disc* const discs = discs_.data();
+    const double inv_d = 1.0 / d;
+    const double y_cap = p0.y + tol_;
+    double best_x = best.at.x, best_y = best.at.y;
+    std::int32_t best_id = -1;
     grid_.for_each(c0, c1, r0, r1, [&](std::int32_t id) {
-        if (id == pivot) return;
-        const Disc& qd = discs_[static_cast<std::size_t>(id)];
+        const Disc& qd = discs[id];
         const Vec2 q{qd.x, qd.y};
+        const bool outside = (q.x < bx0) | (q.x > bx1) | (q.y < by0) | (q.y > by1) | (id == pivot);
+        if (outside) return;
         const double dq = rho + qd.rho;
-        // Only a disc within dq of the arc can stop it: the arc's bounding box
-        // widened by dq, then the annulus around the pivot.
-        if (q.x < xa - dq - tol_ || q.x > xb + dq + tol_ || q.y < ya - dq - tol_ || q.y > yb + dq + tol_) return;
         const double reach_q = d + dq + tol_;
         if (norm2(q - c) > reach_q * reach_q) return;
         near.add(id);
-        Vec2 pts[2];
-        const int k = intersect_circles(c, d, q, dq, pts);
-        for (int j = 0; j < k; ++j) {
-            const Vec2 at = pts[j];
-            if (at.y <= best.at.y || at.y > p0.y + tol_ || dir * (at.x - c.x) < 0.0) continue;
-            const Vec2 n = (1.0 / d) * (at - c);
-            // Only a crossing where the motion enters q's contact circle stops the roll.
-            if (dot(q - at, roll_tangent(n, dir)) <= 1e-12 * dq) continue;
-            best = {RollEnd::Disc, id, {at.x, std::min(at.y, p0.y)}};
-        }
+        Vec2 at;
+        const bool meets = entry_point(c, d, q, dq, dir, at);
+        // The entry stops the roll if it is on the arc (below p0, on the side
+        // of motion), earlier (higher) than the best so far, and not a grazing
+        // touch. Evaluated without branches, like the update: the outcome is
+        // unpredictable, and this way successive candidates overlap.
+        const Vec2 n = inv_d * (at - c);
+        const bool hit = meets & (at.y > best_y) & (at.y <= y_cap) & (dir * (at.x - c.x) >= 0.0) &
+                         (dot(q - at, roll_tangent(n, dir)) > 1e-12 * dq);
+        best_x = hit ? at.x : best_x;
+        best_y = hit ? std::min(at.y, p0.y) : best_y;
+        best_id = hit ? id : best_id;
     });
+    if (best_id >= 0) best = {RollEnd::Disc, best_id, {best_x, best_y}};
     return best;
 }
 
@@ -129,16 +149,21 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
 ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, const Near& near) const {
     ContactSet cs;
     cs.floor = p.y - r <= tol_;
-    if (p.x - r <= tol_) cs.items[cs.count++] = {kLeftWall, {1.0, 0.0}};
-    if (box_.width - p.x - r <= tol_) cs.items[cs.count++] = {kRightWall, {-1.0, 0.0}};
+    if (p.x - r <= tol_) cs.add(kLeftWall, {1.0, 0.0});
+    if (box_.width - p.x - r <= tol_) cs.add(kRightWall, {-1.0, 0.0});
     auto consider = [&](std::int32_t id) {
         const Disc& d = discs_[static_cast<std::size_t>(id)];
         const Vec2 v = p - Vec2{d.x, d.y};
         const double s = rho + d.rho + tol_;
         const double v2 = norm2(v);
-        if (v2 > s * s || cs.count >= kMaxContacts) return;
-        const double len = std::sqrt(v2);
-        cs.items[cs.count++] = {id, len > 0.0 ? (1.0 / len) * v : Vec2{0.0, 1.0}};
+        // In contact |v| = rho + d.rho to within tol, so v / (rho + d.rho) is the
+        // unit normal to 1e-10 (no square root): the stability rule and the
+        // choice of roll only use its signs and its direction. Written before
+        // the test decides whether it counts (the arrays have a spare slot).
+        const Vec2 n = v2 > 0.0 ? (1.0 / (rho + d.rho)) * v : Vec2{0.0, 1.0};
+        cs.ids[cs.count] = id;
+        cs.normals[cs.count] = {n.x, n.y};
+        cs.count += (v2 <= s * s) & (cs.count < kMaxContacts);
     };
     if (!near.overflow) {
         for (int k = 0; k < near.count; ++k) consider(near.ids[k]);
@@ -152,10 +177,7 @@ ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, c
 }
 
 bool ExactEngine::supported(const ContactSet& cs) const {
-    if (cs.floor) return true;
-    Normal normals[kMaxContacts];
-    for (int i = 0; i < cs.count; ++i) normals[i] = {cs.items[i].normal.x, cs.items[i].normal.y};
-    return is_supported(normals, static_cast<std::size_t>(cs.count));
+    return cs.floor || is_supported(cs.normals, static_cast<std::size_t>(cs.count));
 }
 
 // The way an unsupported disc moves on: roll around the disc it just met if
@@ -166,17 +188,18 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
                                                SplitMix64& coins) const {
     auto free_of_others = [&](Vec2 t, int skip) {
         for (int k = 0; k < cs.count; ++k)
-            if (k != skip && dot(t, cs.items[k].normal) < -1e-12) return false;
+            if (k != skip && dot(t, cs.normal(k)) < -1e-12) return false;
         return true;
     };
     auto try_pivot = [&](int k, Motion& m) {
-        const Contact& c = cs.items[k];
-        if (c.id < 0 || c.normal.y <= 0.0) return false;
+        const std::int32_t id = cs.ids[k];
+        const Vec2 normal = cs.normal(k);
+        if (id < 0 || normal.y <= 0.0) return false;
         int dirs[2];
         int nd = 1;
-        if (c.normal.x > 0.0) {
+        if (normal.x > 0.0) {
             dirs[0] = 1;
-        } else if (c.normal.x < 0.0) {
+        } else if (normal.x < 0.0) {
             dirs[0] = -1;
         } else {
             dirs[0] = coins.coin() ? 1 : -1;
@@ -184,8 +207,8 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
             nd = 2;
         }
         for (int j = 0; j < nd; ++j) {
-            if (free_of_others(roll_tangent(c.normal, dirs[j]), k)) {
-                m = {Motion::Roll, c.id, dirs[j]};
+            if (free_of_others(roll_tangent(normal, dirs[j]), k)) {
+                m = {Motion::Roll, id, dirs[j]};
                 return true;
             }
         }
@@ -193,12 +216,12 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
     };
     Motion m;
     for (int k = 0; k < cs.count; ++k)
-        if (cs.items[k].id == preferred && try_pivot(k, m)) return m;
+        if (cs.ids[k] == preferred && try_pivot(k, m)) return m;
     for (int k = cs.count - 1; k >= 0; --k)
-        if (cs.items[k].id != preferred && try_pivot(k, m)) return m;
+        if (cs.ids[k] != preferred && try_pivot(k, m)) return m;
     bool nothing_below = true;
     for (int k = 0; k < cs.count; ++k)
-        if (cs.items[k].id >= 0 && discs_[static_cast<std::size_t>(cs.items[k].id)].y < p.y - tol_) nothing_below = false;
+        if (cs.ids[k] >= 0 && discs_[static_cast<std::size_t>(cs.ids[k])].y < p.y - tol_) nothing_below = false;
     if (nothing_below) m.kind = Motion::Fall;
     return m;
 }

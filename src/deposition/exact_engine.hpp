@@ -15,7 +15,9 @@
 
 #include "deposition/engine.hpp"
 #include "deposition/growing_grid.hpp"
+#include "geometry/support.hpp"
 #include "geometry/vec2.hpp"
+#include "memory/huge_pages.hpp"
 
 namespace pourpack::detail {
 
@@ -36,14 +38,21 @@ private:
     static constexpr std::int32_t kLeftWall = -2;
     static constexpr std::int32_t kRightWall = -3;
 
-    struct Contact {
-        std::int32_t id;
-        Vec2 normal;  // unit, from the partner towards the disc centre
-    };
+    /// The contacts of a disc at one point: partner ids and contact normals
+    /// (from the partner towards the disc centre), as two arrays so that the
+    /// stability rule reads the normals in place. One spare slot: contacts_at
+    /// writes a candidate before deciding whether it counts.
     struct ContactSet {
         bool floor = false;
         int count = 0;
-        Contact items[kMaxContacts];
+        std::int32_t ids[kMaxContacts + 1];
+        Normal normals[kMaxContacts + 1];
+        Vec2 normal(int k) const noexcept { return {normals[k].x, normals[k].y}; }
+        void add(std::int32_t id, Vec2 n) noexcept {
+            ids[count] = id;
+            normals[count] = {n.x, n.y};
+            ++count;
+        }
     };
     /// The discs a segment looked at that could touch its end point: every
     /// disc touching the end point is among them, so the contact set there
@@ -90,7 +99,7 @@ private:
     struct Disc {
         double x, y, rho;  // rho: contact radius (the radius, for hard discs)
     };
-    std::vector<Disc> discs_;
+    HugeVector<Disc> discs_;
 };
 
 }  // namespace pourpack::detail

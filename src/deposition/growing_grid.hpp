@@ -3,13 +3,15 @@
 // neighbouring cells), each cell an intrusive singly linked list through one
 // int32 per disc. Rows are added as the pile grows, so an open-top run needs
 // no height up front; nothing is allocated per disc beyond amortised growth of
-// flat arrays.
+// flat arrays, which sit on huge pages (memory/huge_pages.hpp).
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
+
+#include "memory/huge_pages.hpp"
 
 namespace pourpack::detail {
 
@@ -19,6 +21,7 @@ public:
         columns_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(width / min_cell)));
         cell_ = width / static_cast<double>(columns_);
         inv_cell_ = 1.0 / cell_;
+        last_column_ = static_cast<double>(columns_ - 1);
         column_top_.assign(static_cast<std::size_t>(columns_), -1);
     }
 
@@ -26,14 +29,15 @@ public:
     std::int64_t columns() const noexcept { return columns_; }
     std::int64_t rows() const noexcept { return rows_; }
 
+    // Clamping before the conversion makes truncation equal floor (and keeps
+    // std::floor, a libm call without SSE4.1, out of the hot loops).
     std::int64_t column_of(double x) const noexcept {
-        const auto c = static_cast<std::int64_t>(std::floor(x * inv_cell_));
-        return std::clamp<std::int64_t>(c, 0, columns_ - 1);
+        return static_cast<std::int64_t>(std::clamp(x * inv_cell_, 0.0, last_column_));
     }
     /// Row of ordinate y, clamped to [0, rows) (-1 when the grid is empty).
     std::int64_t row_of(double y) const noexcept {
-        const auto r = static_cast<std::int64_t>(std::floor(y * inv_cell_));
-        return std::clamp<std::int64_t>(r, 0, rows_ - 1);
+        if (rows_ == 0) return -1;
+        return static_cast<std::int64_t>(std::clamp(y * inv_cell_, 0.0, static_cast<double>(rows_ - 1)));
     }
     /// Highest row holding a disc among columns [c0, c1], or -1.
     std::int64_t top_row(std::int64_t c0, std::int64_t c1) const noexcept {
@@ -42,12 +46,17 @@ public:
         return t;
     }
 
-    void reserve(std::size_t discs) { next_.reserve(discs); }
+    /// Room for `discs` discs and `rows` rows of cells (an estimate: both
+    /// still grow if it is exceeded).
+    void reserve(std::size_t discs, std::size_t rows) {
+        next_.reserve(discs);
+        head_.reserve(rows * static_cast<std::size_t>(columns_));
+    }
 
     /// Adds disc `id` (ids are consecutive from 0) with centre (x, y).
     void insert(std::int32_t id, double x, double y) {
         const std::int64_t c = column_of(x);
-        const auto r = static_cast<std::int64_t>(std::floor(std::max(0.0, y) * inv_cell_));
+        const auto r = static_cast<std::int64_t>(std::max(0.0, y) * inv_cell_);
         if (r >= rows_) {
             rows_ = r + 1;
             head_.resize(static_cast<std::size_t>(rows_ * columns_), -1);
@@ -63,11 +72,13 @@ public:
     /// Calls f(id) for every disc in the cells [c0, c1] x [r0, r1].
     template <class F>
     void for_each(std::int64_t c0, std::int64_t c1, std::int64_t r0, std::int64_t r1, F&& f) const {
-        for (std::int64_t r = r0; r <= r1; ++r)
+        // Local copies of the array pointers: f may store through int32
+        // pointers, after which the compiler would reload the members.
+        const std::int32_t* const next = next_.data();
+        const std::int32_t* row = head_.data() + r0 * columns_;
+        for (std::int64_t r = r0; r <= r1; ++r, row += columns_)
             for (std::int64_t c = c0; c <= c1; ++c)
-                for (std::int32_t id = head_[static_cast<std::size_t>(r * columns_ + c)]; id >= 0;
-                     id = next_[static_cast<std::size_t>(id)])
-                    f(id);
+                for (std::int32_t id = row[c]; id >= 0; id = next[id]) f(id);
     }
 
 private:
@@ -75,8 +86,9 @@ private:
     std::int64_t rows_ = 0;
     double cell_ = 1.0;
     double inv_cell_ = 1.0;
-    std::vector<std::int32_t> head_;        // rows_ * columns_, row-major
-    std::vector<std::int32_t> next_;        // per disc
+    double last_column_ = 0.0;
+    HugeVector<std::int32_t> head_;         // rows_ * columns_, row-major
+    HugeVector<std::int32_t> next_;         // per disc
     std::vector<std::int64_t> column_top_;  // per column, highest occupied row
 };
 
