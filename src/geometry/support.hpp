@@ -23,6 +23,13 @@ inline bool up_in_cone(Normal n1, Normal n2, double tol = 0.0) noexcept {
     const double c = n1.x * n2.y - n1.y * n2.x;  // cross(n1, n2)
     if (c == 0.0) return (n1.x == 0.0 && n1.y > 0.0) || (n2.x == 0.0 && n2.y > 0.0);
     // Cramer: a = cross(up, n2) / c, b = cross(n1, up) / c.
+    if (tol == 0.0) {
+        // Only the signs matter, and x / c has the sign of x * c: no division
+        // (the deposition's case, once per pair of contacts).
+        const double sa = -n2.x * c;
+        const double sb = n1.x * c;
+        return sa >= 0.0 && sb >= 0.0 && (sa > 0.0 || sb > 0.0);
+    }
     const double a = -n2.x / c;
     const double b = n1.x / c;
     return a >= -tol && b >= -tol && (a > 0.0 || b > 0.0);
