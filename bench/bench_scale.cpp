@@ -5,13 +5,15 @@
 // main, no Google Benchmark; scripts/bench runs it and writes
 // docs/performance.md.
 //
-//   pourpack_bench_scale [--n 1e4,1e5,1e6,1e7] [--dist mono,uniform] [--tmp DIR] [--keep]
+//   pourpack_bench_scale [--n 1e4,1e5,1e6,1e7] [--dist mono,uniform] [--repeat 3] [--tmp DIR] [--keep]
 //   pourpack_bench_scale --ratio [--repeat 5]
-//   pourpack_bench_scale --ensemble [--runs 40] [--repeat 3]
+//   pourpack_bench_scale --ensemble [--runs 200] [--repeat 3]
 //
 // A scale case prints one line of key=value fields:
-//   scale n=.. dist=.. deposition_per_s=.. contacts_per_s=.. write_MB_per_s=..
-//         rss_per_disc_B=.. (then the raw seconds, bytes and RSS readings)
+//   scale n=.. dist=.. deposition_per_s=.. (best of --repeat runs)
+//         cold_deposition_per_s=.. (the first run) contacts_per_s=..
+//         write_MB_per_s=.. rss_per_disc_B=.. (then the raw seconds, the best
+//         run's user and system CPU time, bytes and RSS readings)
 // Peak RSS is getrusage's ru_maxrss, a high-water mark of the whole process,
 // so each case must run in a process of its own: given several cases, the
 // driver re-executes itself once per case and waits for each in turn.
@@ -29,6 +31,7 @@
 #include <exception>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <thread>
@@ -54,20 +57,30 @@ long peak_rss_kib() {
     return u.ru_maxrss;  // KiB on Linux
 }
 
-/// User + system CPU time of the whole process (all threads).
-double cpu_seconds() {
+struct CpuTimes {
+    double user = 0.0;
+    double system = 0.0;
+};
+
+/// User and system CPU time of the whole process (all threads).
+CpuTimes cpu_times() {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     const auto s = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-    return s(u.ru_utime) + s(u.ru_stime);
+    return {s(u.ru_utime), s(u.ru_stime)};
+}
+
+double cpu_seconds() {
+    const CpuTimes t = cpu_times();
+    return t.user + t.system;
 }
 
 [[noreturn]] void usage(const std::string& why) {
     std::fprintf(stderr,
                  "pourpack_bench_scale: %s\n"
-                 "usage: pourpack_bench_scale [--n 1e4,1e5,1e6,1e7] [--dist mono,uniform] [--tmp DIR] [--keep]\n"
+                 "usage: pourpack_bench_scale [--n 1e4,1e5,1e6,1e7] [--dist mono,uniform] [--repeat 3] [--tmp DIR] [--keep]\n"
                  "       pourpack_bench_scale --ratio [--repeat 5]\n"
-                 "       pourpack_bench_scale --ensemble [--runs 40] [--repeat 3]\n",
+                 "       pourpack_bench_scale --ensemble [--runs 200] [--repeat 3]\n",
                  why.c_str());
     std::exit(2);
 }
@@ -101,7 +114,7 @@ RadiusDistribution distribution(const std::string& name) {
 
 // ---------------------------------------------------------------- scale case
 
-int run_case(std::uint64_t n, const std::string& dist, const fs::path& tmp_root, bool keep) {
+int run_case(std::uint64_t n, const std::string& dist, const fs::path& tmp_root, bool keep, int repeat) {
     const RadiusDistribution radii = distribution(dist);
     DepositionOptions o;
     o.radii = radii;
@@ -110,13 +123,33 @@ int run_case(std::uint64_t n, const std::string& dist, const fs::path& tmp_root,
     o.box = Container{2000.0 * radii.rmax(), std::numeric_limits<double>::infinity()};
     o.count = n;
 
-    auto t0 = Clock::now();
-    Deposition d(o);
-    d.compute();
-    const double deposition_s = seconds_since(t0);
+    // The deposition `repeat` times, each in memory freed by the one before:
+    // the first ("cold") run also pays for the kernel zeroing fresh pages,
+    // which on a virtual machine costs about as much per byte as the
+    // deposition itself; the best run is the deposition's own speed. User and
+    // system CPU time of the best run tell the two apart. The last run's
+    // packing goes on to the contacts and the files.
+    double cold_s = 0.0, deposition_s = 1e300;
+    CpuTimes best_cpu;
+    std::optional<Deposition> d;
+    for (int k = 0; k < repeat; ++k) {
+        d.reset();
+        const CpuTimes c0 = cpu_times();
+        const auto t0 = Clock::now();
+        d.emplace(o);
+        d->compute();
+        const double s = seconds_since(t0);
+        const CpuTimes c1 = cpu_times();
+        if (k == 0) cold_s = s;
+        if (s < deposition_s) {
+            deposition_s = s;
+            best_cpu = {c1.user - c0.user, c1.system - c0.system};
+        }
+    }
     const long rss_deposition = peak_rss_kib();
-    const Packing& p = d.packing();
+    const Packing& p = d->packing();
 
+    auto t0 = Clock::now();
     t0 = Clock::now();
     const ContactGraph g = ContactGraph::build(p, 1e-6 * radii.rmin());
     const double contacts_s = seconds_since(t0);
@@ -151,13 +184,14 @@ int run_case(std::uint64_t n, const std::string& dist, const fs::path& tmp_root,
 
     const double nd = static_cast<double>(n);
     std::printf(
-        "scale n=%llu dist=%s deposition_per_s=%.4g contacts_per_s=%.4g write_MB_per_s=%.4g rss_per_disc_B=%.1f"
-        " deposition_s=%.4f contacts_s=%.4f write_s=%.4f bytes=%llu edges=%zu rss_kib=%ld"
-        " rss_after_deposition_kib=%ld rss_after_contacts_kib=%ld npy_write_MB_per_s=%.4g npy_write_s=%.4f"
-        " npy_bytes=%llu\n",
-        static_cast<unsigned long long>(n), dist.c_str(), nd / deposition_s, nd / contacts_s,
+        "scale n=%llu dist=%s deposition_per_s=%.4g cold_deposition_per_s=%.4g contacts_per_s=%.4g"
+        " write_MB_per_s=%.4g rss_per_disc_B=%.1f deposition_s=%.4f cold_deposition_s=%.4f"
+        " deposition_user_s=%.4f deposition_system_s=%.4f repeat=%d contacts_s=%.4f write_s=%.4f bytes=%llu"
+        " edges=%zu rss_kib=%ld rss_after_deposition_kib=%ld rss_after_contacts_kib=%ld npy_write_MB_per_s=%.4g"
+        " npy_write_s=%.4f npy_bytes=%llu\n",
+        static_cast<unsigned long long>(n), dist.c_str(), nd / deposition_s, nd / cold_s, nd / contacts_s,
         static_cast<double>(bytes) / 1e6 / write_s, static_cast<double>(rss_write) * 1024.0 / nd, deposition_s,
-        contacts_s, write_s, static_cast<unsigned long long>(bytes), g.edges().size(), rss_write, rss_deposition,
+        cold_s, best_cpu.user, best_cpu.system, repeat, contacts_s, write_s, static_cast<unsigned long long>(bytes), g.edges().size(), rss_write, rss_deposition,
         rss_contacts, static_cast<double>(npy_bytes) / 1e6 / npy_s, npy_s,
         static_cast<unsigned long long>(npy_bytes));
     return 0;
@@ -165,13 +199,13 @@ int run_case(std::uint64_t n, const std::string& dist, const fs::path& tmp_root,
 
 /// Several cases: this very program once per case, one after the other.
 int spawn_cases(const std::vector<std::uint64_t>& counts, const std::vector<std::string>& dists,
-                const fs::path& tmp_root, bool keep) {
+                const fs::path& tmp_root, bool keep, int repeat) {
     int status_all = 0;
     for (const std::uint64_t n : counts)
         for (const std::string& dist : dists) {
             std::fflush(stdout);
             std::vector<std::string> args = {"pourpack_bench_scale", "--n", std::to_string(n), "--dist", dist,
-                                             "--tmp", tmp_root.string()};
+                                             "--tmp", tmp_root.string(), "--repeat", std::to_string(repeat)};
             if (keep) args.emplace_back("--keep");
             std::vector<char*> argv;
             for (auto& a : args) argv.push_back(a.data());
@@ -260,7 +294,7 @@ int main(int argc, char** argv) {
     fs::path tmp_root;
     bool keep = false, ratio = false, ensemble = false;
     int repeat = 0;
-    std::size_t runs = 40;
+    std::size_t runs = 200;
     for (int i = 1; i < argc; ++i) {
         const std::string_view a = argv[i];
         const auto value = [&]() -> std::string {
@@ -295,8 +329,9 @@ int main(int argc, char** argv) {
         if (ratio) return run_ratio(repeat > 0 ? repeat : 5);
         if (ensemble) return run_ensemble(runs, repeat > 0 ? repeat : 3);
         if (tmp_root.empty()) tmp_root = fs::temp_directory_path();
-        if (counts.size() * dists.size() == 1) return run_case(counts[0], dists[0], tmp_root, keep);
-        return spawn_cases(counts, dists, tmp_root, keep);
+        const int scale_repeat = repeat > 0 ? repeat : 3;
+        if (counts.size() * dists.size() == 1) return run_case(counts[0], dists[0], tmp_root, keep, scale_repeat);
+        return spawn_cases(counts, dists, tmp_root, keep, scale_repeat);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "pourpack_bench_scale: %s\n", e.what());
         return 1;

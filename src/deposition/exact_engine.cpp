@@ -118,7 +118,7 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
     const double y_cap = p0.y + tol_;
     double best_x = best.at.x, best_y = best.at.y;
     std::int32_t best_id = -1;
-    grid_.for_each(c0, c1, r0, r1, [&](std::int32_t id) {
+    auto consider = [&](std::int32_t id) {
         const Disc& qd = discs[id];
         const Vec2 q{qd.x, qd.y};
         const bool outside = (q.x < bx0) | (q.x > bx1) | (q.y < by0) | (q.y > by1) | (id == pivot);
@@ -139,7 +139,15 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
         best_x = hit ? at.x : best_x;
         best_y = hit ? std::min(at.y, p0.y) : best_y;
         best_id = hit ? id : best_id;
-    });
+    };
+    // Rows from the top down, as in the fall: a disc in row k has its centre
+    // below (k+1)*cell, so it can neither stop the roll above (k+1)*cell +
+    // reach nor touch the end point there, and the rows below need no look.
+    const double cell = grid_.cell();
+    for (std::int64_t row = r1; row >= r0; --row) {
+        if (best_y >= static_cast<double>(row + 1) * cell + reach + tol_) break;
+        grid_.for_each(c0, c1, row, row, consider);
+    }
     if (best_id >= 0) best = {RollEnd::Disc, best_id, {best_x, best_y}};
     return best;
 }
