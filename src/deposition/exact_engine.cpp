@@ -127,6 +127,9 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
         const double reach_q = d + dq + tol_;
         if (norm2(q - c) > reach_q * reach_q) return;
         near.add(id);
+        // q's entry point is no higher than q.y + dq: once a higher stop is
+        // known (the rows come top down, so soon), skip the intersection.
+        if (q.y + dq + tol_ < best_y) return;
         Vec2 at;
         const bool meets = entry_point(c, d, q, dq, dir, at);
         // The entry stops the roll if it is on the arc (below p0, on the side

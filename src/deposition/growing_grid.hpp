@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -53,7 +54,8 @@ public:
         head_.reserve(rows * static_cast<std::size_t>(columns_));
     }
 
-    /// Adds disc `id` (ids are consecutive from 0) with centre (x, y).
+    /// Adds disc `id` with centre (x, y); ids are consecutive from 0 (id is
+    /// the number of discs added before).
     void insert(std::int32_t id, double x, double y) {
         const std::int64_t c = column_of(x);
         const auto r = static_cast<std::int64_t>(std::max(0.0, y) * inv_cell_);
@@ -62,8 +64,8 @@ public:
             head_.resize(static_cast<std::size_t>(rows_ * columns_), -1);
         }
         const auto cell = static_cast<std::size_t>(r * columns_ + c);
-        if (next_.size() <= static_cast<std::size_t>(id)) next_.resize(static_cast<std::size_t>(id) + 1);
-        next_[static_cast<std::size_t>(id)] = head_[cell];
+        assert(static_cast<std::size_t>(id) == next_.size());
+        next_.push_back(head_[cell]);  // ids are consecutive: next_[id]
         head_[cell] = id;
         auto& top = column_top_[static_cast<std::size_t>(c)];
         top = std::max<std::int64_t>(top, r);
