@@ -63,7 +63,9 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
             const Disc& d = discs[id];
             const double dx = d.x - x;
             const double s = rho + d.rho;
-            if (std::abs(dx) > s + tol_) return;
+            // Out of reach of the fall line, or below the best landing so far
+            // (which only rises): neither in the way nor touching the landing point.
+            if ((std::abs(dx) > s + tol_) | (d.y + s + tol_ < best.y)) return;
             near.add(id);  // may touch the landing point, even side-on
             // Met from above: centre below the start, not side-on, and not
             // already overlapping at the start (h <= from_y). Branch-free.
@@ -126,10 +128,12 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
         const double dq = rho + qd.rho;
         const double reach_q = d + dq + tol_;
         if (norm2(q - c) > reach_q * reach_q) return;
-        near.add(id);
-        // q's entry point is no higher than q.y + dq: once a higher stop is
-        // known (the rows come top down, so soon), skip the intersection.
+        // q's entry point is no higher than q.y + dq, and the end point only
+        // rises as better stops are found: once a stop higher than that is
+        // known (the rows come top down, so soon), q can neither stop the
+        // roll nor touch its end point.
         if (q.y + dq + tol_ < best_y) return;
+        near.add(id);
         Vec2 at;
         const bool meets = entry_point(c, d, q, dq, dir, at);
         // The entry stops the roll if it is on the arc (below p0, on the side
