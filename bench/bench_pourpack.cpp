@@ -1,13 +1,21 @@
-// Micro-benchmarks of the hot paths: deposition (exact and stepped), the
-// contact build and the writers. Rates are reported as items (discs) per
-// second. Run: build/bench/pourpack_bench [--benchmark_filter=...]
+// Micro-benchmarks of the hot paths: deposition (exact and stepped), one drop
+// onto a settled pile (the fall search and its roll events, without the
+// insertion), the closed-form roll event (a circle entry point), the
+// stability rule, the contact build and the writers. Rates are reported as
+// items (discs, drops, events) per second.
+// Run: build/bench/pourpack_bench [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <vector>
 
+#include "deposition/exact_engine.hpp"
+#include "geometry/circle_intersection.hpp"
+#include "geometry/support.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/io.hpp"
+#include "pourpack/random.hpp"
 
 using namespace pourpack;
 
@@ -43,6 +51,56 @@ Packing made(std::int64_t n) {
     return d.packing();
 }
 
+// One drop (falls, rolls, contact sets, stability) onto a settled pile of
+// range(0) discs, R = 7; drop() leaves the engine unchanged, so every
+// iteration meets the same pile.
+void BM_DropOnSettledPile(benchmark::State& state) {
+    const DepositionOptions o = open_box(state.range(0), RadiusDistribution::mono(7));
+    Deposition d(o);
+    d.compute();
+    const Packing& p = d.packing();
+    detail::ExactEngine engine(o.box, 7.0, o);
+    engine.reserve(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) engine.insert(p.x[i], p.y[i], p.r[i]);
+    SplitMix64 g(42);
+    std::vector<double> x0(4096);
+    for (double& x : x0) x = 7.0 + (o.box.width - 14.0) * g.uniform();
+    std::size_t k = 0;
+    for (auto _ : state) {
+        const detail::Placement at = engine.drop(7.0, x0[k++ & 4095], g);
+        benchmark::DoNotOptimize(at.y);
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+// The closed form of a roll event: where a disc rolling around a pivot enters
+// another disc's contact circle.
+void BM_RollEntryPoint(benchmark::State& state) {
+    SplitMix64 g(7);
+    std::vector<detail::Vec2> q(4096);
+    for (auto& v : q) v = {28.0 * g.uniform() - 14.0, 28.0 * g.uniform()};
+    std::size_t k = 0;
+    for (auto _ : state) {
+        detail::Vec2 at;
+        const bool meets = detail::entry_point({0.0, 0.0}, 14.0, q[k++ & 4095], 14.0, 1, at);
+        benchmark::DoNotOptimize(meets);
+        benchmark::DoNotOptimize(at);
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
+// The stability rule on three contact normals (every pair tried).
+void BM_StabilityRule(benchmark::State& state) {
+    SplitMix64 g(9);
+    std::vector<detail::Normal> n(3 * 4096);
+    for (auto& v : n) v = {2.0 * g.uniform() - 1.0, 2.0 * g.uniform() - 1.0};
+    std::size_t k = 0;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(detail::is_supported(&n[3 * (k++ & 4095)], 3));
+    }
+    state.SetItemsProcessed(state.iterations());
+}
+
 void BM_ContactBuild(benchmark::State& state) {
     const Packing p = made(state.range(0));
     for (auto _ : state) benchmark::DoNotOptimize(ContactGraph::build(p, 3e-6).edges().data());
@@ -69,6 +127,9 @@ void BM_WriteFiles(benchmark::State& state) {
 BENCHMARK(BM_DepositExactMono)->RangeMultiplier(10)->Range(10000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepositExactUniform)->RangeMultiplier(10)->Range(10000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepositStepMono)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DropOnSettledPile)->Arg(100000);
+BENCHMARK(BM_RollEntryPoint);
+BENCHMARK(BM_StabilityRule);
 BENCHMARK(BM_ContactBuild)->RangeMultiplier(10)->Range(10000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteFiles)->Arg(100000)->Unit(benchmark::kMillisecond);
 
