@@ -94,41 +94,36 @@ TEST(Cli, SameSeedGivesByteIdenticalFiles) {
 TEST(Cli, BadInputExitsTwoWithOneLineNamingTheValueAndLeavesNothing) {
     const fs::path blocker = scratch("blocker-file");
     std::ofstream(blocker) << "not a folder";
-    const std::vector<std::pair<std::string, std::string>> cases{
-        {"--radius -3", "-3"},
-        {"--radius 0", "0"},
-        {"--radius nan", "nan"},
-        {"--radius inf", "inf"},
-        {"--radius 7:3", "7"},
-        {"--radius 300", "300"},
-        {"--width 0", "0"},
-        {"--width -5", "-5"},
-        {"--height 0", "0"},
-        {"--height abc", "abc"},
-        {"--mixture 3.5:0.7,7", "7"},
-        {"--mixture 3.5:-0.7,7:0.3", "-0.7"},
-        {"--mixture 3.5:x,7:0.3", "x"},
-        {"--normal 5", "5"},
-        {"--sieve /nonexistent/sieve.csv", "/nonexistent/sieve.csv"},
-        {"--method leapfrog", "leapfrog"},
-        {"--by weight --mixture 1:1", "weight"},
-        {"--eps -1", "-1"},
-        {"--dy 0 --method step", "0"},
-        {"--max-failures 0", "0"},
-        {"--count -5", "-5"},
-        {"--count 0", "0"},
-        {"--seed -1", "-1"},
-        {"--seed x", "x"},
-        {"--radius 3:7 --mixture 3:1", "--mixture"},
-    };
-    for (const auto& [args, bad] : cases) {
-        const fs::path d = scratch("bad");
-        const Result r = run("generate " + args + " --out " + d.string());
-        EXPECT_EQ(r.status, 2) << args << ": " << r.err;
-        EXPECT_NE(r.err.find(bad), std::string::npos) << args << ": " << r.err;
-        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
-        EXPECT_FALSE(fs::exists(d)) << args;
-    }
+    const fs::path d = scratch("bad");
+    pourpack::testing::expect_bad_cli_cases("cli", "generate", "--out " + d.string(),
+                                            {
+                                                {"--radius -3", "-3"},
+                                                {"--radius 0", "0"},
+                                                {"--radius nan", "nan"},
+                                                {"--radius inf", "inf"},
+                                                {"--radius 7:3", "7"},
+                                                {"--radius 300", "300"},
+                                                {"--width 0", "0"},
+                                                {"--width -5", "-5"},
+                                                {"--height 0", "0"},
+                                                {"--height abc", "abc"},
+                                                {"--mixture 3.5:0.7,7", "7"},
+                                                {"--mixture 3.5:-0.7,7:0.3", "-0.7"},
+                                                {"--mixture 3.5:x,7:0.3", "x"},
+                                                {"--normal 5", "5"},
+                                                {"--sieve /nonexistent/sieve.csv", "/nonexistent/sieve.csv"},
+                                                {"--method leapfrog", "leapfrog"},
+                                                {"--by weight --mixture 1:1", "weight"},
+                                                {"--eps -1", "-1"},
+                                                {"--dy 0 --method step", "0"},
+                                                {"--max-failures 0", "0"},
+                                                {"--count -5", "-5"},
+                                                {"--count 0", "0"},
+                                                {"--seed -1", "-1"},
+                                                {"--seed x", "x"},
+                                                {"--radius 3:7 --mixture 3:1", "--mixture"},
+                                            },
+                                            d);
     const Result r = run("generate --radius 7 --out " + (blocker / "sub").string());
     EXPECT_EQ(r.status, 2) << r.err;
     EXPECT_NE(r.err.find("blocker-file"), std::string::npos) << r.err;

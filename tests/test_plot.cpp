@@ -334,20 +334,13 @@ TEST_F(PlotCli, EnsembleFolderPlotsPooledResults) {
 
 TEST_F(PlotCli, BadOptionsExitTwoNamingTheValue) {
     const fs::path out = scratch("bad.png");
-    struct Case {
-        std::string args, needle;
-    };
-    const Case cases[] = {
-        {"--what pie", "pie"},
-        {"--what radius --width-px 12", "12"},
-        {"--what radius --bins 0", "--bins"},
-    };
-    for (const Case& c : cases) {
-        const CliResult r = run("plot " + dir_.string() + " " + c.args + " --out " + out.string());
-        EXPECT_EQ(r.status, 2) << c.args;
-        EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << ": " << r.err;
-        EXPECT_FALSE(fs::exists(out));
-    }
+    pourpack::testing::expect_bad_cli_cases("plot", "plot " + dir_.string(), "--out " + out.string(),
+                                            {
+                                                {"--what pie", "pie"},
+                                                {"--what radius --width-px 12", "12"},
+                                                {"--what radius --bins 0", "--bins"},
+                                            },
+                                            out);
     const CliResult ext = run("plot " + dir_.string() + " --what radius --out " + scratch("r.gif").string());
     EXPECT_EQ(ext.status, 2);
 }

@@ -462,21 +462,14 @@ TEST_F(RenderCli, FramesWriteAFolder) {
 
 TEST_F(RenderCli, BadInputExitsTwoNamingTheValueAndWritesNothing) {
     const fs::path out = scratch("bad.png");
-    struct Case {
-        std::string args, needle;
-    };
-    const Case cases[] = {
-        {"--color rainbow", "rainbow"},
-        {"--scale abc", "abc"},
-        {"--scale 2 --width-px 300", "--width-px"},
-        {"--width-px 10", "10"},
-    };
-    for (const Case& c : cases) {
-        const CliResult r = run("render " + dir_.string() + " " + c.args + " --out " + out.string());
-        EXPECT_EQ(r.status, 2) << c.args;
-        EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << ": " << r.err;
-        EXPECT_FALSE(fs::exists(out)) << c.args;
-    }
+    pourpack::testing::expect_bad_cli_cases("render", "render " + dir_.string(), "--out " + out.string(),
+                                            {
+                                                {"--color rainbow", "rainbow"},
+                                                {"--scale abc", "abc"},
+                                                {"--scale 2 --width-px 300", "--width-px"},
+                                                {"--width-px 10", "10"},
+                                            },
+                                            out);
     const CliResult ext = run("render " + dir_.string() + " --out " + scratch("pic.jpg").string());
     EXPECT_EQ(ext.status, 2);
     EXPECT_NE(ext.err.find("pic.jpg"), std::string::npos) << ext.err;

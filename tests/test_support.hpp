@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <fstream>
 #include <functional>
 #include <sstream>
@@ -51,6 +52,27 @@ inline CliResult run_cli(const std::string& suite, const std::string& args) {
                             (io / "err").string() + " </dev/null";
     const int raw = std::system(cmd.c_str());
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(io / "err"), slurp(io / "out")};
+}
+
+/// A command line that must fail: its extra arguments, and a word the one-line
+/// error must contain (the bad value, or the option).
+struct BadCliCase {
+    std::string args;
+    std::string needle;
+};
+
+/// Runs `pourpack HEAD CASE.args TAIL` for every case: each must exit with
+/// status 2, with one line on stderr that names its needle, and leave `out`
+/// unwritten.
+inline void expect_bad_cli_cases(const std::string& suite, const std::string& head, const std::string& tail,
+                                 std::initializer_list<BadCliCase> cases, const std::filesystem::path& out) {
+    for (const BadCliCase& c : cases) {
+        const CliResult r = run_cli(suite, head + " " + c.args + " " + tail);
+        EXPECT_EQ(r.status, 2) << c.args;
+        EXPECT_NE(r.err.find(c.needle), std::string::npos) << c.args << ": " << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << c.args << ": " << r.err;
+        EXPECT_FALSE(std::filesystem::exists(out)) << c.args;
+    }
 }
 
 inline void spit(const std::filesystem::path& p, const std::string& bytes) {
