@@ -3,6 +3,7 @@
 #include <cairo.h>
 #include <gtest/gtest.h>
 
+#include "decoded_png.hpp"
 #include "test_support.hpp"
 #include <sys/wait.h>
 #include <unistd.h>
@@ -57,36 +58,7 @@ json ensemble_fixture() {
     })");
 }
 
-class Png {
-public:
-    explicit Png(const std::string& bytes) : bytes_(bytes) {
-        surface_ = cairo_image_surface_create_from_png_stream(read, this);
-    }
-    ~Png() { cairo_surface_destroy(surface_); }
-    Png(const Png&) = delete;
-    Png& operator=(const Png&) = delete;
-    bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
-    int width() const { return cairo_image_surface_get_width(surface_); }
-    int height() const { return cairo_image_surface_get_height(surface_); }
-    Colour at(double x, double y) const {
-        const unsigned char* data = cairo_image_surface_get_data(surface_);
-        const auto* row = reinterpret_cast<const std::uint32_t*>(data + static_cast<int>(std::floor(y)) *
-                                                                            cairo_image_surface_get_stride(surface_));
-        return row[static_cast<int>(std::floor(x))] & 0xFFFFFF;
-    }
-
-private:
-    static cairo_status_t read(void* closure, unsigned char* data, unsigned int length) {
-        auto* self = static_cast<Png*>(closure);
-        if (self->pos_ + length > self->bytes_.size()) return CAIRO_STATUS_READ_ERROR;
-        std::memcpy(data, self->bytes_.data() + self->pos_, length);
-        self->pos_ += length;
-        return CAIRO_STATUS_SUCCESS;
-    }
-    std::string bytes_;
-    std::size_t pos_ = 0;
-    cairo_surface_t* surface_ = nullptr;
-};
+using Png = pourpack::testing::DecodedPng;
 
 using pourpack::testing::CliResult;
 using pourpack::testing::slurp;
@@ -271,12 +243,7 @@ TEST(PlotDrawing, SvgAndPdfAreVectorDocuments) {
 
 class PlotCli : public ::testing::Test {
 protected:
-    static void SetUpTestSuite() {
-        dir_ = scratch("packing");
-        const CliResult r =
-            run("generate --width 200 --height 150 --radius 3:7 --seed 2 --quiet --out " + dir_.string());
-        ASSERT_EQ(r.status, 0) << r.err;
-    }
+    static void SetUpTestSuite() { dir_ = pourpack::testing::generate_small_packing("plot"); }
     static fs::path dir_;
 };
 fs::path PlotCli::dir_;

@@ -54,6 +54,16 @@ inline CliResult run_cli(const std::string& suite, const std::string& args) {
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(io / "err"), slurp(io / "out")};
 }
 
+/// A small packing (200 x 150, R uniform on 3..7, seed 2) written by
+/// `pourpack generate` into the suite's scratch folder "packing".
+inline std::filesystem::path generate_small_packing(const std::string& suite) {
+    const auto dir = scratch(suite, "packing");
+    const CliResult r =
+        run_cli(suite, "generate --width 200 --height 150 --radius 3:7 --seed 2 --quiet --out " + dir.string());
+    EXPECT_EQ(r.status, 0) << r.err;
+    return dir;
+}
+
 /// A command line that must fail: its extra arguments, and a word the one-line
 /// error must contain (the bad value, or the option).
 struct BadCliCase {
