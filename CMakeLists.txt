@@ -45,6 +45,7 @@ add_library(pourpack
   src/io/matrix_market.cpp
   src/io/connectivity_txt.cpp
   src/io/npy.cpp
+  src/io/trace_csv.cpp
 )
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

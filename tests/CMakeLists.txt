@@ -21,6 +21,7 @@ set(POURPACK_TEST_FILES
   test_plot
   test_percolation
   test_npy
+  test_trace
 )
 foreach(name IN LISTS POURPACK_TEST_FILES)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp)

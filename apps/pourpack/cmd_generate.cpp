@@ -66,9 +66,20 @@ int run_generate(const GenerateArgs& args) {
     const auto t2 = std::chrono::steady_clock::now();
     const bool dense = write_dense(args, graph);
     std::vector<std::string> files = write_packing_files(folder, packing, graph, dense, args.format);
+    nlohmann::json traced = nlohmann::json::array();
+    if (!options.trace.empty()) {
+        io::write_trace_csv(folder.file("trace.csv"), deposition.traces());
+        files.emplace_back("trace.csv");
+        for (const DiscTrace& t : deposition.traces()) traced.push_back(t.disc + 1);
+        for (const std::uint64_t i : options.trace)
+            if (i >= packing.size())
+                std::fprintf(stderr, "pourpack: --trace: disc %llu was not placed (%zu discs), not traced\n",
+                             static_cast<unsigned long long>(i + 1), packing.size());
+    }
     const double write_s = seconds_since(t2);
 
     nlohmann::json s = make_summary(args, options, deposition, graph, eps, zone_width, dense);
+    if (!options.trace.empty()) s["traced"] = traced;
     files.emplace_back("summary.json");
     s["files"] = files;
     s["timings"] = {{"deposition_s", deposition_s}, {"contacts_s", contacts_s}, {"write_s", write_s}};

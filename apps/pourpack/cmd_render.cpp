@@ -1,5 +1,6 @@
 #include "cmd_render.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -23,6 +24,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--scale", a.scale, "pixels per length unit (default: the box's longer side at 1024 px)");
     cmd.add_option("--width-px", a.width_px, "picture width in pixels (the height follows the box)");
     cmd.add_option("--frames", a.frames, "K PNG snapshots of the filling process, plus contact_sheet.png");
+    cmd.add_option("--trace", a.trace,
+                   "draw the recorded paths of discs I,J,... or 'all' (trace.csv of generate --trace)");
     cmd.add_flag("--no-legend", a.no_legend, "no legend or colour bar");
     cmd.add_flag("--quiet", a.quiet, "print nothing on success");
 }
@@ -53,7 +56,25 @@ int run_render(const RenderArgs& a) {
         render::image_format(a.out);  // a bad extension fails before any reading
     }
 
+    if (!a.trace.empty() && frames > 0) throw InputError("--trace: draws on a single picture, not with --frames");
+
     LoadedPacking in = load_packing_folder(a.dir);
+    if (!a.trace.empty()) {
+        const fs::path file = fs::path(a.dir) / "trace.csv";
+        if (!fs::exists(file))
+            throw InputError("--trace: no trace.csv in '" + a.dir + "' (record paths with pourpack generate --trace)");
+        std::vector<DiscTrace> all = io::read_trace_csv(file.string());
+        if (a.trace == "all") {
+            options.traces = std::move(all);
+        } else {
+            for (const std::uint64_t id : parse_disc_ids(a.trace, "--trace")) {
+                const auto it = std::find_if(all.begin(), all.end(), [&](const DiscTrace& t) { return t.disc + 1 == id; });
+                if (it == all.end())
+                    throw InputError("--trace: disc " + std::to_string(id) + " is not in " + file.string());
+                options.traces.push_back(*it);
+            }
+        }
+    }
     const bool need_graph = options.contacts || options.coloring == render::Coloring::Coordination ||
                             options.coloring == render::Coloring::Cluster;
     if (need_graph && !in.has_matrix) {

@@ -16,6 +16,7 @@ struct RenderArgs {
     std::string scale;     // empty: the default size rule
     std::string width_px;  // empty: from the scale
     std::string frames;    // empty: one picture
+    std::string trace;     // disc ids or "all": paths from trace.csv
     bool no_legend = false;
     bool quiet = false;
 };

@@ -63,6 +63,18 @@ std::uint64_t parse_unsigned(std::string_view text, std::string_view option) {
     return v;
 }
 
+std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_view option) {
+    std::vector<std::uint64_t> ids;
+    for (std::string_view entry : split(text, ',')) {
+        std::uint64_t id = 0;
+        const auto [ptr, ec] = std::from_chars(entry.data(), entry.data() + entry.size(), id);
+        if (entry.empty() || ec != std::errc() || ptr != entry.data() + entry.size() || id == 0)
+            throw InputError(std::string(option) + ": '" + std::string(entry) + "' is not a disc id (1, 2, ...)");
+        ids.push_back(id);
+    }
+    return ids;
+}
+
 RadiusDistribution make_distribution(const DistributionArgs& a) {
     const FractionBasis basis = parse_basis(a.by);
     const int kinds = !a.mixture.empty() + !a.sieve.empty() + !a.normal.empty() + !a.lognormal.empty();
@@ -153,6 +165,9 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
     cmd.add_option("--neck", a.neck,
                    "set overlap: touching discs share a neck of half-width r, D = sqrt(Ri^2-r^2) + sqrt(Rj^2-r^2) "
                    "(0 <= r < Rmin; exact method)");
+    cmd.add_option("--trace", a.trace,
+                   "record the paths (falls and rolls) of discs I,J,... (ids as in particles.csv) in trace.csv; "
+                   "exact method");
     cmd.add_option("--zone", a.zone_text, "boundary zone in units of Rmax for the interior statistics (default 4)");
     cmd.add_option("--format", a.format,
                    "csv (particles.csv + contacts.mtx, default), npy (particles.npy + contacts.npy) or both");
@@ -182,6 +197,8 @@ DepositionOptions make_deposition_options(const GenerateArgs& a) {
         if (o.dy <= 0.0) throw InputError("--dy must be > 0, got " + a.dy);
     }
     if (!a.neck.empty()) o.neck = parse_number(a.neck, "--neck");
+    if (!a.trace.empty())
+        for (const std::uint64_t id : parse_disc_ids(a.trace, "--trace")) o.trace.push_back(id - 1);
     if (a.format != "csv" && a.format != "npy" && a.format != "both")
         throw InputError("--format: '" + a.format + "' is not 'csv', 'npy' or 'both'");
     if (a.dense && a.no_dense) throw InputError("give --dense or --no-dense, not both");

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 #include <string_view>
 
 #include "pourpack/deposition.hpp"
@@ -16,6 +17,9 @@ namespace pourpack::cli {
 double parse_number(std::string_view text, std::string_view option);
 /// A whole number 0..2^64-1, or InputError naming the option and the text.
 std::uint64_t parse_unsigned(std::string_view text, std::string_view option);
+/// A comma-separated list of disc ids, 1-based as in particles.csv
+/// (InputError naming the bad entry).
+std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_view option);
 
 /// The size-distribution options as given, kept verbatim for summary.json so
 /// that `validate` can rebuild the same distribution.
@@ -44,6 +48,7 @@ struct GenerateArgs {
     std::string method = "exact";
     std::string dy;      // empty: 0.01 * Rmin
     std::string neck;    // empty: hard discs
+    std::string trace;   // disc ids whose paths go to trace.csv
     std::string zone_text = "4";
     std::string format = "csv";  // csv (particles.csv + contacts.mtx), npy, or both
     bool dense = false;

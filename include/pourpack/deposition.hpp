@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "pourpack/container.hpp"
 #include "pourpack/distribution.hpp"
 #include "pourpack/packing.hpp"
+#include "pourpack/trace.hpp"
 
 namespace pourpack {
 
@@ -34,6 +36,9 @@ struct DepositionOptions {
     double neck = 0.0;
     /// Called now and then with (placed, attempts); may be empty.
     std::function<void(std::uint64_t, std::uint64_t)> progress;
+    /// Discs (0-based placement indices) whose paths to record, see
+    /// Deposition::traces(). Exact method only.
+    std::vector<std::uint64_t> trace;
 };
 
 struct DepositionStats {
@@ -56,11 +61,15 @@ public:
     const Packing& packing() const noexcept { return packing_; }
     const DepositionStats& stats() const noexcept { return stats_; }
     const DepositionOptions& options() const noexcept { return options_; }
+    /// The paths of the discs asked for in options().trace that were placed,
+    /// in placement order.
+    const std::vector<DiscTrace>& traces() const noexcept { return traces_; }
 
 private:
     DepositionOptions options_;
     Packing packing_;
     DepositionStats stats_;
+    std::vector<DiscTrace> traces_;
 };
 
 }  // namespace pourpack

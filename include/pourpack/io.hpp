@@ -9,6 +9,7 @@
 
 #include "pourpack/contacts.hpp"
 #include "pourpack/packing.hpp"
+#include "pourpack/trace.hpp"
 
 namespace pourpack::io {
 
@@ -33,6 +34,13 @@ ContactGraph read_contacts_mtx(const std::string& path);
 /// with R_i (0 for the wall rows). Loads with MATLAB `load`.
 void write_connectivity_txt(const std::string& path, const Packing& packing,
                             const ContactGraph& graph, bool radius_column);
+
+/// trace.csv: the recorded paths, one row per segment,
+/// `disc,segment,kind,x0,y0,x1,y1,pivot,cx,cy,radius,dir` (1-based disc and
+/// pivot ids, pivot 0 for a fall, kind fall or roll, y0 = inf at the start).
+void write_trace_csv(const std::string& path, const std::vector<DiscTrace>& traces);
+/// Reads trace.csv; InputError naming the file and line on a malformed one.
+std::vector<DiscTrace> read_trace_csv(const std::string& path);
 
 /// Writes `text` to `path` through a temporary file and a rename.
 void write_text_file(const std::string& path, const std::string& text);

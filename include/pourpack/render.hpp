@@ -49,6 +49,7 @@
 #include "pourpack/contacts.hpp"
 #include "pourpack/distribution.hpp"
 #include "pourpack/packing.hpp"
+#include "pourpack/trace.hpp"
 
 namespace pourpack::render {
 
@@ -106,7 +107,12 @@ struct RenderOptions {
     /// The colour scale of Coloring::Radius: [radius_lo, radius_hi] (the
     /// requested Rmin, Rmax); when not both > 0, the packing's own range.
     double radius_lo = 0.0, radius_hi = 0.0;
+    /// Paths drawn over the discs (falls as vertical lines from the top of
+    /// the picture, rolls as arcs around their pivots), in kTraceColour.
+    std::vector<DiscTrace> traces;
 };
+
+inline constexpr Colour kTraceColour = 0xD62728;
 
 /// Where everything goes (the size rule above).
 struct ImageLayout {

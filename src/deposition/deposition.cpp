@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -36,17 +37,31 @@ double physical_memory_bytes() {
 }
 
 template <class Engine>
-void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats) {
+void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats, std::vector<DiscTrace>& traces) {
     Engine engine(o.box, o.radii.rmax(), o);
     if (o.count) {
         packing.reserve(o.count);
         if constexpr (requires { engine.reserve(o.count); }) engine.reserve(o.count);
     }
+    // The discs to trace, sorted: the next one is due when the packing has
+    // that many discs (an attempt that is discarded is traced again next time).
+    std::vector<std::uint64_t> wanted = o.trace;
+    std::sort(wanted.begin(), wanted.end());
+    wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
+    std::size_t next_trace = 0;
+    std::vector<TraceSegment> path;
     std::uint64_t consecutive = 0;
     for (std::uint64_t k = 0;; ++k) {
         if (o.count && packing.size() >= o.count) break;
         detail::AttemptDraw draw = detail::draw_attempt(o, k);
-        const detail::Placement p = engine.drop(draw.radius, draw.x0, draw.stream);
+        const bool tracing = next_trace < wanted.size() && wanted[next_trace] == packing.size();
+        detail::Placement p;
+        if constexpr (requires { engine.drop(draw.radius, draw.x0, draw.stream, &path); }) {
+            if (tracing) path.clear();
+            p = engine.drop(draw.radius, draw.x0, draw.stream, tracing ? &path : nullptr);
+        } else {
+            p = engine.drop(draw.radius, draw.x0, draw.stream);
+        }
         ++stats.attempts;
         stats.events += p.events;
         if (o.box.has_lid() && p.y + draw.radius > o.box.height) {
@@ -56,6 +71,10 @@ void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats) {
         }
         consecutive = 0;
         if (p.locked) ++stats.locked;
+        if (tracing) {
+            traces.push_back({packing.size(), path});
+            ++next_trace;
+        }
         engine.insert(p.x, p.y, draw.radius);
         packing.push_back(p.x, p.y, draw.radius);
         if (o.progress && (k & 0xFFFF) == 0) o.progress(packing.size(), stats.attempts);
@@ -81,6 +100,9 @@ void check_options(const DepositionOptions& o) {
     if (o.neck > 0.0 && o.method != Method::Exact)
         throw InputError("a neck (set overlap) needs the exact method, got neck " + num(o.neck) + " with the stepped one");
     if (o.max_failures == 0) throw InputError("max-failures must be at least 1, got 0");
+    if (!o.trace.empty() && o.method != Method::Exact)
+        throw InputError("tracing a disc's path needs the exact method, got trace of disc " +
+                         std::to_string(o.trace.front() + 1) + " with the stepped one");
     if (std::isnan(o.dy) || o.dy < 0.0 || std::isinf(o.dy)) throw InputError("dy must be > 0, got " + num(o.dy));
     if (o.count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("count " + std::to_string(o.count) + " exceeds the limit of 2^31-1 discs");
@@ -110,10 +132,11 @@ void Deposition::compute() {
     packing_ = Packing{};
     packing_.box = options_.box;
     stats_ = DepositionStats{};
+    traces_.clear();
     if (options_.method == Method::Exact)
-        run<detail::ExactEngine>(options_, packing_, stats_);
+        run<detail::ExactEngine>(options_, packing_, stats_, traces_);
     else
-        run<detail::SteppedEngine>(options_, packing_, stats_);
+        run<detail::SteppedEngine>(options_, packing_, stats_, traces_);
 }
 
 }  // namespace pourpack

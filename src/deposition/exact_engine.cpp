@@ -244,7 +244,9 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
 // flatten: fall, roll, the contact set and the choice of motion are inlined
 // into this loop (each is called from here only), which keeps the drop's state
 // in registers across segments: 6 % fewer instructions, 7-11 % less time.
-[[gnu::flatten]] Placement ExactEngine::drop(double r, double x0, SplitMix64& coins) const {
+template <bool Trace>
+[[gnu::flatten]] Placement ExactEngine::drop_impl(double r, double x0, SplitMix64& coins,
+                                                  std::vector<TraceSegment>* trace) const {
     const double rho = contact_radius(r, neck_);  // disc-disc contacts; walls and floor meet r
     Vec2 p{x0, kInf};
     double from_y = kInf;
@@ -256,11 +258,17 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
         Near near;
         if (falling) {
             const FallHit hit = fall(p.x, from_y, r, rho, near);
+            if constexpr (Trace) trace->push_back({TraceSegment::Kind::Fall, p.x, from_y, p.x, hit.id < 0 ? r : hit.y});
             if (hit.id < 0) return {p.x, r, false, segment};
             p.y = hit.y;
             met = hit.id;
         } else {
             const RollEnd end = roll(p, r, rho, pivot, dir, near);
+            if constexpr (Trace) {
+                const Disc& pd = discs_[static_cast<std::size_t>(pivot)];
+                trace->push_back({TraceSegment::Kind::Roll, p.x, p.y, end.at.x, end.at.y, pivot, pd.x, pd.y,
+                                  rho + pd.rho, dir});
+            }
             near.add(pivot);
             p = end.at;
             if (end.kind == RollEnd::Floor) return {p.x, r, false, segment};
@@ -289,5 +297,8 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
     }
     return {p.x, p.y, true, kMaxSegments};
 }
+
+template Placement ExactEngine::drop_impl<false>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
+template Placement ExactEngine::drop_impl<true>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
 
 }  // namespace pourpack::detail

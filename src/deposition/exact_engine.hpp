@@ -18,6 +18,7 @@
 #include "geometry/support.hpp"
 #include "geometry/vec2.hpp"
 #include "memory/huge_pages.hpp"
+#include "pourpack/trace.hpp"
 
 namespace pourpack::detail {
 
@@ -25,7 +26,11 @@ class ExactEngine {
 public:
     ExactEngine(const Container& box, double rmax, const DepositionOptions& options);
 
-    Placement drop(double r, double x0, SplitMix64& coins) const;
+    /// Where a disc of radius r dropped at x0 comes to rest; with `trace`,
+    /// its path is appended there segment by segment.
+    Placement drop(double r, double x0, SplitMix64& coins, std::vector<TraceSegment>* trace = nullptr) const {
+        return trace ? drop_impl<true>(r, x0, coins, trace) : drop_impl<false>(r, x0, coins, nullptr);
+    }
     void insert(double x, double y, double r);
     void reserve(std::size_t n);
 
@@ -81,6 +86,10 @@ private:
         int dir = 0;  // +1 clockwise (towards +x), -1 anticlockwise
     };
 
+    // The drop, compiled once without tracing (the deposition's hot loop) and
+    // once with it.
+    template <bool Trace>
+    [[gnu::flatten]] Placement drop_impl(double r, double x0, SplitMix64& coins, std::vector<TraceSegment>* trace) const;
     // r: the moving disc's radius (walls, floor); rho: its contact radius.
     FallHit fall(double x, double from_y, double r, double rho, Near& near) const;
     RollEnd roll(Vec2 p0, double r, double rho, std::int32_t pivot, int dir, Near& near) const;

@@ -9,6 +9,7 @@
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
 #include "svg_canvas.hpp"
+#include "trace_paths.hpp"
 
 namespace pourpack::render {
 
@@ -78,6 +79,7 @@ std::string render_image(const Packing& packing, const ContactGraph& graph, cons
     if (format == ImageFormat::Svg) {
         SvgCanvas canvas(layout.width, layout.height);
         draw_scene(canvas, packing, graph, style, layout, options.contacts, options.legend);
+        draw_traces(canvas, options.traces, layout);
         return canvas.finish();
     }
     EncodedSurface surface(format, layout.width, layout.height);
@@ -85,6 +87,7 @@ std::string render_image(const Packing& packing, const ContactGraph& graph, cons
         ContextPtr cr(cairo_create(surface.surface()));
         CairoCanvas canvas(cr.get());
         draw_scene(canvas, packing, graph, style, layout, options.contacts, options.legend);
+        draw_traces(canvas, options.traces, layout);
         check_cairo(cairo_status(cr.get()), "drawing the packing");
     }
     return surface.finish();

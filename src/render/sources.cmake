@@ -11,6 +11,7 @@ set(POURPACK_RENDER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/svg_canvas.cpp
   ${CMAKE_CURRENT_LIST_DIR}/legend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/trace_paths.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frames.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plot_figures.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plot_draw.cpp
