@@ -26,6 +26,10 @@ std::string reason(int error_number) {
 
 }  // namespace
 
+void bad_line(const std::string& path, std::size_t line, const std::string& what) {
+    throw InputError(path + " line " + std::to_string(line) + ": " + what);
+}
+
 std::string quote(std::string_view text) {
     constexpr std::size_t limit = 40;
     std::string out = "'";

@@ -135,4 +135,20 @@ inline bool parse_uint(std::string_view text, std::uint64_t& out) noexcept {
 /// Shortens a piece of a line for an error message.
 std::string quote(std::string_view text);
 
+/// Throws InputError("<path> line <line>: <what>").
+[[noreturn]] void bad_line(const std::string& path, std::size_t line, const std::string& what);
+
+/// Splits `line` at commas into `fields` (room for `max`); returns how many
+/// fields there are, or max + 1 if there are more than max.
+inline std::size_t split_fields(std::string_view line, std::string_view* fields, std::size_t max) noexcept {
+    std::size_t count = 0, start = 0;
+    for (;;) {
+        const std::size_t comma = line.find(',', start);
+        if (count == max) return max + 1;
+        fields[count++] = line.substr(start, (comma == std::string_view::npos ? line.size() : comma) - start);
+        if (comma == std::string_view::npos) return count;
+        start = comma + 1;
+    }
+}
+
 }  // namespace pourpack::io::detail

@@ -17,11 +17,9 @@
 
 namespace pourpack::io {
 
-namespace {
+using detail::bad_line;
 
-[[noreturn]] void bad_line(const std::string& path, std::size_t line, const std::string& what) {
-    throw InputError(path + " line " + std::to_string(line) + ": " + what);
-}
+namespace {
 
 bool is_blank(char c) noexcept { return c == ' ' || c == '\t'; }
 

@@ -13,13 +13,11 @@
 
 namespace pourpack::io {
 
+using detail::bad_line;
+
 namespace {
 
 constexpr std::string_view kHeader = "id,x,y,r";
-
-[[noreturn]] void bad_line(const std::string& path, std::size_t line, const std::string& what) {
-    throw InputError(path + " line " + std::to_string(line) + ": " + what);
-}
 
 }  // namespace
 
@@ -62,16 +60,8 @@ void read_particles_csv(const std::string& path, Packing& packing) {
     while (reader.next(line)) {
         const std::size_t k = reader.line_number();
         if (line.empty()) bad_line(path, k, "empty line");
-        std::size_t count = 0;
-        std::size_t start = 0;
-        for (;;) {
-            const std::size_t comma = line.find(',', start);
-            const std::size_t stop = comma == std::string_view::npos ? line.size() : comma;
-            if (count == 4) bad_line(path, k, "more than 4 columns (expected id,x,y,r)");
-            fields[count++] = line.substr(start, stop - start);
-            if (comma == std::string_view::npos) break;
-            start = comma + 1;
-        }
+        const std::size_t count = detail::split_fields(line, fields, 4);
+        if (count > 4) bad_line(path, k, "more than 4 columns (expected id,x,y,r)");
         if (count < 4)
             bad_line(path, k, "expected 4 columns (id,x,y,r), found " + std::to_string(count));
 

@@ -15,14 +15,12 @@
 
 namespace pourpack::io {
 
+using detail::bad_line;
+
 namespace {
 
 constexpr std::string_view kHeader = "disc,segment,kind,x0,y0,x1,y1,pivot,cx,cy,radius,dir";
 constexpr std::size_t kColumns = 12;
-
-[[noreturn]] void bad_line(const std::string& path, std::size_t line, const std::string& what) {
-    throw InputError(path + " line " + std::to_string(line) + ": " + what);
-}
 
 }  // namespace
 
@@ -62,15 +60,8 @@ std::vector<DiscTrace> read_trace_csv(const std::string& path) {
     std::string_view f[kColumns];
     while (reader.next(line)) {
         const std::size_t k = reader.line_number();
-        std::size_t count = 0, start = 0;
-        for (;;) {
-            const std::size_t comma = line.find(',', start);
-            const std::size_t stop = comma == std::string_view::npos ? line.size() : comma;
-            if (count == kColumns) bad_line(path, k, "more than 12 columns");
-            f[count++] = line.substr(start, stop - start);
-            if (comma == std::string_view::npos) break;
-            start = comma + 1;
-        }
+        const std::size_t count = detail::split_fields(line, f, kColumns);
+        if (count > kColumns) bad_line(path, k, "more than 12 columns");
         if (count != kColumns) bad_line(path, k, "expected 12 columns, found " + std::to_string(count));
         std::uint64_t disc = 0, segment = 0, pivot = 0;
         if (!detail::parse_uint(f[0], disc) || disc == 0)
