@@ -21,13 +21,13 @@ void add_ensemble_options(CLI::App& cmd, EnsembleArgs& a) {
 
 int run_ensemble(const EnsembleArgs& a) {
     if (a.runs < 1) throw InputError("--runs must be >= 1, got " + std::to_string(a.runs));
-    if (a.threads < 1 || a.threads > 1024) throw InputError("--threads must be 1..1024, got " + std::to_string(a.threads));
+    const unsigned threads = checked_threads(a.threads);
     EnsembleOptions options;
     options.base = make_deposition_options(a.generate);
     options.eps = contact_eps(a.generate, options.base.radii);
     options.analysis.zone = zone(a.generate);
     options.runs = static_cast<std::size_t>(a.runs);
-    options.threads = static_cast<unsigned>(a.threads);
+    options.threads = threads;
     OutputFolder folder(a.generate.out);
     const std::filesystem::path out(a.generate.out);
     if (a.keep)

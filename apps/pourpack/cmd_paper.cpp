@@ -49,7 +49,7 @@ void add_paper_options(CLI::App& cmd, PaperArgs& a) {
 
 int run_paper(const PaperArgs& a) {
     if (a.runs < 2) throw InputError("--runs must be >= 2, got " + std::to_string(a.runs));
-    if (a.threads < 1 || a.threads > 1024) throw InputError("--threads must be 1..1024, got " + std::to_string(a.threads));
+    const unsigned threads = checked_threads(a.threads);
     const std::uint64_t seed = parse_unsigned(a.seed, "--seed");
     const double nan = std::nan("");
     const std::vector<PaperCase> cases{
@@ -68,7 +68,7 @@ int run_paper(const PaperArgs& a) {
         o.base.radii = c.radii;
         o.base.seed = seed;
         o.runs = static_cast<std::size_t>(a.runs);
-        o.threads = static_cast<unsigned>(a.threads);
+        o.threads = threads;
         const std::string label = std::string("pourpack paper: ") + c.key;
         o.progress = [&](std::size_t k, std::size_t n) { progress.bar(k, n, label.c_str()); };
         Ensemble e(o);

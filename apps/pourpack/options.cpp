@@ -63,6 +63,11 @@ std::uint64_t parse_unsigned(std::string_view text, std::string_view option) {
     return v;
 }
 
+unsigned checked_threads(std::int64_t threads) {
+    if (threads < 1 || threads > 1024) throw InputError("--threads must be 1..1024, got " + std::to_string(threads));
+    return static_cast<unsigned>(threads);
+}
+
 std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_view option) {
     std::vector<std::uint64_t> ids;
     for (std::string_view entry : split(text, ',')) {

@@ -17,6 +17,8 @@ namespace pourpack::cli {
 double parse_number(std::string_view text, std::string_view option);
 /// A whole number 0..2^64-1, or InputError naming the option and the text.
 std::uint64_t parse_unsigned(std::string_view text, std::string_view option);
+/// --threads checked to be 1..1024 (InputError naming the value).
+unsigned checked_threads(std::int64_t threads);
 /// A comma-separated list of disc ids, 1-based as in particles.csv
 /// (InputError naming the bad entry).
 std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_view option);

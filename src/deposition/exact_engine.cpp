@@ -58,7 +58,7 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
     const double below = from_y - tol_, cap = from_y + tol_;
     const Disc* const discs = discs_.data();
     for (; row >= 0; --row) {
-        if (best.y >= static_cast<double>(row + 1) * cell + reach + tol_) break;
+        if (rows_below_cannot_matter(best.y, row, cell, reach)) break;
         grid_.for_each(c0, c1, row, row, [&](std::int32_t id) {
             const Disc& d = discs[id];
             const double dx = d.x - x;
@@ -147,12 +147,12 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
         best_y = hit ? std::min(at.y, p0.y) : best_y;
         best_id = hit ? id : best_id;
     };
-    // Rows from the top down, as in the fall: a disc in row k has its centre
-    // below (k+1)*cell, so it can neither stop the roll above (k+1)*cell +
-    // reach nor touch the end point there, and the rows below need no look.
+    // Rows from the top down, as in the fall: once the best stop is above
+    // what row k can reach, no disc in it or below can stop the roll or touch
+    // its end point.
     const double cell = grid_.cell();
     for (std::int64_t row = r1; row >= r0; --row) {
-        if (best_y >= static_cast<double>(row + 1) * cell + reach + tol_) break;
+        if (rows_below_cannot_matter(best_y, row, cell, reach)) break;
         grid_.for_each(c0, c1, row, row, consider);
     }
     if (best_id >= 0) best = {RollEnd::Disc, best_id, {best_x, best_y}};

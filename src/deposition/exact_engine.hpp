@@ -90,6 +90,12 @@ private:
     // once with it.
     template <bool Trace>
     [[gnu::flatten]] Placement drop_impl(double r, double x0, SplitMix64& coins, std::vector<TraceSegment>* trace) const;
+    /// The stopping rule of the top-down row scans: a disc in row `row` has
+    /// its centre below (row+1)*cell, so none there or below can reach above
+    /// (row+1)*cell + reach once the best event is that high.
+    bool rows_below_cannot_matter(double best_y, std::int64_t row, double cell, double reach) const noexcept {
+        return best_y >= static_cast<double>(row + 1) * cell + reach + tol_;
+    }
     // r: the moving disc's radius (walls, floor); rho: its contact radius.
     FallHit fall(double x, double from_y, double r, double rho, Near& near) const;
     RollEnd roll(Vec2 p0, double r, double rho, std::int32_t pivot, int dir, Near& near) const;
