@@ -49,7 +49,7 @@ TEST(PackingAnalysis, ThreeDiscsOnTheFloor) {
     EXPECT_NEAR(a.coordination_all.mean, 4.0 / 3.0, 1e-15);
     EXPECT_EQ(a.coordination_all.min, 1u);
     EXPECT_EQ(a.coordination_all.max, 2u);
-    EXPECT_EQ(a.wall_contacts, (std::array<std::size_t, 4>{3, 1, 0, 0}));
+    EXPECT_EQ(a.wall_contacts, (WallCounts{3, 1, 0, 0, 0, 0}));
     EXPECT_EQ(a.interior_n, 0u);  // all within 4 Rmax of the floor
     EXPECT_FALSE(a.polydisperse);
     EXPECT_TRUE(a.by_radius.empty());
@@ -66,7 +66,7 @@ TEST(PackingAnalysis, SquareLatticeHasFourNeighboursAndPiOverFour) {
     EXPECT_NEAR(a.packing_fraction_interior, std::numbers::pi / 4, 1e-12);
     EXPECT_NEAR(a.packing_fraction, std::numbers::pi / 4, 1e-12);
     EXPECT_EQ(a.interior_n, 26u * 26u);  // centres 5..55 of 1..59 in both directions
-    EXPECT_EQ(a.wall_contacts, (std::array<std::size_t, 4>{30, 30, 30, 30}));
+    EXPECT_EQ(a.wall_contacts, (WallCounts{30, 30, 30, 0, 0, 30}));
 }
 
 TEST(PackingAnalysis, HexagonalPatchHasSixNeighboursInside) {

@@ -17,11 +17,12 @@ std::vector<Edge> brute_force(const Packing& p, double eps) {
     for (std::uint32_t i = 0; i < n; ++i)
         for (std::uint32_t j = 0; j < i; ++j)
             if (std::hypot(p.x[i] - p.x[j], p.y[i] - p.y[j]) <= p.r[i] + p.r[j] + eps) e.push_back({i, j});
-    for (Wall w : all_walls) {
-        if (w == Wall::Lid && !p.box.has_lid()) continue;
-        for (std::uint32_t i = 0; i < n; ++i)
-            if (p.box.gap(w, p.x[i], p.y[i], p.r[i]) <= eps)
-                e.push_back({n + static_cast<std::uint32_t>(wall_index(w)), i});
+    // The 2D wall nodes of SPEC section 2, written out: floor, left, right, lid.
+    for (std::uint32_t i = 0; i < n; ++i) {
+        if (p.y[i] - p.r[i] <= eps) e.push_back({n + 0, i});
+        if (p.x[i] - p.r[i] <= eps) e.push_back({n + 1, i});
+        if (p.box.width - p.x[i] - p.r[i] <= eps) e.push_back({n + 2, i});
+        if (p.box.has_lid() && p.box.height - p.y[i] - p.r[i] <= eps) e.push_back({n + 3, i});
     }
     std::sort(e.begin(), e.end(), [](Edge a, Edge b) { return a.row != b.row ? a.row < b.row : a.col < b.col; });
     return e;
@@ -63,7 +64,8 @@ TEST(ContactGraph, ExactTangenciesAndWallsWithinEps) {
     EXPECT_EQ(g.edges(), want);
     EXPECT_EQ(g.nodes(), 8u);
     EXPECT_EQ(g.coordination(), (std::vector<std::uint32_t>{1, 1, 0, 0}));
-    EXPECT_EQ(g.wall_contacts(), (std::array<std::size_t, 4>{2, 1, 1, 1}));
+    EXPECT_EQ(g.wall_contacts(), (WallCounts{2, 1, 1, 0, 0, 1}));  // floor, left, right, (front, back), lid
+    EXPECT_EQ(g.wall_node(Wall::Lid), 7u);
 }
 
 TEST(ContactGraph, OpenTopHasNoLidContacts) {

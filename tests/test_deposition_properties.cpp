@@ -90,8 +90,8 @@ TEST(DepositionProperties, EveryDiscBringsTwoSupportsInTheBulk) {
     std::vector<bool> floor(p.size(), false);
     for (const Edge& e : g.edges()) {
         if (e.row < p.size()) ++earlier[e.row];  // col < row: placed before
-        else if (e.row == p.size() + wall_index(Wall::Floor)) floor[e.col] = true;
-        else if (e.row != p.size() + wall_index(Wall::Lid)) ++earlier[e.col];  // side walls
+        else if (e.row == g.wall_node(Wall::Floor)) floor[e.col] = true;
+        else if (e.row != g.wall_node(Wall::Lid)) ++earlier[e.col];  // side walls
     }
     std::size_t two = 0, resting = 0;
     for (std::size_t i = 0; i < p.size(); ++i) {

@@ -23,7 +23,11 @@ namespace {
 constexpr double kEps = 1e-6;
 const double kSqrt3 = std::sqrt(3.0);
 
-std::uint32_t wall_node(std::size_t n, Wall w) { return static_cast<std::uint32_t>(n + static_cast<std::size_t>(wall_index(w))); }
+// The 2D wall nodes of SPEC section 2 (0-based): floor n, left n+1, right n+2, lid n+3.
+std::uint32_t wall_node(std::size_t n, Wall w) {
+    const int offset = w == Wall::Floor ? 0 : w == Wall::Left ? 1 : w == Wall::Right ? 2 : 3;
+    return static_cast<std::uint32_t>(n + static_cast<std::size_t>(offset));
+}
 
 /// The contact matrix by brute force, written out here independently of the
 /// library: all pairs within r_i + r_j + eps, all walls within eps.

@@ -42,10 +42,9 @@ nlohmann::json to_json(const AnalysisResult& a) {
     j["interior_n"] = a.interior_n;
     j["coordination"] = to_json(a.coordination);
     j["coordination_all"] = to_json(a.coordination_all);
-    j["wall_contacts"] = {{"floor", a.wall_contacts[0]},
-                          {"left", a.wall_contacts[1]},
-                          {"right", a.wall_contacts[2]},
-                          {"lid", a.wall_contacts[3]}};
+    j["wall_contacts"] = nlohmann::json::object();
+    for (const Wall w : walls_of(a.dimension))
+        j["wall_contacts"][wall_name(w)] = a.wall_contacts[static_cast<std::size_t>(w)];
     nlohmann::json by = nlohmann::json::array();
     for (const RadiusClass& c : a.by_radius)
         by.push_back({{"r_lo", c.r_lo}, {"r_hi", c.r_hi}, {"count", c.count}, {"mean_coordination", c.mean_coordination}});
@@ -114,8 +113,10 @@ std::string analysis_table(const AnalysisResult& a) {
                 a.coordination_all.max);
     s += "interior histogram        ";
     for (const auto& [f, c] : a.coordination.histogram) s += format(" f=%u: %zu", f, c);
-    s += format("\nwall contacts              floor %zu  left %zu  right %zu  lid %zu\n", a.wall_contacts[0],
-                a.wall_contacts[1], a.wall_contacts[2], a.wall_contacts[3]);
+    s += "\nwall contacts             ";
+    for (const Wall w : walls_of(a.dimension))
+        s += format(" %s %zu", wall_name(w), a.wall_contacts[static_cast<std::size_t>(w)]);
+    s += "\n";
     for (const RadiusClass& c : a.by_radius)
         s += format("  r in [%.4g, %.4g]: %zu interior discs, mean coordination %.3f\n", c.r_lo, c.r_hi, c.count,
                     c.mean_coordination);

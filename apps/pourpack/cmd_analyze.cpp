@@ -3,9 +3,9 @@
 
 #include "analysis_json.hpp"
 #include "commands.hpp"
-#include "packing_folder.hpp"
 #include "pourpack/analysis.hpp"
 #include "pourpack/error.hpp"
+#include "pourpack/folder.hpp"
 #include "pourpack/io.hpp"
 
 namespace pourpack::cli {
@@ -26,18 +26,12 @@ int run_analyze(const AnalyzeArgs& a) {
     if (options.zone < 0) throw InputError("--zone must be >= 0, got " + a.zone);
     options.profile_bin = parse_number(a.profile_bin, "--profile-bin");
     if (options.profile_bin <= 0) throw InputError("--profile-bin must be > 0, got " + a.profile_bin);
-    std::optional<double> width, height;
-    if (!a.width.empty()) width = parse_number(a.width, "--width");
-    if (!a.height.empty()) height = parse_number(a.height, "--height");
-    if (width && !(*width > 0)) throw InputError("--width must be > 0, got " + a.width);
-    if (height && !(*height > 0)) throw InputError("--height must be > 0, got " + a.height);
-    LoadedPacking loaded = load_packing_folder(a.dir, width, height);
+    FolderLoadOptions load;
+    if (!a.width.empty()) load.width = parse_number(a.width, "--width");
+    if (!a.height.empty()) load.height = parse_number(a.height, "--height");
+    if (!a.eps.empty()) load.eps = parse_number(a.eps, "--eps");
+    const LoadedFolder loaded = load_folder(a.dir, load);
     if (loaded.packing.size() == 0) throw InputError("'" + a.dir + "' holds no discs");
-    if (!loaded.has_matrix) {
-        const double eps = a.eps.empty() ? 1e-6 * loaded.packing.min_radius() : parse_number(a.eps, "--eps");
-        const double neck = loaded.summary.is_null() ? 0.0 : loaded.summary["parameters"].value("neck", 0.0);
-        loaded.graph = ContactGraph::build(loaded.packing, eps, neck);
-    }
     PackingAnalysis analysis(options);
     analysis.compute(loaded.packing, loaded.graph);
     const nlohmann::json j = to_json(analysis.result());

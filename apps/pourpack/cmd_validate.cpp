@@ -1,8 +1,9 @@
 #include <cstdio>
 
 #include "commands.hpp"
-#include "packing_folder.hpp"
+#include "options.hpp"
 #include "pourpack/error.hpp"
+#include "pourpack/folder.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/validate.hpp"
 
@@ -14,22 +15,24 @@ void add_validate_options(CLI::App& cmd, ValidateArgs& a) {
 }
 
 int run_validate(const ValidateArgs& a) {
-    LoadedPacking loaded = load_packing_folder(a.dir);
-    if (loaded.summary.is_null()) throw InputError("validate: '" + a.dir + "' has no summary.json");
-    if (!loaded.has_matrix) throw InputError("validate: '" + a.dir + "' has no contacts.mtx");
+    const LoadedFolder loaded = load_folder(a.dir);
+    if (!loaded.contacts_from_file)
+        throw InputError("validate: '" + a.dir + "' has neither contacts.mtx nor contacts.npy");
     const Packing& packing = loaded.packing;
     const ContactGraph& matrix = loaded.graph;
-    const auto& par = loaded.summary.at("parameters");
 
     ValidationOptions options;
-    options.eps = par.at("eps").get<double>();
-    options.neck = par.value("neck", 0.0);
+    options.eps = loaded.eps;
+    options.neck = loaded.neck;
     RadiusDistribution radii = RadiusDistribution::mono(1.0);
     bool have_radii = false;
     try {
+        const auto par = nlohmann::json::parse(loaded.summary.json).at("parameters");
         radii = make_distribution(distribution_args_from_json(par.at("distribution")));
         have_radii = true;
     } catch (const InputError& e) {
+        std::printf("radii: not checked (%s)\n", e.what());
+    } catch (const nlohmann::json::exception& e) {
         std::printf("radii: not checked (%s)\n", e.what());
     }
     if (have_radii) options.radii = &radii;

@@ -62,7 +62,8 @@ nlohmann::json make_summary(const GenerateArgs& args, const DepositionOptions& o
     s["top"] = packing.top();
     s["packing_fraction"] = packing.packing_fraction();
     s["contacts"] = graph.edges().size();
-    s["wall_contacts"] = {{"floor", walls[0]}, {"left", walls[1]}, {"right", walls[2]}, {"lid", walls[3]}};
+    s["wall_contacts"] = nlohmann::json::object();
+    for (const Wall w : packing.box.walls()) s["wall_contacts"][wall_name(w)] = walls[static_cast<std::size_t>(w)];
     s["coordination_all"] = stats_json(all);
     s["coordination_interior"] = stats_json(interior);
     s["mean_coordination"] = all.mean;

@@ -62,7 +62,8 @@ struct AnalysisResult {
     std::size_t interior_n = 0;              ///< discs counted as interior
     CoordinationSummary coordination;        ///< interior discs
     CoordinationSummary coordination_all;    ///< all discs
-    std::array<std::size_t, 4> wall_contacts{};  ///< floor, left, right, lid
+    int dimension = 2;
+    WallCounts wall_contacts{};  ///< discs touching each wall, indexed by the Wall's value
     std::vector<RadiusClass> by_radius;      ///< empty for monodisperse packings
     std::vector<ProfileBin> profiles;
 };

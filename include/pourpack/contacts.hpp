@@ -23,8 +23,12 @@ inline double contact_radius(double r, double neck) noexcept {
 }
 
 /// One contact between two nodes, 0-based: discs are 0..n-1 in placement
-/// order, wall w is n + wall_index(w). Always row > col, so a wall contact has
-/// the wall as its row; as in the Matrix Market file (which adds 1 to both).
+/// order, wall w is n + wall_offset(w, dimension) (wall.hpp). Always row >
+/// col, so a wall contact has the wall as its row; as in the Matrix Market
+/// file (which adds 1 to both).
+/// A count per wall, indexed by static_cast<int>(Wall).
+using WallCounts = std::array<std::size_t, 6>;
+
 struct Edge {
     std::uint32_t row;
     std::uint32_t col;
@@ -34,7 +38,11 @@ struct Edge {
 class ContactGraph {
 public:
     ContactGraph() = default;
-    ContactGraph(std::size_t discs, std::vector<Edge> edges);
+    /// The one constructor for edges from anywhere (files, other programs):
+    /// sorts them and checks each, throwing InputError naming the first bad
+    /// one (1-based, as in the files): row > col, both below the node count
+    /// discs + wall_count(dimension), no wall-wall pair, no repeated pair.
+    ContactGraph(std::size_t discs, std::vector<Edge> edges, int dimension = 2);
 
     /// Every pair within rho_i + rho_j + eps (rho = contact_radius(r, neck);
     /// r for hard discs), and every disc within r_i + eps of a wall (the lid
@@ -42,16 +50,27 @@ public:
     static ContactGraph build(const Packing& packing, double eps, double neck = 0.0);
 
     std::size_t discs() const noexcept { return discs_; }
-    std::size_t nodes() const noexcept { return discs_ + 4; }
+    int dimension() const noexcept { return dimension_; }
+    std::size_t nodes() const noexcept { return discs_ + static_cast<std::size_t>(wall_count(dimension_)); }
+    /// The 0-based node of wall w.
+    std::uint32_t wall_node(Wall w) const noexcept {
+        return static_cast<std::uint32_t>(discs_ + static_cast<std::size_t>(wall_offset(w, dimension_)));
+    }
+    /// The wall that node `node` (>= discs()) is.
+    Wall wall_of_node(std::uint32_t node) const noexcept {
+        return wall_at(static_cast<int>(node - discs_), dimension_);
+    }
     const std::vector<Edge>& edges() const noexcept { return edges_; }
 
     /// Disc-disc contacts of each disc (the paper's f_i), size n.
     std::vector<std::uint32_t> coordination() const;
-    /// Number of discs touching each wall, indexed by wall_index.
-    std::array<std::size_t, 4> wall_contacts() const;
+    /// Number of discs touching each wall, indexed by the Wall's value
+    /// (walls the box does not have count 0).
+    WallCounts wall_contacts() const;
 
 private:
     std::size_t discs_ = 0;
+    int dimension_ = 2;
     std::vector<Edge> edges_;
 };
 

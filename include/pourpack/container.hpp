@@ -1,64 +1,52 @@
-// The container: an L x H box with its origin at the bottom-left corner, and
-// its four walls as first-class objects with their own node ids.
+// The container: a box with its origin at the bottom-left (front) corner,
+// [0, width] x [0, height] in 2D and [0, width] x [0, depth] x [0, height] in
+// 3D, gravity along the last axis; its walls are the objects of wall.hpp.
 #pragma once
 
-#include <array>
-#include <cstdint>
+#include <cstddef>
 #include <limits>
+#include <span>
+
+#include "pourpack/wall.hpp"
 
 namespace pourpack {
 
-/// The four walls. In every matrix and file, disc i (1-based, placement order)
-/// is node i and wall w is node n + 1 + index(w): floor n+1, left n+2,
-/// right n+3, lid n+4 (SPEC section 2). Internally (0-based) wall w is node
-/// n + index(w).
-enum class Wall : std::uint8_t { Floor = 0, Left = 1, Right = 2, Lid = 3 };
-
-inline constexpr std::array<Wall, 4> all_walls{Wall::Floor, Wall::Left, Wall::Right, Wall::Lid};
-
-constexpr int wall_index(Wall w) noexcept { return static_cast<int>(w); }
-
-constexpr const char* wall_name(Wall w) noexcept {
-    switch (w) {
-        case Wall::Floor: return "floor";
-        case Wall::Left: return "left";
-        case Wall::Right: return "right";
-        case Wall::Lid: return "lid";
-    }
-    return "?";
-}
-
-/// A 2D box [0, width] x [0, height]. An open top is height = +infinity
-/// (a run with a disc count and no height).
+/// The box. An open top is height = +infinity (a run with a particle count
+/// and no height).
 struct Container {
     double width = 512.0;
     double height = 512.0;
+    double depth = 0.0;  ///< 3D only: the extent along y
+    int dimension = 2;   ///< 2 (discs) or 3 (spheres)
 
     bool has_lid() const noexcept { return height < std::numeric_limits<double>::infinity(); }
 
-    /// Gap between a disc (centre x, y, radius r) and wall w: the wall's
-    /// distance to the centre minus r. Negative means the disc crosses it.
-    /// An open top is infinitely far away.
-    double gap(Wall w, double x, double y, double r) const noexcept {
-        switch (w) {
-            case Wall::Floor: return y - r;
-            case Wall::Left: return x - r;
-            case Wall::Right: return width - x - r;
-            case Wall::Lid: return height - y - r;
-        }
-        return 0.0;
+    /// The walls in node order (4 in 2D, 6 in 3D).
+    std::span<const Wall> walls() const noexcept { return walls_of(dimension); }
+    int wall_count() const noexcept { return pourpack::wall_count(dimension); }
+    /// Node offset of wall w past the particles (wall.hpp).
+    int offset(Wall w) const noexcept { return wall_offset(w, dimension); }
+
+    /// The box's extent along an axis (0: width; the last: height; 1 in 3D:
+    /// depth).
+    double extent(int axis) const noexcept {
+        if (axis == dimension - 1) return height;
+        return axis == 0 ? width : depth;
     }
 
-    /// Unit normal of wall w pointing into the box (the direction in which the
-    /// wall pushes a disc that touches it).
-    static constexpr std::array<double, 2> inward_normal(Wall w) noexcept {
-        switch (w) {
-            case Wall::Floor: return {0.0, 1.0};
-            case Wall::Left: return {1.0, 0.0};
-            case Wall::Right: return {-1.0, 0.0};
-            case Wall::Lid: return {0.0, -1.0};
-        }
-        return {0.0, 0.0};
+    /// Gap between a particle (centre c[0..dimension), radius r) and wall w:
+    /// the wall's distance to the centre minus r. Negative means the particle
+    /// crosses it. An open top is infinitely far away.
+    double gap(Wall w, const double* c, double r) const noexcept {
+        const int axis = wall_axis(w, dimension);
+        if (!wall_at_upper_end(w)) return c[axis] - r;
+        if (w == Wall::Lid && !has_lid()) return std::numeric_limits<double>::infinity();
+        return extent(axis) - c[axis] - r;
+    }
+    /// The 2D form: a disc at (x, y).
+    double gap(Wall w, double x, double y, double r) const noexcept {
+        const double c[2] = {x, y};
+        return gap(w, c, r);
     }
 };
 

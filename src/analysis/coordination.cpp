@@ -14,13 +14,17 @@ struct Surface {
     double width;
     std::vector<double> height;
     std::size_t column_of(double x) const noexcept {
-        return std::min(height.size() - 1, static_cast<std::size_t>(std::max(0.0, x / width)));
+        return static_cast<std::size_t>(std::clamp(x / width, 0.0, static_cast<double>(height.size() - 1)));
     }
 };
 
+// At most a few columns per disc, so that a sparse packing in a very wide box
+// does not get a surface array that grows with the box.
 Surface top_surface(const Packing& p) {
     const double L = p.box.width;
-    const auto columns = std::max<std::size_t>(1, static_cast<std::size_t>(std::floor(L / (2.0 * p.max_radius()))));
+    const double fit = std::clamp(std::floor(L / (2.0 * p.max_radius())), 1.0,
+                                  4.0 * static_cast<double>(p.size()) + 16.0);
+    const auto columns = static_cast<std::size_t>(fit);
     Surface s{L / static_cast<double>(columns), std::vector<double>(columns, 0.0)};
     for (std::size_t i = 0; i < p.size(); ++i) {
         double& h = s.height[s.column_of(p.x[i])];

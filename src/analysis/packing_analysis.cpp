@@ -71,7 +71,12 @@ std::vector<RadiusClass> radius_classes(const Packing& p, const std::vector<std:
 // only the O(r / bin) edges in between need the exact area.
 std::vector<ProfileBin> profiles(const Packing& p, const std::vector<std::uint32_t>& f, double bin, double y_top) {
     const double L = p.box.width;
-    const double d_max = std::min(0.5 * L, y_top);
+    // No bins past the farthest reach of a disc (they would all be empty):
+    // the bins stay bounded by the discs, not by the box.
+    double reach = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+        reach = std::max(reach, std::min({p.x[i] + p.r[i], L - p.x[i] + p.r[i], p.y[i] + p.r[i]}));
+    const double d_max = std::min({0.5 * L, y_top, reach});
     if (!(d_max > 0.0) || !(bin > 0.0)) return {};
     const auto bins = static_cast<std::size_t>(std::ceil(d_max / bin));
     std::vector<double> edge(bins + 1);
@@ -140,6 +145,7 @@ void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
             lenses += lens_area(p.r[e.row], p.r[e.col], std::hypot(p.x[e.row] - p.x[e.col], p.y[e.row] - p.y[e.col]));
     a.packing_fraction_union = a.packing_fraction - (a.width * a.height > 0 ? lenses / (a.width * a.height) : 0.0);
     a.zone = options_.zone;
+    a.dimension = p.box.dimension;
     a.wall_contacts = g.wall_contacts();
     if (a.n == 0) return;
 

@@ -44,9 +44,10 @@ std::string disc_desc(const Packing& p, std::size_t i) {
     return disc_name(i) + " (x=" + num(p.x[i]) + ", y=" + num(p.y[i]) + ", r=" + num(p.r[i]) + ")";
 }
 
-std::string node_name(std::uint64_t v, std::size_t n) {
+std::string node_name(std::uint64_t v, std::size_t n, int dimension = 2) {
     if (v < n) return disc_name(static_cast<std::size_t>(v));
-    if (v < n + 4) return std::string(wall_name(static_cast<Wall>(v - n))) + " wall";
+    if (v < n + static_cast<std::size_t>(wall_count(dimension)))
+        return std::string(wall_name(wall_at(static_cast<int>(v - n), dimension))) + " wall";
     return "node " + std::to_string(v + 1);
 }
 
@@ -188,12 +189,12 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
         if (!usable[i]) continue;
         const double x = p.x[i], y = p.y[i], r = p.r[i];
         const double band = kBandUlps * (std::max({std::fabs(x), std::fabs(y), box_scale}) + r + std::fabs(eps));
-        for (Wall w : all_walls) {
+        for (Wall w : box.walls()) {
             if (w == Wall::Lid && !box.has_lid()) continue;
             const double g = box.gap(w, x, y, r);
             if (!(g >= -tol))
                 inside.fail([&] { return disc_desc(p, i) + " crosses the " + wall_name(w) + " wall by " + num(-g); });
-            const auto node = static_cast<std::uint32_t>(n + static_cast<std::size_t>(wall_index(w)));
+            const auto node = static_cast<std::uint32_t>(n + static_cast<std::size_t>(box.offset(w)));
             if (g <= eps - band)
                 definite.push_back(key_of(node, i));
             else if (g <= eps + band)
@@ -265,7 +266,7 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
                     const double d = std::sqrt(dx * dx + dy * dy);
                     normals.push_back(detail::Normal{dx / d, dy / d});  // d > 0: checked when listed
                 } else {
-                    const auto nn = Container::inward_normal(static_cast<Wall>(o - n));
+                    const auto nn = inward_normal(wall_at(static_cast<int>(o - n), 2), 2);
                     normals.push_back(detail::Normal{nn[0], nn[1]});
                 }
             }
@@ -297,14 +298,16 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
             const double dy = p.y[e.row] - p.y[e.col];
             return std::sqrt(dx * dx + dy * dy) - rho[e.row] - rho[e.col];
         }
-        if (e.row >= n && e.row < n + 4 && e.col < n)
-            return box.gap(static_cast<Wall>(e.row - n), p.x[e.col], p.y[e.col], p.r[e.col]);
+        if (e.row >= n && e.row < n + static_cast<std::size_t>(box.wall_count()) && e.col < n)
+            return box.gap(wall_at(static_cast<int>(e.row - n), box.dimension), p.x[e.col], p.y[e.col], p.r[e.col]);
         return NAN;
     };
     if (matrix.discs() != n) {
         contacts.fail([&] {
+            const auto walls = static_cast<std::size_t>(box.wall_count());
             return "the matrix has " + std::to_string(matrix.nodes()) + " nodes, the packing needs " +
-                   std::to_string(n + 4) + " (" + std::to_string(n) + " discs and 4 walls)";
+                   std::to_string(n + walls) + " (" + std::to_string(n) + " discs and " + std::to_string(walls) +
+                   " walls)";
         });
     } else {
         std::sort(definite.begin(), definite.end());
@@ -314,7 +317,7 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
         std::vector<std::string> malformed;
         std::size_t malformed_count = 0;
         for (const Edge& e : matrix.edges()) {
-            if (e.row <= e.col || e.row >= n + 4 || (e.row >= n && e.col >= n)) {
+            if (e.row <= e.col || e.row >= matrix.nodes() || (e.row >= n && e.col >= n)) {
                 ++malformed_count;
                 if (malformed.size() < kMaxExamples)
                     malformed.push_back("bad entry (" + std::to_string(std::uint64_t{e.row} + 1) + ", " +

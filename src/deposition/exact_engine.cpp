@@ -20,8 +20,15 @@ Vec2 roll_tangent(Vec2 n, int dir) noexcept {
 }
 }  // namespace
 
+// A run with a count needs no more columns than a few per disc; a run to the
+// lid is bounded by the memory check of check_options (the columns are fewer
+// than the discs that fit).
 ExactEngine::ExactEngine(const Container& box, double rmax, const DepositionOptions& options)
-    : box_(box), rmax_(rmax), tol_(1e-10 * rmax), neck_(options.neck), grid_(box.width, 2.0 * rmax) {}
+    : box_(box),
+      rmax_(rmax),
+      tol_(1e-10 * rmax),
+      neck_(options.neck),
+      grid_(box.width, 2.0 * rmax, options.count ? 4.0 * static_cast<double>(options.count) + 64.0 : 1e15) {}
 
 void ExactEngine::reserve(std::size_t n) {
     discs_.reserve(n);
@@ -164,8 +171,11 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
 ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, const Near& near) const {
     ContactSet cs;
     cs.floor = p.y - r <= tol_;
-    if (p.x - r <= tol_) cs.add(kLeftWall, {1.0, 0.0});
-    if (box_.width - p.x - r <= tol_) cs.add(kRightWall, {-1.0, 0.0});
+    for (const Wall w : {Wall::Left, Wall::Right})
+        if (box_.gap(w, p.x, p.y, r) <= tol_) {
+            const auto n = inward_normal(w, 2);
+            cs.add(wall_partner(w), {n[0], n[1]});
+        }
     auto consider = [&](std::int32_t id) {
         const Disc& d = discs_[static_cast<std::size_t>(id)];
         const Vec2 v = p - Vec2{d.x, d.y};

@@ -39,9 +39,10 @@ private:
     static constexpr int kMaxNear = 96;  // candidates remembered from a segment
     static constexpr std::uint32_t kMaxSegments = 100000;
 
-    /// Contact partner: a disc id >= 0, or a side wall (kLeftWall, kRightWall).
-    static constexpr std::int32_t kLeftWall = -2;
-    static constexpr std::int32_t kRightWall = -3;
+    /// Contact partners are disc ids >= 0 or walls in the one encoding of
+    /// wall.hpp (wall_partner); a rolling disc meets only the side walls.
+    static constexpr std::int32_t kLeftWall = wall_partner(Wall::Left);
+    static constexpr std::int32_t kRightWall = wall_partner(Wall::Right);
 
     /// The contacts of a disc at one point: partner ids and contact normals
     /// (from the partner towards the disc centre), as two arrays so that the

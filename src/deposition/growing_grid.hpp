@@ -18,8 +18,12 @@ namespace pourpack::detail {
 
 class GrowingGrid {
 public:
-    GrowingGrid(double width, double min_cell) {
-        columns_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(width / min_cell)));
+    /// Square cells of side >= min_cell across `width`, at most max_columns
+    /// of them: a box much wider than its discs need (ten discs in a box 1e12
+    /// wide) gets wider cells rather than a grid that grows with the box.
+    GrowingGrid(double width, double min_cell, double max_columns) {
+        const double fit = std::clamp(std::floor(width / min_cell), 1.0, std::max(1.0, max_columns));
+        columns_ = static_cast<std::int64_t>(fit);
         cell_ = width / static_cast<double>(columns_);
         inv_cell_ = 1.0 / cell_;
         last_column_ = static_cast<double>(columns_ - 1);

@@ -58,12 +58,10 @@ constexpr double kOnTopTol = 1e-12;
 /// Tolerance of the stability rule (a, b >= -tol in up_in_cone).
 constexpr double kConeTol = 1e-12;
 
-constexpr int kLeftWall = -1;
-constexpr int kRightWall = -2;
-constexpr int kFloor = -3;
+constexpr int kFloor = wall_partner(Wall::Floor);
 
 struct Contact {
-    int id;  ///< disc index, or kLeftWall / kRightWall / kFloor
+    int id;  ///< disc index, or a wall (wall_partner, wall.hpp)
     Normal n;
 };
 
@@ -281,12 +279,11 @@ struct SteppedEngine::Walk {
                 contacts.push_back({j, {dx / d, dy / d}});
             }
         });
-        const auto left = Container::inward_normal(Wall::Left);
-        const auto right = Container::inward_normal(Wall::Right);
-        const auto floor = Container::inward_normal(Wall::Floor);
-        if (e.box_.gap(Wall::Left, x, y, r) <= tol) contacts.push_back({kLeftWall, {left[0], left[1]}});
-        if (e.box_.gap(Wall::Right, x, y, r) <= tol) contacts.push_back({kRightWall, {right[0], right[1]}});
-        if (e.box_.gap(Wall::Floor, x, y, r) <= tol) contacts.push_back({kFloor, {floor[0], floor[1]}});
+        for (const Wall w : {Wall::Left, Wall::Right, Wall::Floor})
+            if (e.box_.gap(w, x, y, r) <= tol) {
+                const auto n = inward_normal(w, 2);
+                contacts.push_back({wall_partner(w), {n[0], n[1]}});
+            }
     }
 
     bool on_floor() const {

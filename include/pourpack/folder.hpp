@@ -1,0 +1,73 @@
+// A packing folder (SPEC section 3) read back: the one loader every command
+// uses. It takes the particles from particles.csv or particles.npy, the box
+// and parameters from summary.json (or from the caller, for a packing made
+// elsewhere), and the contacts from contacts.mtx / contacts.npy or, when the
+// folder has none, from the geometry with the contact gap eps and the neck.
+// Everything read is checked: a box whose sides or volume are not finite and
+// positive, a non-finite coordinate, a radius that is not positive, a particle
+// wholly outside the box, a contact file that does not fit the particles are
+// all InputError (exit status 2 on the command line), naming the value.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "pourpack/contacts.hpp"
+#include "pourpack/container.hpp"
+#include "pourpack/packing.hpp"
+
+namespace pourpack {
+
+/// What a folder's summary.json says that readers need. The whole document
+/// stays in `json` (text) for commands that want more (validate reads the
+/// size distribution from it).
+struct FolderSummary {
+    bool present = false;  ///< the folder had a summary.json
+    Container box;
+    double eps = 0.0;   ///< the contact gap of contacts.mtx
+    double neck = 0.0;  ///< the set overlap (0: hard particles)
+    double zone = 4.0;  ///< the boundary zone of the interior statistics, in Rmax
+    std::string json;   ///< the file's text
+};
+
+/// Parses the text of a summary.json (`name` is used in messages). Checks the
+/// box (width, height or null for an open top, depth and dimension when 3D),
+/// eps >= 0 and 0 <= neck: finite and in range. Throws InputError naming the
+/// file and the value.
+FolderSummary parse_summary(std::string_view text, const std::string& name);
+
+/// Throws InputError unless the box's sides are finite and positive (an open
+/// top, height = inf, is allowed when `open_top_allowed`) and its area
+/// (volume) is finite; `where` starts the message.
+void check_box(const Container& box, const std::string& where, bool open_top_allowed = true);
+
+struct FolderLoadOptions {
+    /// Override or supply the box (a packing from elsewhere has no summary).
+    std::optional<double> width, height, depth;
+    /// Contact gap and neck for contacts found from the geometry; default:
+    /// the summary's, else eps = 1e-6 * Rmin and no neck.
+    std::optional<double> eps, neck;
+    /// Find the contacts from the geometry even when the folder has a file.
+    bool contacts_from_geometry = false;
+};
+
+struct LoadedFolder {
+    Packing packing;
+    ContactGraph graph;
+    bool contacts_from_file = false;  ///< graph read from contacts.mtx/.npy
+    FolderSummary summary;            ///< summary.present false without one
+    double eps = 0.0;                 ///< the contact gap the graph stands for
+    double neck = 0.0;
+    std::string particles_file;  ///< the file the particles came from
+    std::string contacts_file;   ///< the contact file, empty if from geometry
+};
+
+/// Reads folder `dir`. A folder without summary.json is an incomplete run
+/// (generate writes the summary last) unless the caller gives the box
+/// (options.width): then it is taken as a packing from elsewhere. Throws
+/// InputError (naming the file and the value) on anything missing, malformed
+/// or inconsistent.
+LoadedFolder load_folder(const std::string& dir, const FolderLoadOptions& options = {});
+
+}  // namespace pourpack
