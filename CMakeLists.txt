@@ -11,16 +11,20 @@ endif()
 option(POURPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(POURPACK_TESTS "Build the tests" ON)
 option(POURPACK_BENCH "Build the benchmarks" ON)
+option(POURPACK_FUZZ "Build the libFuzzer harnesses of every reader (clang++ only; tests/fuzz)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(POURPACK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is not part of -fsanitize=undefined: every
+  # double -> integer conversion must be guarded, and this checks it.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Boost REQUIRED)  # header-only: Boost.Math (Student t)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -29,9 +33,11 @@ add_library(pourpack
   src/memory/huge_pages.cpp
   src/distributions/radius_distribution.cpp
   src/distributions/sieve_file.cpp
+  src/distributions/distribution_spec.cpp
   src/distributions/normal_quantile.cpp
   src/deposition/deposition.cpp
   src/deposition/exact_engine.cpp
+  src/deposition/sphere_engine.cpp
   src/deposition/stepped_engine.cpp
   src/contacts/contact_graph.cpp
   src/geometry/disc_rectangle_area.cpp
@@ -46,11 +52,13 @@ add_library(pourpack
   src/io/connectivity_txt.cpp
   src/io/npy.cpp
   src/io/trace_csv.cpp
+  src/io/folder.cpp
 )
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(pourpack PUBLIC Threads::Threads)
+target_link_libraries(pourpack PUBLIC Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(pourpack PRIVATE Boost::headers)  # Boost.Math, header-only
 # Percolation (Newman-Ziff, clusters): its own folder and source list.
 include(src/percolation/sources.cmake)
 target_sources(pourpack PRIVATE ${POURPACK_PERCOLATION_SOURCES})
@@ -89,4 +97,8 @@ if(POURPACK_BENCH)
   if(benchmark_FOUND AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
     add_subdirectory(bench)
   endif()
+endif()
+if(POURPACK_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

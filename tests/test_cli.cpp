@@ -3,12 +3,17 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -212,9 +217,17 @@ TEST(Cli, EnsembleAndPaperRejectBadCountsAndWriteTheirFiles) {
     const Result r = run("paper --runs 2 --quiet --out " + p.string() + " --doc " + doc.string());
     ASSERT_EQ(r.status, 0) << r.err;
     const std::string md = slurp(doc);
-    EXPECT_NE(md.find("| monodisperse R = 7"), std::string::npos);
-    EXPECT_NE(md.find("| 1358 |"), std::string::npos);
     for (const char* c : {"mono", "poly", "bidisperse"}) EXPECT_TRUE(fs::exists(p / c / "ensemble.json")) << c;
+    // The table's "pourpack" column is the ensemble's: the monodisperse row
+    // ends with the mean n and its 95 % half-width from mono/ensemble.json.
+    const auto mono = nlohmann::json::parse(slurp(p / "mono" / "ensemble.json"))["metrics"]["n"];
+    char ours[64];
+    std::snprintf(ours, sizeof ours, "%.1f \u00b1 %.1f |", mono["mean"].get<double>(), mono["ci95"].get<double>());
+    const std::size_t row = md.find("| monodisperse R = 7");
+    ASSERT_NE(row, std::string::npos) << md;
+    const std::string line = md.substr(row, md.find('\n', row) - row);
+    EXPECT_NE(line.find("| discs n |"), std::string::npos) << line;
+    EXPECT_EQ(line.substr(line.size() - std::strlen(ours)), ours) << line;
 }
 
 TEST(Cli, ARunTooBigForMemoryIsRefusedUpFront) {
@@ -224,4 +237,175 @@ TEST(Cli, ARunTooBigForMemoryIsRefusedUpFront) {
     EXPECT_NE(r.err.find("too big for memory"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("2000000000"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d));
+}
+
+namespace {
+
+/// Names of everything in a folder, sorted.
+std::vector<std::string> listing(const fs::path& dir) {
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+/// `text` with every occurrence of `from` replaced by `to` (folder names in
+/// the programs' outputs).
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+    for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+        text.replace(at, from.size(), to);
+    return text;
+}
+
+/// Runs `args` (a command that must refuse its input): exit status 2, one
+/// line on stderr containing every needle, and `dir` left exactly as it was,
+/// `out` (a picture, a folder) not created.
+void expect_refused(const std::string& args, const std::vector<std::string>& needles, const fs::path& dir,
+                    const fs::path& out = {}) {
+    const std::vector<std::string> before = listing(dir);
+    const Result r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
+    for (const std::string& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(listing(dir), before) << args << ": nothing may be written into the folder";
+    if (!out.empty()) EXPECT_FALSE(fs::exists(out)) << args;
+}
+
+}  // namespace
+
+// `generate --format npy` writes no CSV: every reader takes the npy folder
+// and gives, byte for byte, what it gives for the CSV folder of the same run.
+TEST(Cli, AnNpyOnlyFolderGoesThroughEveryCommandLikeItsCsvTwin) {
+    const fs::path npy = scratch("twin-npy"), csv = scratch("twin-csv");
+    const std::string args = "generate --width 200 --height 150 --radius 3:7 --seed 2 --quiet --out ";
+    ASSERT_EQ(run(args + csv.string()).status, 0);
+    const Result g = run(args + npy.string() + " --format npy");
+    ASSERT_EQ(g.status, 0) << g.err;
+    EXPECT_TRUE(fs::exists(npy / "particles.npy"));
+    EXPECT_TRUE(fs::exists(npy / "contacts.npy"));
+    EXPECT_FALSE(fs::exists(npy / "particles.csv"));
+    EXPECT_FALSE(fs::exists(npy / "contacts.mtx"));
+    // Each command on both folders; outputs compared with the folder's name
+    // replaced by DIR.
+    struct Step {
+        std::string name, args;  // args: DIR and OUT are replaced
+        std::string out;         // a file the command writes, compared too ("" if none)
+    };
+    const std::vector<Step> steps = {
+        {"validate", "validate DIR", ""},
+        {"analyze", "analyze DIR", "DIR/analysis.json"},
+        {"render", "render DIR --contacts --color coordination --out OUT.svg", "OUT.svg"},
+        {"render-cluster", "render DIR --contacts --color cluster --out OUT.svg", "OUT.svg"},
+        {"plot", "plot DIR --what coordination --out OUT.svg", "OUT.svg"},
+        {"plot-profile", "plot DIR --what profile --out OUT.svg", "OUT.svg"},
+        {"percolate", "percolate DIR --runs 20 --direction both --out OUT", "OUT/percolation.json"},
+        {"percolate-bond", "percolate DIR --bond --runs 20 --out OUT", "OUT/percolation.csv"},
+    };
+    for (const Step& s : steps) {
+        std::string outputs[2];
+        for (int k = 0; k < 2; ++k) {
+            const fs::path dir = k == 0 ? csv : npy;
+            const fs::path out = scratch(s.name + (k == 0 ? "-csv" : "-npy"));
+            const std::string a = replace_all(replace_all(s.args, "DIR", dir.string()), "OUT", out.string());
+            const Result r = run(a);
+            EXPECT_EQ(r.status, 0) << a << ": " << r.err;
+            // The times a command reports differ from run to run.
+            std::string text = std::regex_replace(r.out, std::regex("[0-9.]+ s\\b"), "T s");
+            if (!s.out.empty()) {
+                const fs::path file = replace_all(replace_all(s.out, "DIR", dir.string()), "OUT", out.string());
+                std::string bytes = slurp(file);
+                EXPECT_FALSE(bytes.empty()) << a << ": " << file;
+                if (file.extension() == ".json") {
+                    nlohmann::json j = nlohmann::json::parse(bytes);
+                    j.erase("timings");
+                    bytes = j.dump(1);
+                }
+                text += bytes;
+            }
+            outputs[k] = replace_all(replace_all(text, dir.string(), "DIR"), out.string(), "OUT");
+        }
+        const auto diff = std::mismatch(outputs[0].begin(), outputs[0].end(), outputs[1].begin(), outputs[1].end());
+        const auto at = static_cast<std::size_t>(diff.first - outputs[0].begin());
+        EXPECT_TRUE(outputs[0] == outputs[1])
+            << s.name << ": the npy folder's output differs at byte " << at << ": csv '"
+            << outputs[0].substr(at < 80 ? 0 : at - 80, 160) << "' npy '" << outputs[1].substr(at < 80 ? 0 : at - 80, 160)
+            << "'";
+    }
+}
+
+// A contacts.mtx entry between two walls (lid n+4, right wall n+3): every
+// reader refuses the folder with one line naming the entry, and writes nothing.
+TEST(Cli, AWallWallContactIsBadInputForEveryReader) {
+    const fs::path d = scratch("wall-wall");
+    ASSERT_EQ(run("generate --width 100 --height 80 --radius 3:5 --seed 4 --quiet --out " + d.string()).status, 0);
+    const std::size_t n = summary(d)["n"].get<std::size_t>();
+    // Append the entry and count it in the size line (the third line).
+    std::istringstream in(slurp(d / "contacts.mtx"));
+    std::string banner, comment, size, rest;
+    std::getline(in, banner);
+    std::getline(in, comment);
+    std::getline(in, size);
+    std::stringstream entries;
+    entries << in.rdbuf();
+    std::istringstream sz(size);
+    std::size_t rows = 0, cols = 0, nnz = 0;
+    sz >> rows >> cols >> nnz;
+    ASSERT_EQ(rows, n + 4);
+    const std::string entry = std::to_string(n + 4) + " " + std::to_string(n + 3);
+    std::ofstream(d / "contacts.mtx") << banner << "\n"
+                                      << comment << "\n"
+                                      << rows << " " << cols << " " << nnz + 1 << "\n"
+                                      << entries.str() << entry << "\n";
+    const std::vector<std::string> needles = {"contacts.mtx", "(" + std::to_string(n + 4) + ", " +
+                                                                  std::to_string(n + 3) + ")",
+                                              "two walls"};
+    const fs::path pic = scratch("wall-wall.png"), perc = scratch("wall-wall-perc");
+    expect_refused("validate " + d.string(), needles, d);
+    expect_refused("analyze " + d.string(), needles, d);
+    expect_refused("render " + d.string() + " --contacts --out " + pic.string(), needles, d, pic);
+    expect_refused("render " + d.string() + " --color cluster --out " + pic.string(), needles, d, pic);
+    expect_refused("percolate " + d.string(), needles, d);
+    expect_refused("percolate " + d.string() + " --out " + perc.string(), needles, d, perc);
+    expect_refused("percolate " + (d / "contacts.mtx").string(), needles, d);
+    expect_refused("plot " + d.string() + " --what coordination --out " + pic.string(), needles, d, pic);
+}
+
+// The grids are sized by the discs, not the box: ten discs in a box 1e12 wide.
+TEST(Cli, TenDiscsInAVeryWideBoxArePlacedAndValidate) {
+    const fs::path d = scratch("wide");
+    const Result r = run("generate --width 1e12 --count 10 --radius 1 --quiet --out " + d.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(summary(d)["n"].get<int>(), 10);
+    const Result v = run("validate " + d.string());
+    EXPECT_EQ(v.status, 0) << v.out << v.err;
+    const Result a = run("analyze " + d.string());
+    EXPECT_EQ(a.status, 0) << a.err;
+}
+
+// A summary.json whose box is not finite and positive, or whose area
+// overflows: one line naming the value, exit 2, no analysis.json, no picture.
+TEST(Cli, ABadBoxInSummaryJsonIsBadInputForEveryReader) {
+    const fs::path d = scratch("bad-box");
+    ASSERT_EQ(run("generate --width 100 --height 100 --radius 3 --seed 5 --quiet --out " + d.string()).status, 0);
+    const nlohmann::json good = summary(d);
+    struct Case {
+        double width, height;
+        std::string needle;
+    };
+    for (const Case& c : {Case{-5, 100, "-5"}, Case{1e308, 100, "e+308"}, Case{100, 0, "height"}}) {
+        SCOPED_TRACE(c.needle);
+        nlohmann::json s = good;
+        s["parameters"]["width"] = c.width;
+        s["parameters"]["height"] = c.height;
+        std::ofstream(d / "summary.json") << s.dump(2) << "\n";
+        const std::vector<std::string> needles = {"summary.json", c.needle};
+        const fs::path pic = scratch("bad-box.png"), perc = scratch("bad-box-perc");
+        expect_refused("analyze " + d.string(), needles, d);
+        expect_refused("analyze --json " + d.string(), needles, d);
+        expect_refused("validate " + d.string(), needles, d);
+        expect_refused("render " + d.string() + " --out " + pic.string(), needles, d, pic);
+        expect_refused("plot " + d.string() + " --what profile --out " + pic.string(), needles, d, pic);
+        expect_refused("percolate " + d.string() + " --out " + perc.string(), needles, d, perc);
+    }
+    EXPECT_FALSE(fs::exists(d / "analysis.json"));
 }

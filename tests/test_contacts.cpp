@@ -6,6 +6,7 @@
 
 #include "pourpack/contacts.hpp"
 #include "pourpack/random.hpp"
+#include "test_support.hpp"
 
 using namespace pourpack;
 
@@ -80,4 +81,24 @@ TEST(ContactGraph, NarrowBoxWithOneColumnOfCells) {
     const Packing p = random_discs(7, 200, 4.5, 200, 1.0, 2.0);
     const ContactGraph g = ContactGraph::build(p, 0.01);
     EXPECT_EQ(g.edges(), brute_force(p, 0.01));
+}
+
+// The one constructor for edges from elsewhere refuses each kind of bad edge,
+// naming it 1-based as in the files (3 discs: nodes 1..7, walls 4..7).
+TEST(ContactGraph, ConstructorRefusesBadEdgesNamingThem) {
+    using pourpack::testing::expect_input_error;
+    expect_input_error([] { (void)ContactGraph(3, {{1, 0}, {0, 1}}); }, {"(1, 2)", "row must exceed the column"});
+    expect_input_error([] { (void)ContactGraph(3, {{2, 2}}); }, {"(3, 3)", "row must exceed the column"});
+    expect_input_error([] { (void)ContactGraph(3, {{7, 0}}); }, {"(8, 1)", "past the last node 7"});
+    expect_input_error([] { (void)ContactGraph(3, {{6, 5}}); }, {"(7, 6)", "joins two walls"});
+    expect_input_error([] { (void)ContactGraph(3, {{4, 3}}); }, {"(5, 4)", "joins two walls"});
+    expect_input_error([] { (void)ContactGraph(3, {{2, 1}, {1, 0}, {2, 1}}); }, {"(3, 2)", "listed twice"});
+    expect_input_error([] { (void)ContactGraph(3, {}, 4); }, {"dimension must be 2 or 3, got 4"});
+    // 3D: six walls, nodes 4..9; (9, 3) is the lid over disc 3.
+    expect_input_error([] { (void)ContactGraph(3, {{9, 2}}, 3); }, {"(10, 3)", "past the last node 9"});
+    EXPECT_EQ(ContactGraph(3, {{8, 2}}, 3).wall_of_node(8), Wall::Lid);
+    // Accepted edges come back sorted.
+    const ContactGraph g(3, {{6, 2}, {2, 0}, {3, 1}, {1, 0}});
+    EXPECT_EQ(g.edges(), (std::vector<Edge>{{1, 0}, {2, 0}, {3, 1}, {6, 2}}));
+    EXPECT_EQ(g.wall_contacts(), (WallCounts{1, 0, 0, 0, 0, 1}));
 }

@@ -2,9 +2,11 @@
 // many seeds, distributions and box shapes; and the paper's physical figures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "pourpack/contacts.hpp"
 #include "pourpack/coordination.hpp"
@@ -59,7 +61,6 @@ TEST(DepositionProperties, ValidOverManySeedsDistributionsAndBoxes) {
         {"R near L/2, poly", 2.2, 40, RadiusDistribution::uniform(0.9, 1.1), 10},
         {"open top, count", 30, inf, RadiusDistribution::uniform(0.5, 1.0), 10, 2000},
     };
-    int runs = 0;
     for (const Case& c : cases) {
         for (int s = 1; s <= c.seeds; ++s) {
             DepositionOptions o;
@@ -69,10 +70,8 @@ TEST(DepositionProperties, ValidOverManySeedsDistributionsAndBoxes) {
             o.count = c.count;
             o.max_failures = 200;
             expect_valid(o, c.name + " seed " + std::to_string(s));
-            ++runs;
         }
     }
-    EXPECT_GE(runs, 200);
 }
 
 TEST(DepositionProperties, EveryDiscBringsTwoSupportsInTheBulk) {
@@ -222,6 +221,108 @@ TEST(DepositionProperties, SetOverlapPackingsAreValidUnderTheirOwnRule) {
             Deposition hd(h);
             hd.compute();
             EXPECT_GT(p.size(), hd.packing().size());
+        }
+    }
+}
+
+namespace {
+
+/// SPEC section 5 checked by brute force over all pairs, written out here
+/// without the library's validator or contact search: every disc inside the
+/// box, no two overlapping, every disc on the floor or held up by two earlier
+/// supports (discs or a side wall) whose contact normals have gravity in
+/// their cone, and the graph exactly the pairs within r_i + r_j + eps and the
+/// walls within eps.
+void expect_valid_by_brute_force(const Packing& p, const ContactGraph& g, double eps, const std::string& what) {
+    const std::size_t n = p.size();
+    const double tol = 1e-9 * p.max_radius();
+    const double L = p.box.width, H = p.box.height;
+    std::vector<Edge> edges;
+    std::size_t failures = 0;
+    for (std::size_t i = 0; i < n && failures < 10; ++i) {
+        const double x = p.x[i], y = p.y[i], r = p.r[i];
+        if (x - r < -tol || x + r > L + tol || y - r < -tol || y + r > H + tol) {
+            ADD_FAILURE() << what << ": disc " << i + 1 << " at (" << x << ", " << y << ") r " << r << " not inside";
+            ++failures;
+        }
+        struct Normal {
+            double x, y;
+        };
+        std::vector<Normal> below;  // normals of the earlier supports, pointing at disc i
+        for (std::size_t j = 0; j < i; ++j) {
+            const double d = std::hypot(x - p.x[j], y - p.y[j]);
+            if (d < r + p.r[j] - tol) {
+                ADD_FAILURE() << what << ": discs " << j + 1 << " and " << i + 1 << " overlap by " << r + p.r[j] - d;
+                ++failures;
+            }
+            if (d <= r + p.r[j] + eps) {
+                edges.push_back({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+                below.push_back({(x - p.x[j]) / d, (y - p.y[j]) / d});
+            }
+        }
+        const auto node = [&](int k) { return static_cast<std::uint32_t>(n + static_cast<std::size_t>(k)); };
+        const bool on_floor = y - r <= eps;
+        if (on_floor) edges.push_back({node(0), static_cast<std::uint32_t>(i)});
+        if (x - r <= eps) {
+            edges.push_back({node(1), static_cast<std::uint32_t>(i)});
+            below.push_back({1.0, 0.0});
+        }
+        if (L - x - r <= eps) {
+            edges.push_back({node(2), static_cast<std::uint32_t>(i)});
+            below.push_back({-1.0, 0.0});
+        }
+        if (p.box.has_lid() && H - y - r <= eps) edges.push_back({node(3), static_cast<std::uint32_t>(i)});
+        if (on_floor) continue;
+        // Up = (0, 1) is a non-negative combination of a support pushing
+        // right-up (b) and one pushing left-up (a): a_x < 0 < b_x and
+        // b_x a_y - a_x b_y > 0.
+        bool held = false;
+        for (const Normal& a : below)
+            for (const Normal& b : below)
+                held |= a.x < 0.0 && b.x > 0.0 && b.x * a.y - a.x * b.y > 0.0;
+        if (!held) {
+            ADD_FAILURE() << what << ": disc " << i + 1 << " at (" << x << ", " << y << ") r " << r
+                          << " is not held up by " << below.size() << " earlier supports";
+            ++failures;
+        }
+    }
+    std::sort(edges.begin(), edges.end(),
+              [](const Edge& a, const Edge& b) { return a.row != b.row ? a.row < b.row : a.col < b.col; });
+    EXPECT_EQ(g.edges(), edges) << what;
+}
+
+}  // namespace
+
+// A radius ratio of 20 (0.5 and 10): small discs fall into the hollows
+// between big ones, big ones roll over beds of small ones. Every invariant,
+// by the library's validator and by brute force here.
+TEST(DepositionProperties, RadiusRatioTwentyIsValid) {
+    for (const double small_fraction : {0.9, 0.98}) {
+        for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+            const std::string what = "mixture 0.5:" + std::to_string(small_fraction) + ",10 seed " + std::to_string(seed);
+            DepositionOptions o;
+            o.box = {160, 160};
+            o.radii = RadiusDistribution::mixture({0.5, 10.0}, {small_fraction, 1.0 - small_fraction});
+            o.seed = seed;
+            o.max_failures = 300;
+            Deposition d(o);
+            d.compute();
+            const Packing& p = d.packing();
+            std::size_t big = 0;
+            for (const double r : p.r) big += r == 10.0;
+            ASSERT_GT(big, 5u) << what;
+            ASSERT_GT(p.size() - big, 500u) << what;
+            EXPECT_EQ(d.stats().locked, 0u) << what;
+            const double eps = 1e-6 * 0.5;
+            const ContactGraph g = ContactGraph::build(p, eps);
+            ValidationOptions vo;
+            vo.eps = eps;
+            vo.radii = &o.radii;
+            const ValidationReport rep = validate(p, g, vo);
+            EXPECT_EQ(rep.checks.size(), 5u) << what;
+            for (const auto& c : rep.checks)
+                EXPECT_EQ(c.failures, 0u) << what << ": " << c.name << (c.examples.empty() ? "" : ": " + c.examples[0]);
+            expect_valid_by_brute_force(p, g, eps, what);
         }
     }
 }

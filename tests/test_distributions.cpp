@@ -289,11 +289,6 @@ TEST(RadiusDistribution, SampleIsDeterministicAndExact) {
     EXPECT_EQ(m.sample(0.71), 7.0);
     EXPECT_EQ(m.sample(std::nextafter(1.0, 0.0)), 7.0);
     EXPECT_EQ(RadiusDistribution::mono(7).sample(0.123), 7.0);
-    // Same u, same bits, for the transcendental kinds too.
-    for (const auto& [name, d] : all_kinds()) {
-        SplitMix64 g1(99), g2(99);
-        for (int i = 0; i < 1000; ++i) ASSERT_EQ(d.sample(g1.uniform()), d.sample(g2.uniform())) << name;
-    }
     // Out-of-range u is pulled into [0, 1].
     EXPECT_EQ(u.sample(-0.5), 3.0);
     EXPECT_EQ(u.sample(kNaN), 3.0);

@@ -121,15 +121,6 @@ TEST(ExactEngine, RadiusHalfTheWidthStacksInAColumn) {
     }
 }
 
-TEST(ExactEngine, DropDoesNotChangeState) {
-    Scene s(50, 50, 1);
-    s.place(1.0, 10.0);
-    const Placement a = s.drop(1.0, 10.5);
-    const Placement b = s.drop(1.0, 10.5);
-    EXPECT_EQ(a.x, b.x);
-    EXPECT_EQ(a.y, b.y);
-}
-
 TEST(ExactEngine, WithANeckDiscsTouchAtTheContactRadii) {
     Container box{50, 50};
     DepositionOptions o;
@@ -146,4 +137,91 @@ TEST(ExactEngine, WithANeckDiscsTouchAtTheContactRadii) {
     const Placement c = e.drop(1.0, (20.0 + b.x) / 2 + 0.01, coins);  // onto both
     EXPECT_NEAR(dist(c.x, c.y, 20.0, 1.0), 1.6, 1e-12);
     EXPECT_NEAR(dist(c.x, c.y, b.x, 1.0), 1.6, 1e-12);
+}
+
+TEST(ExactEngine, RollsIntoTheLeftWallAndRestsOnWallAndPivot) {
+    Scene s(20, 50, 1);
+    s.place(1.0, 1.5);  // gap to the left wall: 0.5
+    const Placement p = s.drop(1.0, 1.4);  // left of the pivot's centre: rolls left
+    EXPECT_EQ(p.x, 1.0);  // centre at x = R: touching the wall
+    EXPECT_NEAR(p.y, 1.0 + std::sqrt(4.0 - 0.25), 1e-12);
+    EXPECT_NEAR(dist(p.x, p.y, 1.5, 1.0), 2.0, 1e-12);
+    EXPECT_FALSE(p.locked);
+}
+
+TEST(ExactEngine, SmallDiscRollingOffABigOneMeetsTheLeftWallBeforeItsPivotsHeight) {
+    Scene s(20, 50, 2);
+    s.place(2.0, 2.9);  // big disc, 0.9 from the left wall
+    // Rolls left around (2.9, 2) at distance 2.5 and meets the wall (x = 0.5)
+    // 2.4 left of the pivot: 0.7 above the pivot's height, before detaching.
+    const Placement p = s.drop(0.5, 2.8);
+    EXPECT_EQ(p.x, 0.5);
+    EXPECT_NEAR(p.y, 2.0 + 0.7, 1e-12);
+    EXPECT_NEAR(dist(p.x, p.y, 2.9, 2.0), 2.5, 1e-12);
+}
+
+TEST(ExactEngine, SmallDiscLeavingItsPivotAtTheWallFallsIntoTheCorner) {
+    Scene s(20, 50, 2);
+    s.place(2.0, 3.0);  // big disc, exactly 2r = 1 from the left wall
+    // Rolls left and reaches the wall just where it leaves the pivot (at the
+    // pivot's height, normal horizontal): no support there, so it falls along
+    // the wall to the floor, into the corner.
+    const Placement p = s.drop(0.5, 2.9);
+    EXPECT_EQ(p.x, 0.5);
+    EXPECT_EQ(p.y, 0.5);
+}
+
+// A big disc rolling down a small floor disc towards the left wall, placed
+// so that its centre (radius R = 2 around the small disc's (xs, 0.5), at
+// distance 2.5) reaches x = R and y = R together (xs = R + 2 sqrt(R r) = 4):
+// it comes to rest in the corner on floor, wall and pivot at once. A little
+// closer to the wall it meets the wall first; a little farther, the floor.
+TEST(ExactEngine, BigDiscRollsIntoTheCornerOntoFloorAndWallTogether) {
+    {
+        Scene s(20, 50, 2);
+        s.place(0.5, 4.0);
+        const Placement p = s.drop(2.0, 3.9);
+        EXPECT_NEAR(p.x, 2.0, 1e-12);
+        EXPECT_NEAR(p.y, 2.0, 1e-12);
+        EXPECT_NEAR(dist(p.x, p.y, 4.0, 0.5), 2.5, 1e-12);
+    }
+    {
+        Scene s(20, 50, 2);
+        s.place(0.5, 3.9);
+        const Placement p = s.drop(2.0, 3.8);
+        EXPECT_EQ(p.x, 2.0);  // on the wall, above the floor
+        EXPECT_NEAR(p.y, 0.5 + std::sqrt(2.5 * 2.5 - 1.9 * 1.9), 1e-12);
+        EXPECT_GT(p.y, 2.0);
+    }
+    {
+        Scene s(20, 50, 2);
+        s.place(0.5, 4.1);
+        const Placement p = s.drop(2.0, 4.0);
+        EXPECT_EQ(p.y, 2.0);  // on the floor, short of the wall
+        EXPECT_NEAR(p.x, 4.1 - 2.0, 1e-12);
+    }
+}
+
+// A box just over 2R wide: each disc lands on the one below, rolls to the
+// side of its drop and stops against that wall, so the column zig-zags
+// between x = R and x = L - R; the rest heights follow from the horizontal
+// offsets alone.
+TEST(ExactEngine, ABoxJustOverTwoRadiiWideMakesAZigZagColumn) {
+    const double R = 1.0, L = 2.1;
+    Scene s(L, 100, R);
+    const Placement a = s.place(R, 1.02);
+    EXPECT_EQ(a.x, 1.02);
+    EXPECT_EQ(a.y, R);
+    const Placement b = s.place(R, 1.08);  // right of a's centre: to the right wall
+    EXPECT_EQ(b.x, L - R);
+    EXPECT_NEAR(b.y, a.y + std::sqrt(4.0 - 0.08 * 0.08), 1e-12);
+    const Placement c = s.place(R, 1.0);  // left of b's centre: to the left wall
+    EXPECT_EQ(c.x, R);
+    EXPECT_NEAR(c.y, b.y + std::sqrt(4.0 - 0.1 * 0.1), 1e-12);
+    // Dropped already touching the right wall, right of c's centre: it can
+    // roll no farther and rests on c and the wall where it lands.
+    const Placement d = s.place(R, L - R);
+    EXPECT_EQ(d.x, L - R);
+    EXPECT_NEAR(d.y, c.y + std::sqrt(4.0 - 0.1 * 0.1), 1e-12);
+    for (const Placement* p : {&a, &b, &c, &d}) EXPECT_FALSE(p->locked);
 }

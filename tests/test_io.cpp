@@ -349,6 +349,10 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedCase{"non_square", MM_PATTERN "% c\n6 7 1\n2 1\n", 3, "square"},
         MalformedCase{"too_small", MM_PATTERN "3 3 0\n", 2, "4"},
         MalformedCase{"diagonal", MM_PATTERN "6 6 2\n2 1\n3 3\n", 4, "diagonal"},
+        // 2 discs: nodes 3..6 are the walls; lid - right wall, either way round.
+        MalformedCase{"wall_wall", MM_PATTERN "6 6 2\n2 1\n6 5\n", 4, "(6, 5) joins two walls"},
+        MalformedCase{"wall_wall_upper", "%%MatrixMarket matrix coordinate pattern general\n6 6 1\n3 4\n", 3,
+                      "joins two walls"},
         MalformedCase{"row_out_of_range", MM_PATTERN "6 6 2\n2 1\n7 1\n", 4, "range"},
         MalformedCase{"zero_index", MM_PATTERN "6 6 1\n2 0\n", 3, "range"},
         MalformedCase{"negative_index", MM_PATTERN "6 6 1\n2 -1\n", 3, "column"},
@@ -506,7 +510,11 @@ TEST(AtomicWrite, WritesBesideTargetThenRenames) {
     spit(target, "old contents\n");
     {
         io::detail::AtomicFile file(target);
-        EXPECT_EQ(file.temp_path(), target + ".tmp-" + std::to_string(::getpid()));
+        // Hidden beside the target (.NAME.tmp.PID), so that no reader or
+        // glob of result files takes it for one.
+        EXPECT_EQ(file.temp_path(), dir.file(".out.txt.tmp." + std::to_string(::getpid())));
+        EXPECT_EQ(io::detail::temporary_path("a/b/particles.csv", 42), "a/b/.particles.csv.tmp.42");
+        EXPECT_EQ(io::detail::temporary_path("summary.json", 7), ".summary.json.tmp.7");
         file.append("new ");
         file.put_uint(42);
         file.put(' ');

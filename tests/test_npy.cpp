@@ -115,7 +115,6 @@ ContactGraph random_graph(std::size_t n, std::size_t per_disc, std::uint64_t see
 TEST(NpyHeader, TinyArrayByteForByteAsNumpy) {
     const std::string h = io::npy_header("<f8", 3, 4);
     EXPECT_EQ(h, kHeader34);
-    EXPECT_EQ(h.size(), 128u);
 }
 
 // np.save's bytes for other shapes (taken from numpy 1.24's

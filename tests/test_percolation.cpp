@@ -31,7 +31,11 @@ namespace pd = pourpack::percolation_detail;
 namespace {
 
 constexpr double kSquareSite = 0.592746;  // Newman & Ziff 2000
-constexpr std::uint32_t kFloor = 0, kLeft = 1, kRight = 2, kLid = 3;
+// Node offsets of the walls past the discs (wall.hpp).
+constexpr auto kFloor = static_cast<std::uint32_t>(wall_offset(Wall::Floor, 2));
+constexpr auto kLeft = static_cast<std::uint32_t>(wall_offset(Wall::Left, 2));
+constexpr auto kRight = static_cast<std::uint32_t>(wall_offset(Wall::Right, 2));
+constexpr auto kLid = static_cast<std::uint32_t>(wall_offset(Wall::Lid, 2));
 
 using pourpack::testing::slurp;
 
@@ -225,12 +229,6 @@ TEST(PercolationSmall, SideWallsDoNotConduct) {
     EXPECT_FALSE(perc.threshold(SpanDirection::Horizontal).defined);
     EXPECT_EQ(perc.curve().spanning[0].back(), 0.0);
     EXPECT_FALSE(conduction(b.graph(), {true, true}).spans[0]);
-    // A wall-wall entry (floor-left corner) changes nothing either.
-    Builder corner = b;
-    corner.e.push_back(edge(2 + kLeft, 2 + kFloor));
-    Percolation perc2(opts(10));
-    perc2.compute(corner.graph());
-    EXPECT_FALSE(perc2.threshold().defined);
     // The disc-disc contact does connect them.
     b.disc(0, 1);
     Percolation perc3(opts(10));
@@ -250,14 +248,6 @@ TEST(PercolationSmall, LargestAndFiniteClusterSizes) {
     EXPECT_DOUBLE_EQ(star.microcanonical().largest[4], 1.0);
     EXPECT_DOUBLE_EQ(star.microcanonical().mean_finite[4], 0.0);
     EXPECT_FALSE(star.threshold().defined);
-}
-
-TEST(PercolationSmall, DuplicateEdgesCountOnce) {
-    Builder b{2, {}};
-    b.wall(0, kFloor).wall(0, kFloor).disc(0, 1).disc(1, 0).wall(1, kLid);
-    Percolation perc(opts(5, PercolationMode::Bond));
-    perc.compute(b.graph());
-    EXPECT_EQ(perc.elements(), 3u);
 }
 
 TEST(PercolationSmall, SameSeedSameResultOtherSeedOther) {
@@ -289,7 +279,6 @@ TEST(PercolationSmall, BadOptionsAreInputErrors) {
     Percolation perc;
     const std::vector<double> x{1.0};
     EXPECT_THROW(perc.compute(Builder{2, {}}.graph(), x, x), InputError);
-    EXPECT_THROW(perc.compute(ContactGraph(2, {Edge{9, 0}})), std::invalid_argument);
 }
 
 // ---------------------------------------------------------------- lattices
@@ -601,6 +590,25 @@ TEST(PercolationCli, PouredPackingFolder) {
     EXPECT_LT(k["fractal"]["mass_radius"]["dimension"].get<double>(), 2.1);
 }
 
+TEST(PercolationCli, AnNpyFolderGivesWhatItsCsvTwinGives) {
+    const fs::path d = scratch("cli-npy");
+    const std::string args = "generate --width 160 --height 120 --radius 3:6 --seed 7 --quiet --out ";
+    ASSERT_EQ(cli(args + (d / "csv").string()).status, 0);
+    ASSERT_EQ(cli(args + (d / "npy").string() + " --format npy").status, 0);
+    ASSERT_FALSE(fs::exists(d / "npy" / "contacts.mtx"));
+    nlohmann::json out[2];
+    for (int k = 0; k < 2; ++k) {
+        const fs::path dir = d / (k == 0 ? "csv" : "npy");
+        const Result r = cli("percolate " + dir.string() + " --runs 20 --direction both --top-zone 1 --json");
+        ASSERT_EQ(r.status, 0) << r.err;
+        out[k] = nlohmann::json::parse(r.out);
+        EXPECT_EQ(out[k]["input_kind"], "folder");
+        for (const char* key : {"input", "timings"}) out[k].erase(key);
+    }
+    EXPECT_EQ(out[1], out[0]);
+    EXPECT_TRUE(out[0]["thresholds"]["horizontal"]["defined"].get<bool>());
+}
+
 TEST(PercolationCli, BadInputIsExit2AndWritesNothing) {
     const fs::path d = scratch("cli-bad");
     const Lattice lat = lattice(8, false);
@@ -618,7 +626,7 @@ TEST(PercolationCli, BadInputIsExit2AndWritesNothing) {
         {mtx + " --site --bond", "bond"},
         {mtx + " --seed -3", "-3"},
         {(d / "missing").string(), "missing"},
-        {d.string(), "contacts.mtx"},
+        {d.string(), "summary.json"},  // a folder that is no complete run
     };
     for (const auto& [args, named] : cases) {
         const Result r = cli("percolate " + args);

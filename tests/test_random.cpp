@@ -37,5 +37,4 @@ TEST(Random, DerivedSeedsDiffer) {
     for (std::uint64_t s = 0; s < 4; ++s)
         for (std::uint64_t k = 0; k < 1000; ++k) seen.insert(pourpack::derive_seed(s, k));
     EXPECT_EQ(seen.size(), 4000u);
-    EXPECT_EQ(pourpack::derive_seed(7, 3), pourpack::derive_seed(7, 3));
 }

@@ -189,7 +189,7 @@ TEST(RenderColours, ClustersAreComponentsOfTheDiscGraphRankedBySize) {
     // Discs 0-1-2 touch, 3-4 touch, 5 is alone; 2 and 4 touch the floor,
     // which must not join the two clusters.
     const std::size_t n = 6;
-    const auto floor = static_cast<std::uint32_t>(n + wall_index(Wall::Floor));
+    const auto floor = static_cast<std::uint32_t>(n + wall_offset(Wall::Floor, 2));
     const ContactGraph g(n, {{1, 0}, {2, 1}, {4, 3}, {floor, 2}, {floor, 4}});
     const std::vector<std::uint32_t> c = contact_clusters(g);
     EXPECT_EQ(c, (std::vector<std::uint32_t>{0, 0, 0, 1, 1, 2}));
@@ -201,9 +201,16 @@ TEST(RenderColours, ClustersAreComponentsOfTheDiscGraphRankedBySize) {
     EXPECT_EQ(colours[5], cluster_colour(2, 1));  // isolated: the grey
 }
 
+TEST(RenderColours, ClustersOfEqualSizeRankByTheirSmallestDisc) {
+    // {2, 3} and {4, 5} (pairs), {0, 6, 7} joined last to first; 1 alone.
+    const ContactGraph g(8, {{3, 2}, {5, 4}, {7, 6}, {6, 0}});
+    EXPECT_EQ(contact_clusters(g), (std::vector<std::uint32_t>{0, 3, 1, 1, 2, 2, 0, 0}));
+    EXPECT_TRUE(contact_clusters(ContactGraph(0, {})).empty());
+}
+
 TEST(RenderColours, CoordinationCountsDiscContactsOnly) {
     const std::size_t n = 3;
-    const auto left = static_cast<std::uint32_t>(n + wall_index(Wall::Left));
+    const auto left = static_cast<std::uint32_t>(n + wall_offset(Wall::Left, 2));
     const ContactGraph g(n, {{1, 0}, {2, 0}, {left, 0}});
     Packing p;
     for (std::size_t i = 0; i < n; ++i) p.push_back(10.0 * i + 5.0, 5.0, 1.0);
@@ -274,7 +281,7 @@ TEST(RenderPng, EveryDiscCentreOfThePaperCaseHasItsColour) {
 
 TEST(RenderPng, ContactsRunFromTheCentreToTheWall) {
     const Packing p = two_discs();
-    const auto floor = static_cast<std::uint32_t>(2 + wall_index(Wall::Floor));
+    const auto floor = static_cast<std::uint32_t>(2 + wall_offset(Wall::Floor, 2));
     const ContactGraph g(2, {{floor, 1}});  // disc 1 rests on the floor
     RenderOptions o;
     o.scale = 4.0;
@@ -309,7 +316,7 @@ TEST(RenderSvg, OneCircleElementPerDiscPlusTheWalls) {
 
 TEST(RenderSvg, CirclesHaveTheDiscGeometryAndContactsOneLineEach) {
     const Packing p = two_discs();
-    const auto floor = static_cast<std::uint32_t>(2 + wall_index(Wall::Floor));
+    const auto floor = static_cast<std::uint32_t>(2 + wall_offset(Wall::Floor, 2));
     const ContactGraph g(2, {{floor, 1}});
     RenderOptions o;
     o.scale = 2.0;

@@ -5,14 +5,33 @@
 
 #include "pourpack/statistics.hpp"
 
-TEST(Statistics, StudentTQuantiles) {
-    EXPECT_NEAR(pourpack::student_t_975(1), 12.7062, 1e-4);
-    EXPECT_NEAR(pourpack::student_t_975(19), 2.0930, 1e-4);
-    EXPECT_NEAR(pourpack::student_t_975(40), 2.021075390306273, 1e-5);
-    EXPECT_NEAR(pourpack::student_t_975(99), 1.984216951626, 1e-6);
-    EXPECT_NEAR(pourpack::student_t_975(100000), 1.96, 1e-3);
-    // Monotone decreasing in df, across the table's end.
-    for (std::size_t df = 1; df < 200; ++df) EXPECT_GT(pourpack::student_t_975(df), pourpack::student_t_975(df + 1));
+namespace {
+
+/// The t of the confidence interval estimate() gives for n values (half of
+/// them -1, half +1, the odd one 0): ci95 * sqrt(n) / std = t_{0.975, n-1}.
+double implied_t(std::size_t n) {
+    std::vector<double> v(n, 0.0);
+    for (std::size_t i = 0; i + 1 < n; i += 2) {
+        v[i] = -1.0;
+        v[i + 1] = 1.0;
+    }
+    const pourpack::Estimate e = pourpack::estimate(v);
+    return e.ci95 * std::sqrt(static_cast<double>(n)) / e.std;
+}
+
+}  // namespace
+
+TEST(Statistics, ConfidenceIntervalUsesStudentTQuantiles) {
+    // t_{0.975, df} from the tables (Abramowitz & Stegun 26.10; R's qt).
+    EXPECT_NEAR(implied_t(2), 12.706204736, 1e-8);
+    EXPECT_NEAR(implied_t(3), 4.302652730, 1e-8);
+    EXPECT_NEAR(implied_t(6), 2.570581836, 1e-8);
+    EXPECT_NEAR(implied_t(11), 2.228138852, 1e-8);
+    EXPECT_NEAR(implied_t(20), 2.093024054, 1e-8);
+    EXPECT_NEAR(implied_t(31), 2.042272456, 1e-8);
+    EXPECT_NEAR(implied_t(100), 1.984216952, 1e-8);
+    // Towards the normal quantile 1.959964 (t = z + (z^3 + z) / (4 df) + ...).
+    EXPECT_NEAR(implied_t(1000001), 1.959964 + 2.4e-6, 1e-6);
 }
 
 TEST(Statistics, EstimateOfKnownValues) {
@@ -23,26 +42,13 @@ TEST(Statistics, EstimateOfKnownValues) {
     EXPECT_NEAR(e.std, 1.5811388300841898, 1e-15);
     EXPECT_NEAR(e.ci95, 2.776445105197799 * 1.5811388300841898 / std::sqrt(5.0), 1e-12);
     EXPECT_EQ(pourpack::estimate(std::vector<double>{7}).ci95, 0.0);
+    EXPECT_EQ(pourpack::estimate(std::vector<double>{7}).std, 0.0);
     EXPECT_EQ(pourpack::estimate(std::vector<double>{}).count, 0u);
+    // Two values: t_{0.975, 1} * |a - b| / 2.
+    EXPECT_NEAR(pourpack::estimate(std::vector<double>{0.0, 1.0}).ci95, 12.706204736 * 0.5, 1e-8);
 }
 
-TEST(Statistics, StudentQuantileMatchesTables) {
-    const std::vector<std::pair<double, double>> t975{{1, 12.7062}, {2, 4.3027},  {5, 2.5706},
-                                                      {10, 2.2281}, {30, 2.0423}, {99, 1.9842}};
-    for (const auto& [df, t] : t975) EXPECT_NEAR(pourpack::student_t_quantile(0.975, df), t, 1e-4) << df;
-    EXPECT_NEAR(pourpack::student_t_quantile(0.975, 1e7), 1.959964, 1e-5);
-    EXPECT_NEAR(pourpack::student_t_quantile(0.995, 4), 4.6041, 1e-4);
-    EXPECT_NEAR(pourpack::student_t_quantile(0.025, 10), -2.2281, 1e-4);
-    EXPECT_NEAR(pourpack::student_t_cdf(2.2281, 10), 0.975, 1e-5);
-}
-
-TEST(Statistics, EstimateAndLineFit) {
-    const std::vector<double> v{1, 2, 3, 4, 5};
-    const auto s = pourpack::estimate(v);
-    EXPECT_DOUBLE_EQ(s.mean, 3.0);
-    EXPECT_NEAR(s.std, std::sqrt(2.5), 1e-12);
-    EXPECT_NEAR(s.ci95, 2.7764 * std::sqrt(2.5) / std::sqrt(5.0), 1e-4);
-
+TEST(Statistics, LineFit) {
     const std::vector<double> x{0, 1, 2, 3}, y{1, 3, 5, 7};
     const auto f = pourpack::fit_line(x, y);
     EXPECT_NEAR(f.slope, 2.0, 1e-12);
@@ -55,4 +61,7 @@ TEST(Statistics, EstimateAndLineFit) {
     for (int i = 0; i < 4; ++i) rss += std::pow(y2[i] - g.intercept - g.slope * x[i], 2);
     EXPECT_NEAR(g.error, std::sqrt(rss / 2.0 / 5.0), 1e-12);
     EXPECT_GT(g.error, 0.0);
+    // Fewer than two distinct x: no line.
+    const std::vector<double> same{2, 2, 2}, any{1, 2, 3};
+    EXPECT_TRUE(std::isnan(pourpack::fit_line(same, any).slope));
 }

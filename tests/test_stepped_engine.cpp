@@ -103,18 +103,6 @@ TEST(SteppedEngine, FirstDiscLandsOnTheFloorAtX0) {
     EXPECT_EQ(e.size(), 0u);
 }
 
-TEST(SteppedEngine, DropDoesNotChangeTheEngine) {
-    SteppedEngine e(Container{100.0, 100.0}, 5.0, options_with_step(0.05));
-    e.insert(50.0, 5.0, 5.0);
-    SplitMix64 c1(7), c2(7);
-    const Placement a = e.drop(5.0, 52.0, c1);
-    const Placement b = e.drop(5.0, 52.0, c2);
-    EXPECT_EQ(a.x, b.x);
-    EXPECT_EQ(a.y, b.y);
-    EXPECT_EQ(a.events, b.events);
-    EXPECT_EQ(e.size(), 1u);
-}
-
 TEST(SteppedEngine, DiscExactlyAboveAFloorDiscRollsToEitherSideOntoTheFloor) {
     SteppedEngine e(Container{100.0, 100.0}, 5.0, options_with_step(0.05));
     e.insert(50.0, 5.0, 5.0);

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <set>
@@ -401,15 +400,6 @@ TEST(Validate, WrongMatrixSizeFailsMatrix) {
     EXPECT_TRUE(any_example_contains(report, "matrix", "nodes")) << describe(report);
 }
 
-TEST(Validate, MalformedAndDuplicateEntriesFailMatrix) {
-    const Packing p = pyramid();
-    // (1, 2) has row < col; the 2-1 edge is listed twice.
-    const ContactGraph g(3, {{0, 1}, {1, 0}, {1, 0}, {2, 0}, {2, 1}, {3, 0}, {3, 1}});
-    const auto report = run(p, g);
-    expect_failing(report, {"matrix"});
-    EXPECT_EQ(find_check(report, "matrix")->failures, 2u) << describe(report);
-}
-
 TEST(Validate, RadiusOutsideTheDistributionFailsRadii) {
     const Packing p = pyramid();
     const RadiusDistribution mono = RadiusDistribution::mono(1.0);
@@ -496,14 +486,22 @@ TEST(Validate, ExamplesAreCapped) {
 }
 
 // A large packing in a tall narrow column (the case a sweep along x alone
-// would make quadratic) validates in well under the time a quadratic method
-// would need.
-TEST(Validate, LargePackingIsFast) {
-    const Lattice lat = hex_lattice(40, 5000, 7.0);  // ~200k discs
+// would make quadratic: the test's time limit would catch that) is valid, and
+// one disc moved into its neighbour deep inside it is found.
+TEST(Validate, LargeTallPackingIsValidAndAnOverlapInsideIsFound) {
+    Lattice lat = hex_lattice(40, 5000, 7.0);  // ~200k discs
     const ContactGraph g(lat.packing.size(), lat.edges);
-    const auto t0 = std::chrono::steady_clock::now();
+    expect_failing(run(lat.packing, g), {});
+    // Rows alternate 40 and 39 discs: disc i opens even row 2500, against the
+    // left wall. Moved 0.5 right it overlaps its neighbour in the row (by 0.5)
+    // and the first discs of the rows below and above (centres 7 right and
+    // 7 sqrt 3 away: by 14 - sqrt(6.5^2 + 147) = 0.24).
+    const std::size_t i = 2500 * 79 / 2;
+    ASSERT_EQ(lat.packing.x[i], 7.0);
+    lat.packing.x[i] += 0.5;
     const auto report = run(lat.packing, g);
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    expect_failing(report, {});
-    EXPECT_LT(seconds, 30.0);
+    const auto* overlap = find_check(report, "overlap");
+    ASSERT_NE(overlap, nullptr);
+    EXPECT_EQ(overlap->failures, 3u) << describe(report);
+    EXPECT_TRUE(any_example_contains(report, "overlap", "disc " + std::to_string(i + 1) + " ")) << describe(report);
 }

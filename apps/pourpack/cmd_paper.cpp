@@ -1,11 +1,19 @@
 // `pourpack paper`: the paper's table reproduced. Twenty structures of each of
 // its three cases in a 512 x 512 box, our mean and 95 % interval beside the
-// paper's value, written to docs/paper-reproduction.md.
+// paper's value, written as a Markdown report into the --out folder (or to
+// --report FILE; scripts/make-paper-doc uses that for docs/paper-reproduction.md).
+// Every output path is checked before the first structure is poured.
+#include <unistd.h>
+
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <memory>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "analysis_json.hpp"
 #include "commands.hpp"
@@ -36,14 +44,37 @@ std::string ours(const Estimate& e, const char* f) {
     return format(f, e.mean) + " ± " + format(f, e.ci95);
 }
 
+/// A file that will be written (through a temporary in its folder, then
+/// renamed): an existing folder of that name would make the rename fail.
+void check_output_file(const std::filesystem::path& file, const char* option) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(file, ec))
+        throw InputError(std::string(option) + ": cannot write '" + file.string() + "': it is a folder");
+}
+
+/// The folder of the report, created (with its parents) and checked like
+/// --out, with the errors naming --report.
+std::unique_ptr<OutputFolder> report_folder(const std::filesystem::path& report, const std::filesystem::path& dir) {
+    try {
+        return std::make_unique<OutputFolder>(dir.string());
+    } catch (const InputError& e) {
+        std::string why = e.what();
+        const std::string prefix = "--out: ";
+        if (why.compare(0, prefix.size(), prefix) == 0) why.erase(0, prefix.size());
+        throw InputError("--report: cannot write '" + report.string() + "': " + why);
+    }
+}
+
 }  // namespace
 
 void add_paper_options(CLI::App& cmd, PaperArgs& a) {
     cmd.add_option("--runs", a.runs, "structures per case (default 20, as in the paper)");
     cmd.add_option("--threads", a.threads, "worker threads (default 2)");
     cmd.add_option("--seed", a.seed, "master seed (default 1)");
-    cmd.add_option("--out", a.out, "folder for each case's runs.csv and ensemble.json (default paper)");
-    cmd.add_option("--doc", a.doc, "the Markdown report (default docs/paper-reproduction.md)");
+    cmd.add_option("--out", a.out,
+                   "folder for the report and each case's runs.csv and ensemble.json (default paper)");
+    cmd.add_option("--report", a.report, "the Markdown report elsewhere (default OUT/paper-reproduction.md)");
+    cmd.add_option("--doc", a.report, "the old name of --report")->group("");
     cmd.add_flag("--quiet", a.quiet, "no progress");
 }
 
@@ -59,10 +90,41 @@ int run_paper(const PaperArgs& a) {
         {"bidisperse", "bidisperse R2/R1 = 2, 70 % small by number", "--mixture 3.5:0.7,7:0.3",
          RadiusDistribution::mixture({3.5, 7.0}, {0.7, 0.3}), nan, nan, 3.96, 2, 8},
     };
+    // Every output path, checked (and its folders created) before any work:
+    // a bad one is one line naming it, and nothing is left behind.
+    namespace fs = std::filesystem;
     OutputFolder top(a.out);
+    std::vector<std::unique_ptr<OutputFolder>> case_folders;
+    for (const PaperCase& c : cases) {
+        const fs::path dir = fs::path(a.out) / c.key;
+        case_folders.push_back(std::make_unique<OutputFolder>(dir.string()));
+        // (Asked of the folder just before each is written: ensemble.json,
+        // the completion mark, last.)
+        check_output_file(dir / "runs.csv", "--out");
+        check_output_file(dir / "ensemble.json", "--out");
+    }
+    const fs::path report = a.report.empty() ? fs::path(a.out) / "paper-reproduction.md" : fs::path(a.report);
+    if (report.filename().empty() || report.filename() == "." || report.filename() == "..")
+        throw InputError("--report: '" + report.string() + "' is not a file name");
+    check_output_file(report, "--report");
+    const fs::path report_dir = report.has_parent_path() ? report.parent_path() : fs::path(".");
+    const std::unique_ptr<OutputFolder> report_home = report_folder(report, report_dir);
+    {
+        // An existing read-only report: the rename would replace it anyway,
+        // but a user who protected it does not expect that.
+        std::error_code ec;
+        if (fs::exists(report, ec) && access(report.c_str(), W_OK) != 0)
+            throw InputError("--report: cannot write '" + report.string() + "': " + std::strerror(errno));
+    }
+    // Where the runs are, as the report should say it: next to the report, or
+    // in the --out folder (a temporary one when scripts/make-paper-doc runs).
+    std::error_code same_ec;
+    const bool beside = fs::equivalent(report_dir, fs::path(a.out), same_ec);
+
     std::vector<Ensemble> results;
     Progress progress(!a.quiet);
-    for (const PaperCase& c : cases) {
+    for (std::size_t ci = 0; ci < cases.size(); ++ci) {
+        const PaperCase& c = cases[ci];
         EnsembleOptions o;
         o.base.box = {512, 512};
         o.base.radii = c.radii;
@@ -74,14 +136,11 @@ int run_paper(const PaperArgs& a) {
         Ensemble e(o);
         e.compute();
         progress.done();
-        const std::filesystem::path dir = std::filesystem::path(a.out) / c.key;
-        OutputFolder folder(dir.string());
+        OutputFolder& folder = *case_folders[ci];
         io::write_text_file(folder.file("runs.csv"), runs_csv(e));
         io::write_text_file(folder.file("ensemble.json"), ensemble_json(e).dump(2) + "\n");
-        folder.keep();
         results.push_back(std::move(e));
     }
-    top.keep();
 
     std::string md = "# The paper's results, reproduced\n\n";
     md += format("Generated by `pourpack paper --runs %lld --seed %s` (pourpack %s): %lld structures of each case in a "
@@ -165,8 +224,16 @@ int run_paper(const PaperArgs& a) {
               "diameters: the paper's 4·Rmax zone is enough for disordered packings, not for the coordination of "
               "monodisperse ones.";
     md += "\n";
-    md += "\nThe runs behind these numbers are in `" + a.out + "/<case>/runs.csv` and `ensemble.json`.\n";
-    io::write_text_file(a.doc, md);
+    if (beside)
+        md += "\nThe runs behind these numbers are next to this report, in `mono/`, `poly/` and `bidisperse/` "
+              "(`runs.csv`, `ensemble.json`).\n";
+    else
+        md += "\nThe runs behind these numbers are written by `pourpack paper --out DIR` into `DIR/<case>/` "
+              "(`runs.csv`, `ensemble.json`; the cases are `mono`, `poly` and `bidisperse`).\n";
+    io::write_text_file(report.string(), md);
+    top.keep();
+    for (auto& f : case_folders) f->keep();
+    report_home->keep();
     if (!a.quiet) std::printf("%s", md.c_str());
     return 0;
 }

@@ -13,9 +13,12 @@
 #include "output_folder.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/error.hpp"
+#include "pourpack/folder.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/packing.hpp"
-#include "pourpack/percolation.hpp"
+#include "pourpack/percolation/conduction.hpp"
+#include "pourpack/percolation/network.hpp"
+#include "pourpack/percolation/newman_ziff.hpp"
 #include "pourpack/version.hpp"
 
 namespace pourpack::cli {
@@ -23,7 +26,8 @@ namespace pourpack::cli {
 namespace fs = std::filesystem;
 
 void add_percolate_options(CLI::App& cmd, PercolateArgs& a) {
-    cmd.add_option("input", a.input, "output folder of `pourpack generate`, or a .mtx file (walls = last 4 nodes)")
+    cmd.add_option("input", a.input,
+                   "output folder of `pourpack generate` (CSV or npy), or a .mtx file (walls = last 4 nodes)")
         ->required();
     auto* site = cmd.add_flag("--site", a.site, "site percolation: discs occupied in random order (default)");
     auto* bond = cmd.add_flag("--bond", a.bond, "bond percolation: contacts added in random order");
@@ -79,25 +83,16 @@ Input load_input(const PercolateArgs& a) {
             throw InputError("--particles: only for a bare .mtx input; '" + a.input + "' is a folder");
         in.kind = "folder";
         in.folder = path;
-        const fs::path mtx = path / "contacts.mtx";
-        if (!fs::is_regular_file(mtx, ec))
-            throw InputError("percolate: folder '" + a.input + "' has no contacts.mtx");
-        in.graph = io::read_contacts_mtx(mtx.string());
-        if (fs::is_regular_file(path / "particles.csv", ec)) {
-            Packing p;
-            io::read_particles_csv((path / "particles.csv").string(), p);
-            in.packing = std::move(p);
-        }
-        const fs::path summary = path / "summary.json";
-        if (fs::is_regular_file(summary, ec)) {
-            try {
-                const auto s = nlohmann::json::parse(io::read_text_file(summary.string()));
-                if (s.contains("parameters") && s["parameters"].contains("rmax") &&
-                    s["parameters"]["rmax"].is_number())
-                    in.rmax = s["parameters"]["rmax"].get<double>();
-            } catch (const nlohmann::json::exception& e) {
-                throw InputError("percolate: " + summary.string() + ": " + e.what());
-            }
+        // CSV or npy; the contacts from the folder's file, else from the
+        // geometry with the run's gap and neck.
+        LoadedFolder folder = load_folder(a.input);
+        in.graph = std::move(folder.graph);
+        in.packing = std::move(folder.packing);
+        if (folder.summary.present) {
+            const auto s = nlohmann::json::parse(folder.summary.json);
+            const auto par = s.find("parameters");
+            if (par != s.end() && par->is_object() && par->contains("rmax") && (*par)["rmax"].is_number())
+                in.rmax = (*par)["rmax"].get<double>();
         }
     } else if (fs::exists(path, ec)) {
         in.kind = "mtx";

@@ -1,6 +1,8 @@
 // `pourpack plot DIR --what coordination|profile|radius --out FILE`: the plots
-// of a packing folder (from its analysis.json) or of an ensemble folder (from
-// its ensemble.json, pooled, with error bars).
+// of a packing folder (from its analysis.json, or analysed on the spot when it
+// has none, without writing one) or of an ensemble folder (from its
+// ensemble.json, pooled, with error bars). The JSON is read back into the
+// library's result types; the figures are built from those.
 #pragma once
 
 #include <CLI/CLI.hpp>

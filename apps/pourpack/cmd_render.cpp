@@ -5,19 +5,22 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "options.hpp"
 #include "output_folder.hpp"
-#include "packing_folder.hpp"
 #include "pourpack/error.hpp"
+#include "pourpack/folder.hpp"
 #include "pourpack/io.hpp"
-#include "pourpack/render.hpp"
+#include "pourpack/render/frames.hpp"
+#include "pourpack/render/image.hpp"
 
 namespace fs = std::filesystem;
 
 namespace pourpack::cli {
 
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
-    cmd.add_option("dir", a.dir, "a packing folder (particles.csv, contacts.mtx, summary.json)")->required();
+    cmd.add_option("dir", a.dir, "a packing folder (particles.csv or .npy, contacts.mtx or .npy, summary.json)")->required();
     cmd.add_option("--out", a.out, "picture FILE.png|.svg|.pdf; with --frames, a folder")->required();
     cmd.add_option("--color", a.color, "none|radius|coordination|order|cluster (default none)");
     cmd.add_flag("--contacts", a.contacts, "draw the contact network (centre to centre, and to the walls)");
@@ -58,12 +61,18 @@ int run_render(const RenderArgs& a) {
 
     if (!a.trace.empty() && frames > 0) throw InputError("--trace: draws on a single picture, not with --frames");
 
-    LoadedPacking in = load_packing_folder(a.dir);
+    // The contacts from contacts.mtx / contacts.npy, else from the geometry
+    // with the run's gap and neck.
+    const LoadedFolder in = load_folder(a.dir);
     if (!a.trace.empty()) {
         const fs::path file = fs::path(a.dir) / "trace.csv";
         if (!fs::exists(file))
             throw InputError("--trace: no trace.csv in '" + a.dir + "' (record paths with pourpack generate --trace)");
         std::vector<DiscTrace> all = io::read_trace_csv(file.string());
+        for (const DiscTrace& t : all)
+            if (t.disc >= in.packing.size())
+                throw InputError(file.string() + ": disc " + std::to_string(t.disc + 1) + " is past the last disc " +
+                                 std::to_string(in.packing.size()));
         if (a.trace == "all") {
             options.traces = std::move(all);
         } else {
@@ -75,22 +84,14 @@ int run_render(const RenderArgs& a) {
             }
         }
     }
-    const bool need_graph = options.contacts || options.coloring == render::Coloring::Coordination ||
-                            options.coloring == render::Coloring::Cluster;
-    if (need_graph && !in.has_matrix) {
-        // No contacts.mtx: the contacts from the geometry, with the run's gap.
-        double eps = 1e-6 * in.packing.min_radius();
-        if (in.summary.is_object() && in.summary.contains("parameters") && in.summary["parameters"].contains("eps"))
-            eps = in.summary["parameters"]["eps"].get<double>();
-        in.graph = ContactGraph::build(in.packing, eps);
-    }
-    if (!need_graph && !in.has_matrix) in.graph = ContactGraph(in.packing.size(), {});
-    if (in.summary.is_object() && in.summary.contains("parameters")) {
+    if (in.summary.present) {
         // Colour radii on the requested range, not just the one drawn.
-        const auto& par = in.summary["parameters"];
-        if (par.contains("rmin") && par["rmin"].is_number() && par.contains("rmax") && par["rmax"].is_number()) {
-            options.radius_lo = par["rmin"].get<double>();
-            options.radius_hi = par["rmax"].get<double>();
+        const auto summary = nlohmann::json::parse(in.summary.json);
+        const auto par = summary.find("parameters");
+        if (par != summary.end() && par->is_object() && par->contains("rmin") && (*par)["rmin"].is_number() &&
+            par->contains("rmax") && (*par)["rmax"].is_number()) {
+            options.radius_lo = (*par)["rmin"].get<double>();
+            options.radius_hi = (*par)["rmax"].get<double>();
         }
     }
     const render::ImageLayout layout = render::image_layout(in.packing, options);  // checks the size

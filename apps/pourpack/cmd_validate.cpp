@@ -27,9 +27,17 @@ int run_validate(const ValidateArgs& a) {
     RadiusDistribution radii = RadiusDistribution::mono(1.0);
     bool have_radii = false;
     try {
-        const auto par = nlohmann::json::parse(loaded.summary.json).at("parameters");
+        const auto doc = nlohmann::json::parse(loaded.summary.json);
+        const auto& par = doc.at("parameters");
         radii = make_distribution(distribution_args_from_json(par.at("distribution")));
         have_radii = true;
+        // The seed and the attempts make the radii check exact (validate.hpp).
+        if (par.contains("seed") && par.at("seed").is_number_unsigned() && doc.contains("attempts") &&
+            doc.at("attempts").is_number_unsigned()) {
+            options.draws_known = true;
+            options.seed = par.at("seed").get<std::uint64_t>();
+            options.attempts = doc.at("attempts").get<std::uint64_t>();
+        }
     } catch (const InputError& e) {
         std::printf("radii: not checked (%s)\n", e.what());
     } catch (const nlohmann::json::exception& e) {

@@ -20,7 +20,7 @@ int run_validate(const ValidateArgs& args);
 
 struct AnalyzeArgs {
     std::string dir;
-    std::string zone = "4";
+    std::string zone;  // default: the summary's, else 4
     std::string profile_bin = "0.5";
     std::string width, height;  // for a packing without summary.json
     std::string eps;            // contacts from geometry when there is no contacts.mtx
@@ -43,7 +43,7 @@ struct PaperArgs {
     std::int64_t threads = 2;
     std::string seed = "1";
     std::string out = "paper";
-    std::string doc = "docs/paper-reproduction.md";
+    std::string report;  // the Markdown report; empty: OUT/paper-reproduction.md
     bool quiet = false;
 };
 void add_paper_options(CLI::App& cmd, PaperArgs& args);

@@ -22,38 +22,9 @@ std::vector<std::string_view> split(std::string_view s, char sep) {
     }
 }
 
-/// "A:B" as two numbers (or "A" as one, when single is allowed).
-std::vector<double> parse_tuple(std::string_view text, std::string_view option, std::size_t min_n,
-                                std::size_t max_n) {
-    std::vector<double> v;
-    for (std::string_view part : split(text, ':')) v.push_back(parse_number(part, option));
-    if (v.size() < min_n || v.size() > max_n)
-        throw InputError(std::string(option) + ": '" + std::string(text) + "' has " + std::to_string(v.size()) +
-                         " values, expected " + std::to_string(min_n) +
-                         (max_n > min_n ? " to " + std::to_string(max_n) : std::string()));
-    return v;
-}
-
-FractionBasis parse_basis(const std::string& by) {
-    if (by == "number") return FractionBasis::Number;
-    if (by == "area") return FractionBasis::Area;
-    throw InputError("--by: '" + by + "' is not 'number' or 'area'");
-}
-
 }  // namespace
 
-double parse_number(std::string_view text, std::string_view option) {
-    double v = 0.0;
-    const char* b = text.data();
-    const char* e = text.data() + text.size();
-    if (b != e && *b == '+') ++b;
-    const auto [ptr, ec] = std::from_chars(b, e, v);
-    if (text.empty() || ec != std::errc() || ptr != e)
-        throw InputError(std::string(option) + ": '" + std::string(text) + "' is not a number");
-    if (!std::isfinite(v))
-        throw InputError(std::string(option) + ": '" + std::string(text) + "' is not a finite number");
-    return v;
-}
+double parse_number(std::string_view text, std::string_view option) { return parse_option_number(text, option); }
 
 std::uint64_t parse_unsigned(std::string_view text, std::string_view option) {
     std::uint64_t v = 0;
@@ -81,46 +52,14 @@ std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_vie
 }
 
 RadiusDistribution make_distribution(const DistributionArgs& a) {
-    const FractionBasis basis = parse_basis(a.by);
-    const int kinds = !a.mixture.empty() + !a.sieve.empty() + !a.normal.empty() + !a.lognormal.empty();
-    if (kinds > 1) throw InputError("give only one of --mixture, --sieve, --normal, --lognormal");
-    if (!a.mixture.empty()) {
-        if (!a.radius.empty()) throw InputError("give either --radius or --mixture, not both");
-        std::vector<double> radii, fractions;
-        for (std::string_view entry : split(a.mixture, ',')) {
-            const std::vector<double> rf = parse_tuple(entry, "--mixture", 2, 2);
-            radii.push_back(rf[0]);
-            fractions.push_back(rf[1]);
-        }
-        return RadiusDistribution::mixture(radii, fractions, basis);
-    }
-    if (!a.sieve.empty()) {
-        if (!a.radius.empty()) throw InputError("give either --radius or --sieve, not both");
-        return RadiusDistribution::from_sieve_file(a.sieve, basis);
-    }
-    if (!a.normal.empty() || !a.lognormal.empty()) {
-        const bool normal = !a.normal.empty();
-        const std::string_view opt = normal ? "--normal" : "--lognormal";
-        const std::vector<double> ps = parse_tuple(normal ? a.normal : a.lognormal, opt, 2, 2);
-        double lo, hi;
-        if (!a.radius.empty()) {
-            const std::vector<double> range = parse_tuple(a.radius, "--radius", 2, 2);
-            lo = range[0];
-            hi = range[1];
-        } else if (normal) {  // default truncation: mean +- 3 sd
-            lo = ps[0] - 3.0 * ps[1];
-            hi = ps[0] + 3.0 * ps[1];
-            if (lo <= 0.0)
-                throw InputError("--normal " + a.normal + ": mean - 3 sd <= 0, give the range with --radius A:B");
-        } else {  // median * exp(+-3 sigma)
-            lo = ps[0] * std::exp(-3.0 * ps[1]);
-            hi = ps[0] * std::exp(3.0 * ps[1]);
-        }
-        return normal ? RadiusDistribution::normal(ps[0], ps[1], lo, hi)
-                      : RadiusDistribution::lognormal(ps[0], ps[1], lo, hi);
-    }
-    const std::vector<double> r = parse_tuple(a.radius.empty() ? "7" : a.radius, "--radius", 1, 2);
-    return r.size() == 1 ? RadiusDistribution::mono(r[0]) : RadiusDistribution::uniform(r[0], r[1]);
+    DistributionSpec spec;
+    spec.radius = a.radius;
+    spec.mixture = a.mixture;
+    spec.by = a.by;
+    spec.normal = a.normal;
+    spec.lognormal = a.lognormal;
+    spec.sieve = a.sieve;
+    return pourpack::make_distribution(spec);
 }
 
 nlohmann::json to_json(const DistributionArgs& a) {
@@ -150,17 +89,27 @@ DistributionArgs distribution_args_from_json(const nlohmann::json& j) {
     return a;
 }
 
+namespace {
+
+// An option given with an empty value ("--radius ''") is an error, not the
+// default.
+const CLI::Validator kNotEmpty(
+    [](std::string& value) { return value.empty() ? std::string("an empty value") : std::string(); }, "", "NOT_EMPTY");
+
+}  // namespace
+
 void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
     cmd.add_option("--width", a.width, "container width L (default 512)");
     cmd.add_option("--height", a.height, "container height H (default 512; with --count and no --height the top is open)");
     cmd.add_option("--radius", a.radii.radius,
-                   "R (monodisperse) or RMIN:RMAX (uniform); with --normal/--lognormal the truncation range (default 7)");
-    cmd.add_option("--mixture", a.radii.mixture, "discrete mixture R:FRACTION,R:FRACTION,... (e.g. 3.5:0.7,7:0.3)");
+                   "R (monodisperse) or RMIN:RMAX (uniform); with --normal/--lognormal the truncation range (default 7)")
+        ->check(kNotEmpty);
+    cmd.add_option("--mixture", a.radii.mixture, "discrete mixture R:FRACTION,R:FRACTION,... (e.g. 3.5:0.7,7:0.3)")->check(kNotEmpty);
     cmd.add_option("--by", a.radii.by, "fractions of --mixture/--sieve are by 'number' (default) or 'area'");
-    cmd.add_option("--normal", a.radii.normal, "truncated normal MEAN:SD (range --radius, default mean +- 3 sd)");
+    cmd.add_option("--normal", a.radii.normal, "truncated normal MEAN:SD (range --radius, default mean +- 3 sd)")->check(kNotEmpty);
     cmd.add_option("--lognormal", a.radii.lognormal,
-                   "truncated log-normal MEDIAN:SIGMA of ln R (range --radius, default median * exp(+-3 sigma))");
-    cmd.add_option("--sieve", a.radii.sieve, "CSV file of a cumulative size curve: radius,cumulative fraction or %");
+                   "truncated log-normal MEDIAN:SIGMA of ln R (range --radius, default median * exp(+-3 sigma))")->check(kNotEmpty);
+    cmd.add_option("--sieve", a.radii.sieve, "CSV file of a cumulative size curve: radius,cumulative fraction or %")->check(kNotEmpty);
     cmd.add_option("--seed", a.seed, "random seed (default 1)");
     cmd.add_option("--eps", a.eps, "contact gap of the matrix, absolute (default 1e-6 * Rmin)");
     cmd.add_option("--max-failures", a.max_failures, "stop after K consecutive discarded discs (default 1000)");

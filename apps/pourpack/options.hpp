@@ -34,6 +34,7 @@ struct DistributionArgs {
     std::string sieve;      // path of a cumulative curve (CSV)
 };
 
+/// pourpack::make_distribution (distribution.hpp) on these texts.
 RadiusDistribution make_distribution(const DistributionArgs& args);
 nlohmann::json to_json(const DistributionArgs& args);
 DistributionArgs distribution_args_from_json(const nlohmann::json& j);

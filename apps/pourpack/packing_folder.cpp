@@ -91,46 +91,4 @@ std::vector<std::string> write_packing_files(OutputFolder& folder, const Packing
     return names;
 }
 
-LoadedPacking load_packing_folder(const std::string& dir_name, std::optional<double> width,
-                                  std::optional<double> height) {
-    const fs::path dir(dir_name);
-    if (!fs::is_directory(dir)) throw InputError("'" + dir_name + "' is not a folder");
-    LoadedPacking out;
-    const fs::path summary = dir / "summary.json";
-    if (fs::exists(summary)) {
-        try {
-            out.summary = nlohmann::json::parse(io::read_text_file(summary.string()));
-            const auto& par = out.summary.at("parameters");
-            out.packing.box.width = par.at("width").get<double>();
-            out.packing.box.height = par.at("height").is_null() ? std::numeric_limits<double>::infinity()
-                                                                 : par.at("height").get<double>();
-        } catch (const nlohmann::json::exception& e) {
-            throw InputError(summary.string() + ": " + e.what());
-        }
-    } else if (!width) {
-        throw InputError("'" + dir_name + "' has no summary.json: give the box with --width (and --height)");
-    } else if (!height) {
-        height = std::numeric_limits<double>::infinity();
-    }
-    if (width) out.packing.box.width = *width;
-    if (height) out.packing.box.height = *height;
-    const fs::path csv = dir / "particles.csv", npy = dir / "particles.npy";
-    if (!fs::exists(csv) && fs::exists(npy))
-        io::read_particles_npy(npy.string(), out.packing);
-    else
-        io::read_particles_csv(csv.string(), out.packing);
-    const fs::path mtx = dir / "contacts.mtx", cnpy = dir / "contacts.npy";
-    if (fs::exists(mtx)) {
-        out.graph = io::read_contacts_mtx(mtx.string());
-        out.has_matrix = true;
-        if (out.graph.discs() != out.packing.size())
-            throw InputError(mtx.string() + " has " + std::to_string(out.graph.discs()) + " disc nodes, particles " +
-                             std::to_string(out.packing.size()) + " discs");
-    } else if (fs::exists(cnpy)) {
-        out.graph = io::read_contacts_npy(cnpy.string(), out.packing.size());
-        out.has_matrix = true;
-    }
-    return out;
-}
-
 }  // namespace pourpack::cli

@@ -1,8 +1,8 @@
-// A packing folder (SPEC section 3) as the commands write and read it.
+// A packing folder (docs/model.md) as generate writes it; folders are read back
+// by the library loader (pourpack/folder.hpp).
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <string>
 
 #include "options.hpp"
@@ -25,18 +25,5 @@ bool write_dense(const GenerateArgs& args, const ContactGraph& graph);
 /// Returns the names written.
 std::vector<std::string> write_packing_files(OutputFolder& folder, const Packing& packing, const ContactGraph& graph,
                                              bool dense, const std::string& format = "csv");
-
-struct LoadedPacking {
-    Packing packing;
-    ContactGraph graph;
-    bool has_matrix = false;  ///< contacts.mtx was there
-    nlohmann::json summary;   ///< null when there is no summary.json
-};
-
-/// Reads a folder: summary.json (if present) for the box, particles.csv (or
-/// particles.npy), and contacts.mtx (or contacts.npy) if present. width/height override or replace the summary's
-/// box (a packing from elsewhere); an open top is height = infinity.
-LoadedPacking load_packing_folder(const std::string& dir, std::optional<double> width = {},
-                                  std::optional<double> height = {});
 
 }  // namespace pourpack::cli

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pourpack {
@@ -79,5 +80,42 @@ private:
     FractionBasis basis_ = FractionBasis::Number;
     std::vector<double> input_fractions_;
 };
+
+// ---- The size-distribution options as text ------------------------------------
+
+/// The size-distribution options as the command line takes them (the text of
+/// --radius, --mixture, --by, --normal, --lognormal and --sieve), as
+/// summary.json keeps them so that the same distribution can be rebuilt.
+struct DistributionSpec {
+    std::string radius;         ///< "R" or "A:B"; with normal/lognormal the truncation range
+    std::string mixture;        ///< "R:F,R:F,..."
+    std::string by = "number";  ///< "number" or "area": the basis of mixture and sieve fractions
+    std::string normal;         ///< "MEAN:SD"
+    std::string lognormal;      ///< "MEDIAN:SIGMA"
+    std::string sieve;          ///< path of a sieve CSV (RadiusDistribution::from_sieve_file)
+};
+
+/// The distribution the options describe: radius 7 when none is given. At
+/// most one of mixture, sieve, normal and lognormal; radius goes with none
+/// of mixture and sieve, and with normal or lognormal it is the truncation
+/// range A:B (default mean +- 3 sd, median * exp(+-3 sigma)). Throws
+/// InputError naming the option and the bad value.
+RadiusDistribution make_distribution(const DistributionSpec& spec);
+
+/// The whole of `text` as one finite number (a leading '+' allowed), else
+/// InputError "OPTION: 'TEXT' is not a number" (or "not a finite number").
+double parse_option_number(std::string_view text, std::string_view option);
+
+/// The basis of fractions: "number" or "area" (InputError naming the text).
+FractionBasis parse_fraction_basis(std::string_view text);
+
+/// A --mixture list "R:F,R:F,...": radii and fractions in the order given
+/// (not yet checked as a distribution: RadiusDistribution::mixture does that).
+/// InputError naming the bad entry.
+struct MixtureSpec {
+    std::vector<double> radii;
+    std::vector<double> fractions;
+};
+MixtureSpec parse_mixture_spec(std::string_view text);
 
 }  // namespace pourpack

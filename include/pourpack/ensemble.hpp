@@ -5,7 +5,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "pourpack/analysis.hpp"
@@ -44,31 +46,47 @@ struct PooledProfileBin {
     Estimate mean_coordination;
 };
 
+/// What an ensemble measured, pooled over its runs: everything of
+/// ensemble.json but the parameters (the per-run records stay in Ensemble).
+struct EnsembleResult {
+    std::size_t runs = 0;
+    /// Rmax of the requested size distribution (NaN when unknown) and the
+    /// boundary zone of the analyses, in units of Rmax.
+    double rmax = std::numeric_limits<double>::quiet_NaN();
+    double zone = 4.0;
+    /// Estimates over runs of: n, packing_fraction, packing_fraction_interior,
+    /// f_mean, f_min, f_max (interior coordination), packing_fraction_union.
+    std::map<std::string, Estimate> metrics;
+    /// Interior coordination histogram summed over runs.
+    std::map<std::uint32_t, std::size_t> coordination_histogram;
+    std::vector<PooledProfileBin> profiles;
+    /// Width (in units of Rmax) beyond which the pooled profile stays within
+    /// tolerance of its bulk value (the mean over bins beyond 2 * zone); the
+    /// boundary effect of the paper, measured. Negative when not determinable.
+    double boundary_width_packing_fraction = -1.0;
+    double boundary_width_coordination = -1.0;
+};
+
 class Ensemble {
 public:
     explicit Ensemble(EnsembleOptions options);
     void compute();
 
     const std::vector<RunRecord>& runs() const noexcept { return runs_; }
-    /// Estimates over runs of: n, packing_fraction, packing_fraction_interior,
-    /// f_mean, f_min, f_max (interior coordination), packing_fraction_union.
-    const std::map<std::string, Estimate>& metrics() const noexcept { return metrics_; }
-    /// Interior coordination histogram summed over runs.
-    const std::map<std::uint32_t, std::size_t>& coordination_histogram() const noexcept { return histogram_; }
-    const std::vector<PooledProfileBin>& profiles() const noexcept { return profiles_; }
-    /// Width (in units of Rmax) beyond which the pooled profile stays within
-    /// tolerance of its bulk value (the mean over bins beyond 2 * zone); the
-    /// boundary effect of the paper, measured. Negative when not determinable.
-    double boundary_width_packing_fraction() const noexcept { return width_eta_; }
-    double boundary_width_coordination() const noexcept { return width_f_; }
+    /// The pooled results; the accessors below are parts of it.
+    const EnsembleResult& result() const noexcept { return result_; }
+    const std::map<std::string, Estimate>& metrics() const noexcept { return result_.metrics; }
+    const std::map<std::uint32_t, std::size_t>& coordination_histogram() const noexcept {
+        return result_.coordination_histogram;
+    }
+    const std::vector<PooledProfileBin>& profiles() const noexcept { return result_.profiles; }
+    double boundary_width_packing_fraction() const noexcept { return result_.boundary_width_packing_fraction; }
+    double boundary_width_coordination() const noexcept { return result_.boundary_width_coordination; }
 
 private:
     EnsembleOptions options_;
     std::vector<RunRecord> runs_;
-    std::map<std::string, Estimate> metrics_;
-    std::map<std::uint32_t, std::size_t> histogram_;
-    std::vector<PooledProfileBin> profiles_;
-    double width_eta_ = -1.0, width_f_ = -1.0;
+    EnsembleResult result_;
 };
 
 /// The metric names of Ensemble::metrics(), in the order of runs.csv.

@@ -9,6 +9,7 @@
 // all InputError (exit status 2 on the command line), naming the value.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -28,6 +29,9 @@ struct FolderSummary {
     double eps = 0.0;   ///< the contact gap of contacts.mtx
     double neck = 0.0;  ///< the set overlap (0: hard particles)
     double zone = 4.0;  ///< the boundary zone of the interior statistics, in Rmax
+    double rmin = 0.0, rmax = 0.0;  ///< the size distribution's range (0: not given)
+    bool has_n = false;             ///< the summary gives the particle count n
+    std::uint64_t n = 0;
     std::string json;   ///< the file's text
 };
 

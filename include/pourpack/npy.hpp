@@ -3,8 +3,8 @@
 //
 //   particles.npy  float64 '<f8', shape (n, 4): id (1..n, as a float), x, y, r
 //   contacts.npy   int32 '<i4', shape (m, 2): 1-based (row, col) with
-//                  row > col, walls n+1..n+4 as in contacts.mtx ('<u4' only
-//                  if n + 4 does not fit an int32)
+//                  row > col, walls n+1..n+4 (n+6 in 3D) as in contacts.mtx
+//                  ('<u4' only if the node count does not fit an int32)
 //
 // The header is byte-for-byte what numpy 1.24's np.save writes: magic,
 // version 1.0, uint16 header length, the dict with sorted keys, room for the
@@ -37,11 +37,12 @@ void read_particles_npy(const std::string& path, Packing& packing);
 /// order (sorted by row, then col).
 void write_contacts_npy(const std::string& path, const ContactGraph& graph);
 /// Reads a contacts .npy ('<i4' or '<u4', C order, shape (m, 2)) of a packing
-/// of `discs` discs (the file does not hold n: take it from the particles).
-/// Every pair must satisfy discs + 4 >= row > col >= 1 and col <= discs (no
+/// of `discs` discs in a box of `dimension` 2 or 3 (the file holds neither:
+/// take them from the particles). Every pair must satisfy
+/// discs + wall_count(dimension) >= row > col >= 1 and col <= discs (no
 /// wall-wall pair); pairs are sorted and duplicates dropped, as in
 /// read_contacts_mtx. Throws InputError naming the file otherwise.
-ContactGraph read_contacts_npy(const std::string& path, std::size_t discs);
+ContactGraph read_contacts_npy(const std::string& path, std::size_t discs, int dimension = 2);
 
 /// The complete header (magic to '\n') that np.save writes for a C-order
 /// array of dtype `descr` (e.g. "<f8") and shape (rows, cols). Its size is a

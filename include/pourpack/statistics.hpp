@@ -1,6 +1,6 @@
 // Small statistics for ensembles and fits: mean, standard deviation and the
-// Student-t 95 % confidence half-width of the mean; Student's t distribution;
-// a least-squares line.
+// Student-t 95 % confidence half-width of the mean (the t quantile from
+// Boost.Math); a least-squares line.
 #pragma once
 
 #include <cstddef>
@@ -17,16 +17,6 @@ struct Estimate {
 };
 
 Estimate estimate(std::span<const double> values);
-
-/// The 0.975 quantile of Student's t with df degrees of freedom (df >= 1).
-double student_t_975(std::size_t df);
-
-/// Regularized incomplete beta function I_x(a, b), a, b > 0, 0 <= x <= 1.
-double incomplete_beta(double a, double b, double x);
-/// CDF of Student's t with df > 0 degrees of freedom (NaN for bad arguments).
-double student_t_cdf(double t, double df);
-/// Quantile of Student's t: the t with CDF(t) = prob, 0 < prob < 1, df > 0.
-double student_t_quantile(double prob, double df);
 
 /// y = intercept + slope * x by least squares; error is the standard error of
 /// the slope from the residuals (NaN with fewer than 3 points; slope and

@@ -25,6 +25,15 @@ struct ValidationOptions {
     /// If set, the radii are checked against this distribution (range, and a
     /// Kolmogorov-Smirnov test for continuous ones).
     const RadiusDistribution* radii = nullptr;
+    /// With the radii: the run's seed and its number of attempts, when known
+    /// (a packing of pourpack's). Then the check is exact: the radii drawn by
+    /// attempts 1..attempts are recomputed from the seed, the placed radii
+    /// must be a subsequence of them (discarded attempts are the gaps), and
+    /// the Kolmogorov-Smirnov test runs on all attempts' radii, which discards
+    /// do not bias (a full lid refuses mostly the larger discs).
+    bool draws_known = false;
+    std::uint64_t seed = 0;
+    std::uint64_t attempts = 0;
 };
 
 struct ValidationReport {

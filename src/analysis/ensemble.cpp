@@ -95,35 +95,41 @@ void Ensemble::compute() {
     // Pool in run order: independent of the thread schedule.
     const auto& names = ensemble_metric_names();
     std::vector<std::vector<double>> values(names.size());
-    histogram_.clear();
+    result_ = EnsembleResult{};
+    result_.runs = m;
+    result_.rmax = options_.base.radii.rmax();
+    result_.zone = options_.analysis.zone;
+    auto& histogram = result_.coordination_histogram;
+    auto& profiles = result_.profiles;
     std::size_t bins = 0;
     for (const RunRecord& r : runs_) {
         const std::vector<double> v = metric_values(r.analysis);
         for (std::size_t j = 0; j < v.size(); ++j) values[j].push_back(v[j]);
-        for (const auto& [f, c] : r.analysis.coordination.histogram) histogram_[f] += c;
+        for (const auto& [f, c] : r.analysis.coordination.histogram) histogram[f] += c;
         bins = std::max(bins, r.analysis.profiles.size());
     }
-    metrics_.clear();
-    for (std::size_t j = 0; j < names.size(); ++j) metrics_[names[j]] = estimate(values[j]);
+    for (std::size_t j = 0; j < names.size(); ++j) result_.metrics[names[j]] = estimate(values[j]);
 
-    profiles_.assign(bins, PooledProfileBin{});
+    profiles.assign(bins, PooledProfileBin{});
     for (std::size_t b = 0; b < bins; ++b) {
         std::vector<double> eta, f;
         for (const RunRecord& r : runs_) {
             if (b >= r.analysis.profiles.size()) continue;
             const ProfileBin& pb = r.analysis.profiles[b];
-            profiles_[b].d_lo = pb.d_lo;
-            profiles_[b].d_hi = pb.d_hi;
+            profiles[b].d_lo = pb.d_lo;
+            profiles[b].d_hi = pb.d_hi;
             eta.push_back(pb.packing_fraction);
             if (pb.count) f.push_back(pb.mean_coordination);
         }
-        profiles_[b].packing_fraction = estimate(eta);
-        profiles_[b].mean_coordination = estimate(f);
+        profiles[b].packing_fraction = estimate(eta);
+        profiles[b].mean_coordination = estimate(f);
     }
-    const double rmax = options_.base.radii.rmax();
+    const double rmax = result_.rmax;
     const double bulk_from = 2.0 * options_.analysis.zone * rmax;
-    width_eta_ = boundary_width(profiles_, rmax, bulk_from, &PooledProfileBin::packing_fraction, 0.01);
-    width_f_ = boundary_width(profiles_, rmax, bulk_from, &PooledProfileBin::mean_coordination, 0.05);
+    result_.boundary_width_packing_fraction =
+        boundary_width(profiles, rmax, bulk_from, &PooledProfileBin::packing_fraction, 0.01);
+    result_.boundary_width_coordination =
+        boundary_width(profiles, rmax, bulk_from, &PooledProfileBin::mean_coordination, 0.05);
 }
 
 }  // namespace pourpack

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "pourpack/analysis.hpp"
+#include "pourpack/error.hpp"
 #include "pourpack/coordination.hpp"
 
 namespace pourpack {
@@ -78,6 +79,10 @@ std::vector<ProfileBin> profiles(const Packing& p, const std::vector<std::uint32
         reach = std::max(reach, std::min({p.x[i] + p.r[i], L - p.x[i] + p.r[i], p.y[i] + p.r[i]}));
     const double d_max = std::min({0.5 * L, y_top, reach});
     if (!(d_max > 0.0) || !(bin > 0.0)) return {};
+    constexpr double kMaxBins = 1e7;
+    if (!(d_max / bin <= kMaxBins))
+        throw InputError("profile bin " + std::to_string(bin) + " is too small: " + std::to_string(d_max / bin) +
+                         " bins (at most 1e7)");
     const auto bins = static_cast<std::size_t>(std::ceil(d_max / bin));
     std::vector<double> edge(bins + 1);
     for (std::size_t k = 0; k <= bins; ++k) edge[k] = std::min(d_max, static_cast<double>(k) * bin);

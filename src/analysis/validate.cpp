@@ -8,6 +8,8 @@
 
 #include "pourpack/validate.hpp"
 
+#include "deposition/engine.hpp"
+
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
@@ -16,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "deposition/engine.hpp"
 #include "geometry/support.hpp"
 #include "pourpack/container.hpp"
 
@@ -413,19 +416,38 @@ ValidationReport validate(const Packing& packing, const ContactGraph& matrix, co
         }
         const bool continuous = dist.kind() != RadiusDistribution::Kind::Mono && !mixture &&
                                 !dist.is_monodisperse();
-        if (continuous && n >= 50) {
-            std::vector<double> sorted;
+        std::vector<double> sorted;  // the sample of the KS test
+        if (options.draws_known) {
+            // The placed radii, in order, among the attempts' draws.
+            std::uint64_t k = 0;
+            sorted.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(options.attempts, 1u << 26)));
+            std::size_t i = 0;
+            for (; k < options.attempts; ++k) {
+                const double drawn = detail::attempt_radius(dist, options.seed, k);
+                if (continuous) sorted.push_back(drawn);
+                if (i < n && drawn == p.r[i]) ++i;
+            }
+            if (i < n)
+                radii.fail([&] {
+                    return disc_desc(p, i) + " has a radius that no attempt after the previous disc's drew (seed " +
+                           std::to_string(options.seed) + ", " + std::to_string(options.attempts) + " attempts)";
+                });
+        } else if (continuous) {
             sorted.reserve(n);
+            // (Non-finite radii were reported above and are left out here.)
             for (std::size_t i = 0; i < n; ++i)
                 if (std::isfinite(p.r[i])) sorted.push_back(p.r[i]);
+        }
+        const std::size_t m = sorted.size();
+        if (continuous && m >= 50) {
             std::sort(sorted.begin(), sorted.end());
             const double d = ks_statistic(sorted, dist);
-            const double critical = 2.5 / std::sqrt(static_cast<double>(n));
-            // (Non-finite radii were reported above and are left out here.)
+            const double critical = 2.5 / std::sqrt(static_cast<double>(m));
             if (!(d <= critical)) {
                 radii.fail([&] {
                     return "Kolmogorov-Smirnov statistic D = " + num(d) + " exceeds 2.5/sqrt(n) = " + num(critical) +
-                           " (n = " + std::to_string(n) + ") against " + dist.describe();
+                           " (n = " + std::to_string(m) + (options.draws_known ? " attempts" : " discs") +
+                           ") against " + dist.describe();
                 });
             }
         }

@@ -107,6 +107,12 @@ void check_options(const DepositionOptions& o) {
     if (o.count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("count " + std::to_string(o.count) + " exceeds the limit of 2^31-1 discs");
 
+    if (o.box.has_lid() && !std::isfinite(L * H))
+        throw InputError("the box " + num(L) + " x " + num(H) + " is too large (its area overflows)");
+    if (!(rmin >= 1e-100 * std::max(L, o.box.has_lid() ? H : 0.0)))
+        throw InputError("radius " + num(rmin) + " is too small for the box " + num(L) +
+                         (o.box.has_lid() ? " x " + num(H) : std::string()) + " (at most 1e100 times smaller)");
+
     // Refuse up front a run that cannot fit in memory.
     double discs = static_cast<double>(o.count);
     if (o.box.has_lid()) {
@@ -114,7 +120,13 @@ void check_options(const DepositionOptions& o) {
         const double fit = 0.9069 * L * H / (std::numbers::pi * rmin * rmin);
         discs = o.count ? std::min(discs, fit) : fit;
     }
-    const double need = discs * kBytesPerDisc;
+    // The engine's cell grid: a column-top array and, per row of cells, one
+    // list head per column (deposition/growing_grid.hpp); at most 4 columns
+    // per disc when the count is given.
+    double columns = std::max(1.0, std::floor(L / (2.0 * rmax)));
+    if (o.count) columns = std::min(columns, 4.0 * static_cast<double>(o.count) + 64.0);
+    const double grid_rows = o.box.has_lid() ? H / (2.0 * rmax) + 2.0 : 2.0;
+    const double need = discs * kBytesPerDisc + columns * (8.0 + 4.0 * grid_rows);
     const double have = physical_memory_bytes();
     if (have > 0.0 && need > 0.8 * have) {
         char msg[160];

@@ -26,6 +26,13 @@ struct AttemptDraw {
     SplitMix64 stream;
 };
 
+/// The radius attempt k draws (the first draw of its stream, as in
+/// draw_attempt): what validate recomputes to check the radii exactly.
+inline double attempt_radius(const RadiusDistribution& radii, std::uint64_t seed, std::uint64_t k) {
+    SplitMix64 g(derive_seed(seed, k));
+    return radii.sample(g.uniform());
+}
+
 inline AttemptDraw draw_attempt(const DepositionOptions& o, std::uint64_t k) {
     SplitMix64 g(derive_seed(o.seed, k));
     const double r = o.radii.sample(g.uniform());

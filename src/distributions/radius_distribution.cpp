@@ -108,7 +108,10 @@ double log_gauss_integral(double lo, double hi, double x_peak, LogF log_f, G g) 
     lo = std::max(lo, x_peak - 40.0);
     hi = std::min(hi, x_peak + 40.0);
     const double peak = log_f(x_peak);
-    const int panels = std::max(1, static_cast<int>(std::ceil((hi - lo) / 0.25)));
+    // hi - lo <= 80 (up to rounding) for a finite peak; a NaN or infinite one (no mass at
+    // all) must not reach the integer conversion.
+    const double span = hi - lo;
+    const int panels = span > 0.25 && span < 1000.0 ? static_cast<int>(std::ceil(span / 0.25)) : 1;
     const double h = (hi - lo) / panels;
     double sum = 0.0;
     for (int i = 0; i < panels; ++i) {
@@ -147,7 +150,8 @@ double truncated_lognormal_moment(double median, double sigma, double a, double 
         a, b, std::clamp(ks, a, b), [ks](double x) { return ks * x - 0.5 * x * x; }, one);
     const double den = log_gauss_integral(
         a, b, std::clamp(0.0, a, b), [](double x) { return -0.5 * x * x; }, one);
-    return std::pow(median, k) * std::exp(num - den);
+    // In logs: median^k may underflow while exp(num - den) overflows.
+    return std::exp(k * std::log(median) + (num - den));
 }
 
 void require_truncation_mass(const char* name, double a, double b, double rmin, double rmax,
@@ -162,13 +166,17 @@ void require_truncation_mass(const char* name, double a, double b, double rmin, 
 
 // Inside an area-weighted bin [a, b] the number density is ~ 1/R^2, so the
 // number CDF runs as (1/a - 1/R) / (1/a - 1/b).
+// (For a subnormal a, 1/a overflows: then the same expressions multiplied
+// through by a, which stay finite.)
 double area_bin_inverse(double a, double b, double t) {
     const double ia = 1.0 / a;
+    if (std::isinf(ia)) return a / (1.0 - t * (1.0 - a / b));
     return 1.0 / (ia - t * (ia - 1.0 / b));
 }
 
 double area_bin_fraction(double a, double b, double r) {
     const double ia = 1.0 / a;
+    if (std::isinf(ia)) return (1.0 - a / r) / (1.0 - a / b);
     return (ia - 1.0 / r) / (ia - 1.0 / b);
 }
 
@@ -234,6 +242,13 @@ RadiusDistribution RadiusDistribution::mixture(std::vector<double> radii, std::v
         d.input_fractions_.push_back(f);
     }
     if (!any_positive) throw InputError("mixture fractions are all zero");
+    // Fractions near the largest double, or area shares of radii so small (or
+    // large) that R^2 leaves the range of a double, do not normalise.
+    if (!(total > 0.0) || !std::isfinite(total))
+        throw InputError(basis == FractionBasis::Area
+                             ? "mixture: the number shares (area fraction / R^2) overflow or underflow for radii " +
+                                   fmt(d.radii_.front()) + ".." + fmt(d.radii_.back())
+                             : "mixture: the fractions add up to more than the largest number");
     for (double& c : d.cum_) c /= total;
     // Exactly 1 from the last sampled radius on, so that every u < 1 finds a
     // radius; zero-fraction radii after it keep 1 and are never drawn.
@@ -329,6 +344,10 @@ RadiusDistribution RadiusDistribution::tabulated(std::vector<double> radii, std:
         total += d.area_bins_ ? w / (d.radii_[k - 1] * d.radii_[k]) : w;
         d.cum_[k] = total;
     }
+    if (!(total > 0.0) || !std::isfinite(total))
+        throw InputError(d.area_bins_ ? "tabulated curve: the number shares (area fraction / R^2) overflow or "
+                                        "underflow for radii " + fmt(d.rmin_) + ".." + fmt(d.rmax_)
+                                      : "tabulated curve: its total does not fit a double");
     for (double& c : d.cum_) c = std::min(c / total, 1.0);
     d.cum_.back() = 1.0;
     return d;
@@ -373,7 +392,7 @@ double RadiusDistribution::sample(double u) const {
             const double t = (u - cum_[k]) / (cum_[k + 1] - cum_[k]);
             const double r = area_bins_ ? area_bin_inverse(a, b, t) : a + t * (b - a);
             // Clamping to the bin keeps sample() monotone across bin edges.
-            return std::clamp(r, a, b);
+            return std::isnan(r) ? a : std::clamp(r, a, b);
         }
     }
     return rmin_;
@@ -418,10 +437,14 @@ double RadiusDistribution::moment(int k) const {
         case Kind::Mono:
             return power(rmin_);
         case Kind::Uniform:
-            return k == 1 ? 0.5 * (rmin_ + rmax_) : (rmin_ * rmin_ + rmin_ * rmax_ + rmax_ * rmax_) / 3.0;
+            // 0.5 a + 0.5 b, not 0.5 (a + b): the same value, without overflow near the largest double.
+            return k == 1 ? 0.5 * rmin_ + 0.5 * rmax_ : (rmin_ * rmin_ + rmin_ * rmax_ + rmax_ * rmax_) / 3.0;
         case Kind::Mixture: {
             double s = 0.0;
-            for (std::size_t m = 0; m < radii_.size(); ++m) s += (cum_[m] - (m ? cum_[m - 1] : 0.0)) * power(radii_[m]);
+            for (std::size_t m = 0; m < radii_.size(); ++m) {
+                const double w = cum_[m] - (m ? cum_[m - 1] : 0.0);
+                if (w > 0.0) s += w * power(radii_[m]);  // a radius never drawn adds nothing, even if r^2 overflows
+            }
             return s;
         }
         case Kind::Normal:
@@ -436,9 +459,14 @@ double RadiusDistribution::moment(int k) const {
                 // Bin moments for uniform number density: (a + b) / 2 and
                 // (a^2 + a b + b^2) / 3; for density ~ 1/R^2 (area bins):
                 // a b ln(b/a) / (b - a) and a b.
-                const double bin = area_bins_ ? (k == 1 ? a * b * std::log1p((b - a) / a) / (b - a) : a * b)
-                                              : (k == 1 ? 0.5 * (a + b) : (a * a + a * b + b * b) / 3.0);
-                s += (cum_[m + 1] - cum_[m]) * bin;
+                // (Written so that no intermediate overflows when the result does not.)
+                const double w = cum_[m + 1] - cum_[m];
+                if (!(w > 0.0)) continue;  // an empty bin adds nothing, even if its moment overflows
+                const double spread = (b - a) / a;  // ln(b / a) = log1p(spread), or log b - log a past overflow
+                const double log_ratio = std::isfinite(spread) ? std::log1p(spread) : std::log(b) - std::log(a);
+                const double bin = area_bins_ ? (k == 1 ? a * (b / (b - a)) * log_ratio : a * b)
+                                              : (k == 1 ? 0.5 * a + 0.5 * b : (a * a + a * b + b * b) / 3.0);
+                s += w * bin;
             }
             return s;
         }

@@ -2,8 +2,9 @@
 //
 // Format: one point per line, "radius,cumulative" (',' ';' or tab between the
 // two columns); blank lines and lines starting with '#' are skipped; the first
-// remaining line is a header when its first column is not a number. The
-// cumulative column holds fractions (all <= 1) or percent (some value > 1).
+// remaining line is a header when its first column is not a number; a UTF-8
+// byte order mark and CRLF line ends are accepted. The cumulative column holds
+// fractions (all <= 1) or percent (some value > 1).
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -16,6 +17,7 @@
 #include <system_error>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "pourpack/distribution.hpp"
 #include "pourpack/error.hpp"
 
@@ -38,7 +40,10 @@ std::string_view trim(std::string_view s) {
 
 // The whole field as a double (a leading '+' allowed), or false.
 bool parse_number(std::string_view s, double& out) {
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
+    if (!s.empty() && s.front() == '+') {
+        s.remove_prefix(1);
+        if (!s.empty() && s.front() == '-') return false;
+    }
     if (s.empty()) return false;
     const auto res = std::from_chars(s.data(), s.data() + s.size(), out);
     return res.ec == std::errc() && res.ptr == s.data() + s.size();
@@ -68,11 +73,13 @@ RadiusDistribution RadiusDistribution::from_sieve_file(const std::string& path, 
     std::vector<double> radii;
     std::vector<double> cumulative;
     std::string line;
-    int line_no = 0;
+    std::size_t line_no = 0;
     bool seen_content = false;
     while (std::getline(in, line)) {
         ++line_no;
-        const std::string_view text = trim(line);
+        std::string_view text = line;
+        if (line_no == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
+        text = trim(text);
         if (text.empty() || text.front() == '#') continue;
         const auto at_line = [&](const std::string& msg) {
             return InputError(where + " line " + std::to_string(line_no) + ": " + msg);
@@ -86,9 +93,8 @@ RadiusDistribution RadiusDistribution::from_sieve_file(const std::string& path, 
         if (fields.size() != 2)
             throw at_line("expected 2 columns (radius,cumulative), got " + std::to_string(fields.size()));
         double c = 0.0;
-        if (!parse_number(fields[0], r)) throw at_line("radius is not a number: '" + std::string(fields[0]) + "'");
-        if (!parse_number(fields[1], c))
-            throw at_line("cumulative is not a number: '" + std::string(fields[1]) + "'");
+        if (!parse_number(fields[0], r)) throw at_line("radius is not a number: " + io::detail::quote(fields[0]));
+        if (!parse_number(fields[1], c)) throw at_line("cumulative is not a number: " + io::detail::quote(fields[1]));
         if (!std::isfinite(r)) throw at_line("radius must be finite, got " + fmt(r));
         if (!(r > 0.0)) throw at_line("radius must be > 0, got " + fmt(r));
         if (!std::isfinite(c)) throw at_line("cumulative must be finite, got " + fmt(c));

@@ -30,14 +30,37 @@ void bad_line(const std::string& path, std::size_t line, const std::string& what
     throw InputError(path + " line " + std::to_string(line) + ": " + what);
 }
 
+std::string printable(std::string_view text) {
+    static constexpr char hex[] = "0123456789abcdef";
+    std::string out;
+    out.reserve(text.size());
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c != 0x7f) {
+            out.push_back(ch);
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else {
+            out += "\\x";
+            out.push_back(hex[c >> 4]);
+            out.push_back(hex[c & 0xF]);
+        }
+    }
+    return out;
+}
+
 std::string quote(std::string_view text) {
     constexpr std::size_t limit = 40;
     std::string out = "'";
     if (text.size() > limit) {
-        out.append(text.substr(0, limit));
+        out += printable(text.substr(0, limit));
         out += "...";
     } else {
-        out.append(text);
+        out += printable(text);
     }
     out += '\'';
     return out;
@@ -45,9 +68,15 @@ std::string quote(std::string_view text) {
 
 // ---------------------------------------------------------------- AtomicFile
 
+std::string temporary_path(const std::string& path, long long pid) {
+    const std::size_t slash = path.rfind('/');
+    const std::size_t name = slash == std::string::npos ? 0 : slash + 1;
+    return path.substr(0, name) + "." + path.substr(name) + ".tmp." + std::to_string(pid);
+}
+
 AtomicFile::AtomicFile(std::string path, std::size_t buffer_bytes)
     : path_(std::move(path)),
-      temp_(path_ + ".tmp-" + std::to_string(static_cast<long long>(::getpid()))),
+      temp_(temporary_path(path_, static_cast<long long>(::getpid()))),
       buffer_(buffer_bytes < 4 * kMaxNumber ? 4 * kMaxNumber : buffer_bytes) {
     errno = 0;
     file_ = std::fopen(temp_.c_str(), "wb");
@@ -113,8 +142,7 @@ void AtomicFile::commit() {
 
 // ---------------------------------------------------------------- LineReader
 
-LineReader::LineReader(const std::string& path, std::size_t block_bytes)
-    : path_(path), buffer_(block_bytes < 64 ? 64 : block_bytes) {
+LineReader::LineReader(const std::string& path, std::size_t block_bytes) : path_(path) {
     errno = 0;
     file_ = std::fopen(path_.c_str(), "rb");
     if (file_ == nullptr) throw_read_error(path_, errno);
@@ -131,6 +159,13 @@ LineReader::LineReader(const std::string& path, std::size_t block_bytes)
         throw_read_error(path_, EISDIR);
     }
     if (S_ISREG(st.st_mode) && st.st_size > 0) file_size_ = static_cast<std::size_t>(st.st_size);
+    // A small file needs no large block: its size, and a byte to see its end.
+    std::size_t block = block_bytes < 64 ? 64 : block_bytes;
+    if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) < block) {
+        block = static_cast<std::size_t>(st.st_size) + 1;
+        if (block < 64) block = 64;
+    }
+    buffer_.resize(block);
 }
 
 LineReader::~LineReader() {

@@ -13,10 +13,18 @@
 
 namespace pourpack::io::detail {
 
-/// Writes to "<path>.tmp-<pid>" through a large buffer of its own; commit()
-/// flushes, closes and renames the temporary file onto `path`. Destroying it
-/// without a commit (an exception on the way, say) removes the temporary file.
-/// Every I/O failure throws InputError("cannot write '<path>': <reason>").
+/// The temporary name of `path` while process `pid` writes it: the hidden
+/// DIR/.NAME.tmp.PID beside DIR/NAME, which no reader opens (they open fixed
+/// names) and no `*.csv`-style glob matches. A killed run can leave one
+/// behind; the next command writing that folder removes it (OutputFolder).
+std::string temporary_path(const std::string& path, long long pid);
+
+/// Writes to temporary_path(path, getpid()) through a large buffer of its own;
+/// commit() flushes, closes and renames the temporary file onto `path`, so
+/// `path` is either absent, the old file or the whole new one, whenever the
+/// process dies. Destroying it without a commit (an exception on the way, say)
+/// removes the temporary file. Every I/O failure throws
+/// InputError("cannot write '<path>': <reason>").
 class AtomicFile {
 public:
     explicit AtomicFile(std::string path, std::size_t buffer_bytes = std::size_t{1} << 20);
@@ -132,7 +140,12 @@ inline bool parse_uint(std::string_view text, std::uint64_t& out) noexcept {
     return res.ec == std::errc() && res.ptr == text.data() + text.size();
 }
 
-/// Shortens a piece of a line for an error message.
+/// `text` with every control character (and DEL) written as an escape (\n,
+/// \r, \t, \xNN), so that an error message quoting it stays on one line.
+std::string printable(std::string_view text);
+
+/// A piece of a line for an error message: in single quotes, shortened to 40
+/// characters, control characters escaped (printable()).
 std::string quote(std::string_view text);
 
 /// Throws InputError("<path> line <line>: <what>").

@@ -87,7 +87,21 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
     s.neck = optional_number(par, "neck", 0.0, name);
     if (s.neck < 0.0) throw InputError(name + ": neck must be >= 0, got " + num(s.neck));
     s.zone = optional_number(par, "zone", 4.0, name);
-    if (s.zone < 0.0) throw InputError(name + ": zone must be >= 0, got " + num(s.zone));
+    if (s.zone < 0.0 || s.zone > 1e6) throw InputError(name + ": zone must be in [0, 1e6], got " + num(s.zone));
+    // Radii and the particle count, when the summary gives them: the loader
+    // checks them against the particles (load_folder).
+    s.rmin = optional_number(par, "rmin", 0.0, name);
+    s.rmax = optional_number(par, "rmax", 0.0, name);
+    if (par.contains("rmin") && !(s.rmin > 0.0)) throw InputError(name + ": rmin must be > 0, got " + num(s.rmin));
+    if (par.contains("rmax") && !(s.rmax >= s.rmin && s.rmax > 0.0))
+        throw InputError(name + ": rmax must be > 0 and >= rmin, got " + num(s.rmax));
+    if (doc.contains("n")) {
+        const double n = number_at(doc, "n", name);
+        if (!(n >= 0.0 && n <= 9.007199254740992e15 && n == std::floor(n)))
+            throw InputError(name + ": n must be a particle count, got " + doc.at("n").dump());
+        s.n = static_cast<std::uint64_t>(n);
+        s.has_n = true;
+    }
     s.json = std::string(text);
     return s;
 }
@@ -128,6 +142,13 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
     }
     const Packing& p = out.packing;
     const Container& box = p.box;
+    if (out.summary.has_n && out.summary.n != p.size())
+        throw InputError(out.particles_file + " holds " + std::to_string(p.size()) + " particles, summary.json says n = " +
+                         std::to_string(out.summary.n));
+    if (out.summary.rmax > 0.0 && p.size() &&
+        (p.max_radius() > out.summary.rmax * (1 + 1e-12) || p.min_radius() < out.summary.rmin * (1 - 1e-12)))
+        throw InputError(out.particles_file + ": radii " + num(p.min_radius()) + ".." + num(p.max_radius()) +
+                         " outside summary.json's rmin..rmax " + num(out.summary.rmin) + ".." + num(out.summary.rmax));
     for (std::size_t i = 0; i < p.size(); ++i) {
         // The readers refuse non-finite values and radii <= 0; a particle
         // that does not even reach into the box means the box is wrong.

@@ -1,9 +1,11 @@
 // contacts.mtx (SPEC section 3): a symmetric pattern Matrix Market file of
-// size (n+4) x (n+4), 1-based, each contact once with row > column.
+// size (n+w) x (n+w), w = 4 walls in 2D and 6 in 3D, 1-based, each contact once
+// with row > column; a comment line names the wall nodes.
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
@@ -14,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
+#include "pourpack/wall.hpp"
 
 namespace pourpack::io {
 
@@ -54,20 +57,81 @@ bool iequals(std::string_view a, std::string_view b) noexcept {
 
 enum class Field { Pattern, Integer, Real };
 
+constexpr std::string_view kPourpackComment = "% pourpack:";
+
+/// The comma-separated wall names of a box of dimension d, in node order.
+std::string wall_names(int dimension) {
+    std::string names;
+    for (const Wall w : walls_of(dimension)) {
+        if (!names.empty()) names += ',';
+        names += wall_name(w);
+    }
+    return names;
+}
+
+/// What the comment line `% pourpack: N discs, nodes A..B = floor,left,...`
+/// says: the particle count and the dimension (from the wall names).
+struct PourpackComment {
+    std::uint64_t particles = 0;
+    int dimension = 2;
+};
+
+/// Parses the comment line (which starts with kPourpackComment); false if it
+/// does not have that form or its numbers do not agree with each other.
+bool parse_pourpack_comment(std::string_view line, PourpackComment& out) {
+    std::string_view rest = line.substr(kPourpackComment.size());
+    const auto skip_blanks = [&] {
+        while (!rest.empty() && is_blank(rest.front())) rest.remove_prefix(1);
+    };
+    const auto number = [&](std::uint64_t& v) {
+        std::size_t k = 0;
+        while (k < rest.size() && rest[k] >= '0' && rest[k] <= '9') ++k;
+        if (!detail::parse_uint(rest.substr(0, k), v)) return false;
+        rest.remove_prefix(k);
+        return true;
+    };
+    const auto literal = [&](std::string_view text) {
+        if (rest.substr(0, text.size()) != text) return false;
+        rest.remove_prefix(text.size());
+        return true;
+    };
+    std::uint64_t n = 0, first = 0, last = 0;
+    skip_blanks();
+    if (!number(n) || !literal(" ")) return false;
+    // The particles' noun: discs (2D), spheres (3D) or any other word.
+    std::size_t k = 0;
+    while (k < rest.size() && std::isalpha(static_cast<unsigned char>(rest[k]))) ++k;
+    if (k == 0) return false;
+    rest.remove_prefix(k);
+    if (!literal(", nodes ") || !number(first) || !literal("..") || !number(last) || !literal(" = ")) return false;
+    while (!rest.empty() && is_blank(rest.back())) rest.remove_suffix(1);
+    int dimension = 0;
+    for (const int d : {2, 3})
+        if (rest == wall_names(d)) dimension = d;
+    if (dimension == 0) return false;
+    const auto walls = static_cast<std::uint64_t>(wall_count(dimension));
+    if (n > std::numeric_limits<std::uint64_t>::max() - walls || first != n + 1 || last != n + walls) return false;
+    out.particles = n;
+    out.dimension = dimension;
+    return true;
+}
+
 }  // namespace
 
 void write_contacts_mtx(const std::string& path, const ContactGraph& graph) {
     const std::uint64_t n = graph.discs();
-    const std::uint64_t nodes = n + 4;
+    const std::uint64_t nodes = graph.nodes();
     const auto& edges = graph.edges();
     detail::AtomicFile file(path);
     file.append("%%MatrixMarket matrix coordinate pattern symmetric\n% pourpack: ");
     file.put_uint(n);
-    file.append(" discs, nodes ");
+    file.append(graph.dimension() == 3 ? " spheres, nodes " : " discs, nodes ");
     file.put_uint(n + 1);
     file.append("..");
-    file.put_uint(n + 4);
-    file.append(" = floor,left,right,lid\n");
+    file.put_uint(nodes);
+    file.append(" = ");
+    file.append(wall_names(graph.dimension()));
+    file.put('\n');
     file.put_uint(nodes);
     file.put(' ');
     file.put_uint(nodes);
@@ -83,7 +147,9 @@ void write_contacts_mtx(const std::string& path, const ContactGraph& graph) {
     file.commit();
 }
 
-ContactGraph read_contacts_mtx(const std::string& path) {
+ContactGraph read_contacts_mtx(const std::string& path, int dimension) {
+    if (dimension != 2 && dimension != 3)
+        throw std::invalid_argument("read_contacts_mtx: dimension must be 2 or 3");
     detail::LineReader reader(path);
     std::string_view line;
     std::string_view tok[6];
@@ -109,10 +175,29 @@ ContactGraph read_contacts_mtx(const std::string& path) {
     if (!iequals(tok[4], "symmetric") && !iequals(tok[4], "general"))
         bad_line(path, 1, "symmetry " + detail::quote(tok[4]) + " is not symmetric or general");
 
-    // Comments, then the size line.
+    // Comments (one of them may be pourpack's, naming the walls), then the
+    // size line.
     bool have_size = false;
+    bool have_comment = false;
+    std::size_t comment_line = 0;
+    PourpackComment comment;
     while (reader.next(line)) {
-        if (!line.empty() && line[0] == '%') continue;
+        if (!line.empty() && line[0] == '%') {
+            if (line.substr(0, kPourpackComment.size()) == kPourpackComment) {
+                if (have_comment)
+                    bad_line(path, reader.line_number(),
+                             "a second '% pourpack:' comment (the first is on line " + std::to_string(comment_line) +
+                                 ")");
+                if (!parse_pourpack_comment(line, comment))
+                    bad_line(path, reader.line_number(),
+                             "malformed comment " + detail::quote(line) + ", expected '% pourpack: N discs, nodes " +
+                                 "N+1..N+4 = " + wall_names(2) + "' (or the 6 walls of a 3D box)");
+                have_comment = true;
+                comment_line = reader.line_number();
+                dimension = comment.dimension;
+            }
+            continue;
+        }
         if (blank_line(line)) continue;
         have_size = true;
         break;
@@ -126,12 +211,20 @@ ContactGraph read_contacts_mtx(const std::string& path) {
     if (rows != cols)
         bad_line(path, size_line,
                  "matrix is not square (" + std::to_string(rows) + " x " + std::to_string(cols) + ")");
-    if (rows < 4)
+    const auto walls = static_cast<std::uint64_t>(wall_count(dimension));
+    if (rows < walls)
         bad_line(path, size_line,
-                 "size " + std::to_string(rows) + " is below 4 (the 4 walls are always nodes)");
+                 "size " + std::to_string(rows) + " is below " + std::to_string(walls) + " (the " +
+                     std::to_string(walls) + " walls of a " + std::to_string(dimension) + "D box are always nodes)");
     if (rows > std::uint64_t{std::numeric_limits<std::uint32_t>::max()} + 1)
         bad_line(path, size_line, "size " + std::to_string(rows) + " is too large");
-    const std::uint64_t n = rows;
+    if (have_comment && rows != comment.particles + walls)
+        bad_line(path, size_line,
+                 "size " + std::to_string(rows) + " does not fit the comment on line " + std::to_string(comment_line) +
+                     " (" + std::to_string(comment.particles) + " particles and " + std::to_string(walls) +
+                     " walls make " + std::to_string(comment.particles + walls) + ")");
+    const std::uint64_t nodes = rows;
+    const std::uint64_t n = nodes - walls;
 
     std::vector<Edge> edges;
     // Do not trust a huge NNZ before seeing the entries: a line takes >= 4 bytes.
@@ -154,11 +247,10 @@ ContactGraph read_contacts_mtx(const std::string& path) {
             bad_line(path, k, "row index " + detail::quote(tok[0]) + " is not a positive integer");
         if (!detail::parse_uint(tok[1], j))
             bad_line(path, k, "column index " + detail::quote(tok[1]) + " is not a positive integer");
-        if (i < 1 || i > n || j < 1 || j > n)
-            bad_line(path, k,
-                     "index (" + std::to_string(i) + ", " + std::to_string(j) + ") out of range 1.." +
-                         std::to_string(n));
-        if (i == j) bad_line(path, k, "diagonal entry (" + std::to_string(i) + ", " + std::to_string(j) + ")");
+        const auto pair = [&] { return "(" + std::to_string(i) + ", " + std::to_string(j) + ")"; };
+        if (i < 1 || i > nodes || j < 1 || j > nodes)
+            bad_line(path, k, "index " + pair() + " out of range 1.." + std::to_string(nodes));
+        if (i == j) bad_line(path, k, "diagonal entry " + pair());
         if (field == Field::Integer) {
             std::int64_t v = 0;
             const auto res = std::from_chars(tok[2].data(), tok[2].data() + tok[2].size(), v);
@@ -167,10 +259,16 @@ ContactGraph read_contacts_mtx(const std::string& path) {
             if (v == 0) continue;
         } else if (field == Field::Real) {
             double v = 0.0;
-            if (!detail::parse_double(tok[2], v))
-                bad_line(path, k, "value " + detail::quote(tok[2]) + " is not a number");
+            if (!detail::parse_double(tok[2], v) || !std::isfinite(v))
+                bad_line(path, k, "value " + detail::quote(tok[2]) + " is not a finite number");
             if (v == 0.0) continue;
         }
+        // (An explicit zero is no contact, between walls too: skipped above.)
+        if (i > n && j > n)
+            bad_line(path, k,
+                     "entry " + pair() + " joins two walls (nodes " + std::to_string(n + 1) + ".." +
+                         std::to_string(nodes) + ")");
+        // 1 <= i, j <= nodes <= 2^32: the 0-based indices fit 32 bits.
         const auto hi = static_cast<std::uint32_t>(std::max(i, j) - 1);
         const auto lo = static_cast<std::uint32_t>(std::min(i, j) - 1);
         edges.push_back(Edge{hi, lo});
@@ -184,7 +282,11 @@ ContactGraph read_contacts_mtx(const std::string& path) {
     };
     if (!std::is_sorted(edges.begin(), edges.end(), less)) std::sort(edges.begin(), edges.end(), less);
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    return ContactGraph(static_cast<std::size_t>(n - 4), std::move(edges));
+    try {
+        return ContactGraph(static_cast<std::size_t>(n), std::move(edges), dimension);
+    } catch (const InputError& e) {  // every entry was checked above: not expected
+        throw InputError(path + ": " + e.what());
+    }
 }
 
 }  // namespace pourpack::io

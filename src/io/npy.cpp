@@ -21,6 +21,7 @@
 
 #include "io/atomic_file.hpp"
 #include "pourpack/error.hpp"
+#include "pourpack/wall.hpp"
 
 namespace pourpack::io {
 
@@ -171,14 +172,14 @@ public:
                 have_shape = true;
                 h.shape = tuple();
             } else {
-                fail("unexpected key '" + key + "' (expected descr, fortran_order, shape)");
+                fail("unexpected key " + detail::quote(key) + " (expected descr, fortran_order, shape)");
             }
             skip_blanks();
             if (peek() == ',') {
                 ++pos_;
                 continue;
             }
-            if (peek() != '}') fail("expected ',' or '}' after the value of '" + key + "'");
+            if (peek() != '}') fail("expected ',' or '}' after the value of " + detail::quote(key));
         }
         ++pos_;  // '}'
         if (!have_descr) fail("key 'descr' is missing");
@@ -290,7 +291,7 @@ Header read_header(InputFile& in) {
 std::uint64_t check_header(const std::string& path, const Header& h, std::initializer_list<std::string_view> dtypes,
                            const char* dtype_text, std::uint64_t cols) {
     if (std::find(dtypes.begin(), dtypes.end(), h.descr) == dtypes.end())
-        malformed(path, "dtype '" + h.descr + "' is not " + dtype_text);
+        malformed(path, "dtype " + detail::quote(h.descr) + " is not " + dtype_text);
     if (h.fortran_order) malformed(path, "fortran_order is True; only C order is supported");
     std::string shape = "(";
     for (std::size_t k = 0; k < h.shape.size(); ++k)
@@ -319,7 +320,8 @@ void read_rows(InputFile& in, const Header& h, std::uint64_t rows, std::size_t r
             malformed(path, std::to_string(have - data_bytes) + " trailing bytes after the data");
     }
     const std::size_t chunk_rows = std::max<std::size_t>(1, kChunkBytes / row_bytes);
-    std::vector<unsigned char> buffer(chunk_rows * row_bytes);
+    // Sized by the rows there are (checked against the file above), at most a chunk.
+    std::vector<unsigned char> buffer(static_cast<std::size_t>(std::min<std::uint64_t>(rows, chunk_rows)) * row_bytes);
     for (std::uint64_t done = 0; done < rows;) {
         const std::size_t count = static_cast<std::size_t>(std::min<std::uint64_t>(chunk_rows, rows - done));
         if (in.read(buffer.data(), count * row_bytes) != count * row_bytes)
@@ -427,7 +429,7 @@ void read_particles_npy(const std::string& path, Packing& packing) {
 
 void write_contacts_npy(const std::string& path, const ContactGraph& graph) {
     const auto& edges = graph.edges();
-    const std::uint64_t nodes = std::uint64_t{graph.discs()} + 4;
+    const std::uint64_t nodes = graph.nodes();
     // int32 is what numpy and scipy index with; past 2^31 - 1 nodes (never
     // reached in memory) the same bytes are declared unsigned.
     const char* descr = nodes <= std::uint64_t{std::numeric_limits<std::int32_t>::max()} ? "<i4" : "<u4";
@@ -447,14 +449,16 @@ void write_contacts_npy(const std::string& path, const ContactGraph& graph) {
     file.commit();
 }
 
-ContactGraph read_contacts_npy(const std::string& path, std::size_t discs) {
-    if (discs > std::size_t{std::numeric_limits<std::uint32_t>::max()} - 4)
+ContactGraph read_contacts_npy(const std::string& path, std::size_t discs, int dimension) {
+    if (dimension != 2 && dimension != 3) throw std::invalid_argument("read_contacts_npy: dimension must be 2 or 3");
+    const auto walls = static_cast<std::uint64_t>(wall_count(dimension));
+    if (discs > std::uint64_t{std::numeric_limits<std::uint32_t>::max()} + 1 - walls)
         throw std::invalid_argument("read_contacts_npy: too many discs");
     InputFile in(path);
     const Header h = read_header(in);
     const std::uint64_t rows = check_header(path, h, {"<i4", "<u4"}, "'<i4' or '<u4' (little-endian 32-bit integers)", 2);
     const bool is_signed = h.descr == "<i4";
-    const std::uint64_t n = discs, nodes = n + 4;
+    const std::uint64_t n = discs, nodes = n + walls;
     std::vector<Edge> edges;
     const std::uint64_t fits = in.regular() ? (in.size() - h.data_offset) / 8 : 0;
     edges.reserve(static_cast<std::size_t>(std::min(rows, fits)));
@@ -483,7 +487,11 @@ ContactGraph read_contacts_npy(const std::string& path, std::size_t discs) {
     };
     if (!std::is_sorted(edges.begin(), edges.end(), less)) std::sort(edges.begin(), edges.end(), less);
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    return ContactGraph(discs, std::move(edges));
+    try {
+        return ContactGraph(discs, std::move(edges), dimension);
+    } catch (const InputError& e) {  // every pair was checked above: not expected
+        throw InputError(path + ": " + e.what());
+    }
 }
 
 }  // namespace pourpack::io

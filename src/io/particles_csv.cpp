@@ -1,5 +1,6 @@
 // particles.csv (SPEC section 3): header `id,x,y,r`, then `i,x,y,r` for the
-// discs in placement order, i = 1..n, numbers as printf("%.17g").
+// discs in placement order, i = 1..n, numbers as printf("%.17g"). The reader
+// also takes CRLF line ends and a UTF-8 byte order mark (a spreadsheet's).
 
 #include <cmath>
 #include <cstdint>
@@ -45,6 +46,7 @@ void read_particles_csv(const std::string& path, Packing& packing) {
     detail::LineReader reader(path);
     std::string_view line;
     if (!reader.next(line)) bad_line(path, 1, "empty file, expected the header 'id,x,y,r'");
+    if (line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);  // a UTF-8 byte order mark
     if (line != kHeader)
         bad_line(path, 1, "expected the header 'id,x,y,r', found " + detail::quote(line));
 

@@ -10,7 +10,7 @@
 
 #include "percolation/random_order.hpp"
 #include "pourpack/error.hpp"
-#include "pourpack/percolation.hpp"
+#include "pourpack/percolation/fractal.hpp"
 
 namespace pourpack {
 

@@ -9,7 +9,8 @@
 #include "percolation/union_find.hpp"
 #include "pourpack/container.hpp"
 #include "pourpack/error.hpp"
-#include "pourpack/percolation.hpp"
+#include "pourpack/percolation/conduction.hpp"
+#include "pourpack/percolation/network.hpp"
 
 namespace pourpack {
 
@@ -18,7 +19,20 @@ using namespace percolation_detail;
 namespace {
 
 [[noreturn]] void bad_condition(std::string_view text, const std::string& why) {
-    throw InputError("--conducting: '" + std::string(text) + "' " + why);
+    // Control characters escaped, so that the message stays on one line.
+    std::string shown;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (c >= 0x20 && c != 0x7f) {
+            shown.push_back(ch);
+        } else {
+            static constexpr char hex[] = "0123456789abcdef";
+            shown += "\\x";
+            shown.push_back(hex[c >> 4]);
+            shown.push_back(hex[c & 0xF]);
+        }
+    }
+    throw InputError("--conducting: '" + shown + "' " + why);
 }
 
 const char* const kForms = "is not a radius condition (r<R, r<=R, r>R, r>=R or A<=r<=B)";
@@ -121,7 +135,7 @@ ContactGraph induced_subgraph(const ContactGraph& graph, const std::vector<bool>
         if (r == none || c == none) continue;
         edges.push_back({std::max(r, c), std::min(r, c)});
     }
-    return ContactGraph(m, std::move(edges));
+    return ContactGraph(m, std::move(edges), graph.dimension());
 }
 
 Conduction conduction(const ContactGraph& graph, const std::vector<bool>& conducting) {
@@ -135,10 +149,9 @@ Conduction conduction(const ContactGraph& graph, const std::vector<bool>& conduc
     UnionFind uf(m);
     for (std::uint32_t i = 0; i < m; ++i) uf.make(i, 0);
     for (const Edge& e : sub.edges()) {
-        if (e.col >= m) continue;  // wall-wall
-        const std::uint32_t a = uf.find(e.col);
+        const std::uint32_t a = uf.find(e.col);  // col is a disc: no wall-wall pairs
         if (e.row >= m) {
-            uf.add_walls(a, static_cast<std::uint8_t>(1u << (e.row - m)));
+            uf.add_walls(a, wall_bit(sub.wall_of_node(e.row)));
         } else {
             const std::uint32_t b = uf.find(e.row);
             if (a != b) uf.unite_roots(a, b);
@@ -176,14 +189,14 @@ ContactGraph with_lid_contacts(const ContactGraph& graph, const std::vector<bool
     if (touches_lid.size() != n)
         throw InputError("lid contacts: a mask of " + std::to_string(touches_lid.size()) + " discs for a graph of " +
                          std::to_string(n));
-    const auto lid = static_cast<std::uint32_t>(n + static_cast<std::size_t>(wall_index(Wall::Lid)));
+    const std::uint32_t lid = graph.wall_node(Wall::Lid);
     std::vector<bool> has(n, false);
     for (const Edge& e : graph.edges())
         if (e.row == lid && e.col < n) has[e.col] = true;
     std::vector<Edge> edges = graph.edges();
     for (std::size_t i = 0; i < n; ++i)
         if (touches_lid[i] && !has[i]) edges.push_back({lid, static_cast<std::uint32_t>(i)});
-    return ContactGraph(n, std::move(edges));
+    return ContactGraph(n, std::move(edges), graph.dimension());
 }
 
 }  // namespace pourpack

@@ -15,7 +15,7 @@
 #include "pourpack/statistics.hpp"
 #include "percolation/union_find.hpp"
 #include "pourpack/error.hpp"
-#include "pourpack/percolation.hpp"
+#include "pourpack/percolation/newman_ziff.hpp"
 #include "pourpack/random.hpp"
 
 namespace pourpack {
@@ -37,8 +37,8 @@ constexpr std::uint64_t kSandboxStream = 0x5A4DB0C5EED5A4DBULL;
 std::size_t dir_index(SpanDirection d) noexcept { return static_cast<std::size_t>(d); }
 
 /// The graph in the form the sweep wants: disc-disc adjacency (CSR), each
-/// disc's wall contacts as bits, and the list of bonds. A bond (a, b) with
-/// b >= n is a contact of disc a with wall b - n.
+/// disc's wall contacts as bits (wall_bit), and the list of bonds. A bond
+/// (a, b) with b >= n is a contact of disc a with the wall of node b.
 struct Network {
     std::size_t n = 0;
     std::vector<std::uint32_t> start;  // n + 1
@@ -46,34 +46,28 @@ struct Network {
     std::vector<std::uint8_t> walls;
     std::vector<std::array<std::uint32_t, 2>> bonds;
     std::size_t disc_edges = 0;
+    /// The bit of the wall at node n + k.
+    std::array<std::uint8_t, 6> wall_bits{};
 };
 
 Network make_network(const ContactGraph& g) {
     Network net;
     const std::size_t n = g.discs();
-    if (n >= std::numeric_limits<std::uint32_t>::max() - 4)
+    const auto walls = static_cast<std::size_t>(wall_count(g.dimension()));
+    if (n >= std::numeric_limits<std::uint32_t>::max() - walls)
         throw std::invalid_argument("percolation: too many discs");
     net.n = n;
     net.walls.assign(n, 0);
     net.start.assign(n + 1, 0);
-    const auto& edges = g.edges();
-    std::vector<bool> seen_wall(n * 4, false);
-    for (std::size_t e = 0; e < edges.size(); ++e) {
-        const Edge& ed = edges[e];
-        if (ed.row >= n + 4 || ed.col >= ed.row)
-            throw std::invalid_argument("percolation: edge (" + std::to_string(ed.row) + ", " +
-                                        std::to_string(ed.col) + ") is not row > col inside the graph");
-        if (ed.col >= n) continue;  // wall-wall: walls never conduct
+    for (std::size_t k = 0; k < walls; ++k) net.wall_bits[k] = wall_bit(wall_at(static_cast<int>(k), g.dimension()));
+    // The graph's constructor has checked every edge: row > col inside the
+    // graph, no wall-wall pair, no pair twice.
+    for (const Edge& ed : g.edges()) {
         if (ed.row >= n) {
-            const std::size_t w = ed.row - n;
-            if (seen_wall[ed.col * 4 + w]) continue;  // duplicate
-            seen_wall[ed.col * 4 + w] = true;
-            net.walls[ed.col] |= static_cast<std::uint8_t>(1u << w);
+            net.walls[ed.col] |= net.wall_bits[ed.row - n];
             net.bonds.push_back({ed.col, ed.row});
             continue;
         }
-        // The constructor sorted the edges, so a duplicate is the previous one.
-        if (e > 0 && edges[e - 1] == ed) continue;
         ++net.start[ed.row + 1];
         ++net.start[ed.col + 1];
         net.bonds.push_back({ed.row, ed.col});
@@ -134,7 +128,7 @@ public:
             const auto& b = net_.bonds[item];
             root = uf_.find(b[0]);
             if (b[1] >= net_.n) {
-                uf_.add_walls(root, static_cast<std::uint8_t>(1u << (b[1] - net_.n)));
+                uf_.add_walls(root, net_.wall_bits[b[1] - net_.n]);
             } else {
                 const std::uint32_t rb = uf_.find(b[1]);
                 if (rb != root) root = merge(root, rb);

@@ -1,20 +1,25 @@
-// Private: the union-find of the Newman-Ziff sweep, in flat arrays. Each root
-// carries its cluster's size (in discs) and the set of walls the cluster
-// touches (bit wall_index(w)). Walls are flags rather than nodes, so a
-// cluster never connects *through* a wall: a side wall cannot short-circuit
-// the floor to the lid.
+// Private: the union-find of the Newman-Ziff sweep (and of the cluster
+// colouring of the pictures), in flat arrays. Each root carries its cluster's
+// size (in discs) and the set of walls the cluster touches (bit wall_bit(w)).
+// Walls are flags rather than nodes, so a cluster never connects *through* a
+// wall: a side wall cannot short-circuit the floor to the lid.
 #pragma once
 
 #include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "pourpack/wall.hpp"
+
 namespace pourpack::percolation_detail {
 
-inline constexpr std::uint8_t kFloorBit = 1u << 0;
-inline constexpr std::uint8_t kLeftBit = 1u << 1;
-inline constexpr std::uint8_t kRightBit = 1u << 2;
-inline constexpr std::uint8_t kLidBit = 1u << 3;
+/// The bit of wall w in a cluster's set of walls: bit number = the Wall's value.
+constexpr std::uint8_t wall_bit(Wall w) noexcept { return static_cast<std::uint8_t>(1u << static_cast<unsigned>(w)); }
+
+inline constexpr std::uint8_t kFloorBit = wall_bit(Wall::Floor);
+inline constexpr std::uint8_t kLeftBit = wall_bit(Wall::Left);
+inline constexpr std::uint8_t kRightBit = wall_bit(Wall::Right);
+inline constexpr std::uint8_t kLidBit = wall_bit(Wall::Lid);
 inline constexpr std::uint8_t kVerticalBits = kFloorBit | kLidBit;
 inline constexpr std::uint8_t kHorizontalBits = kLeftBit | kRightBit;
 

@@ -9,7 +9,7 @@
 
 #include "pourpack/contacts.hpp"
 #include "pourpack/packing.hpp"
-#include "pourpack/render.hpp"
+#include "pourpack/render/image.hpp"
 
 namespace pourpack::render::detail {
 
@@ -67,11 +67,13 @@ void for_each_contact_segment(const ContactLayer& c, Emit&& emit) {
             x1 = p.x[e.row];
             y1 = p.y[e.row];
         } else {
-            switch (static_cast<Wall>(e.row - n)) {
+            switch (c.graph.wall_of_node(e.row)) {
                 case Wall::Floor: y1 = 0.0; break;
                 case Wall::Left: x1 = 0.0; break;
                 case Wall::Right: x1 = p.box.width; break;
                 case Wall::Lid: y1 = p.box.has_lid() ? p.box.height : l.box_height; break;
+                case Wall::Front:
+                case Wall::Back: break;  // 3D only
             }
         }
         emit(l.px(x), l.py(y), l.px(x1), l.py(y1));

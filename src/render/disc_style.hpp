@@ -9,7 +9,7 @@
 #include "legend.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/packing.hpp"
-#include "pourpack/render.hpp"
+#include "pourpack/render/image.hpp"
 
 namespace pourpack::render::detail {
 

@@ -8,7 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "pourpack/render.hpp"
+#include "pourpack/render/colour.hpp"
+#include "pourpack/render/format.hpp"
 
 namespace pourpack::render::detail {
 

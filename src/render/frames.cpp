@@ -8,6 +8,7 @@
 #include "cairo_canvas.hpp"
 #include "encode.hpp"
 #include "pourpack/error.hpp"
+#include "pourpack/render/frames.hpp"
 #include "scene.hpp"
 
 namespace pourpack::render {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "pourpack/error.hpp"
-#include "pourpack/render.hpp"
+#include "pourpack/render/colour.hpp"
 
 namespace pourpack::render {
 

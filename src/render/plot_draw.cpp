@@ -10,7 +10,7 @@
 #include "encode.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
-#include "pourpack/render.hpp"
+#include "pourpack/render/figure.hpp"
 #include "ticks.hpp"
 
 namespace pourpack::render {

@@ -1,24 +1,24 @@
-// The plots of `pourpack plot`, as figures (data only): built from
-// analysis.json, ensemble.json and the placed radii.
+// The plots of `pourpack plot`, as figures (data only): built from the
+// analysis of one packing, the pooled results of an ensemble, and the placed
+// radii.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <string>
 
 #include "pourpack/error.hpp"
-#include "pourpack/render.hpp"
+#include "pourpack/render/plots.hpp"
 
 namespace pourpack::render {
 
 namespace {
 
-using nlohmann::json;
-
 constexpr Colour kExpected = 0xD1495B;
 constexpr Colour kSeries = 0x31688E;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string fmt(const char* f, double v) {
     char buf[64];
@@ -26,43 +26,103 @@ std::string fmt(const char* f, double v) {
     return buf;
 }
 
-/// doc[a][b]... as a double, or NaN when a key is missing or not a number.
-double number_at(const json& doc, std::initializer_list<const char*> path) {
-    const json* j = &doc;
-    for (const char* key : path) {
-        if (!j->is_object() || !j->contains(key)) return std::nan("");
-        j = &(*j)[key];
-    }
-    return j->is_number() ? j->get<double>() : std::nan("");
+/// The mean of an ensemble metric, or NaN when the ensemble lacks it.
+double metric(const EnsembleResult& e, const char* name, double Estimate::*field) {
+    const auto it = e.metrics.find(name);
+    return it == e.metrics.end() ? kNaN : it->second.*field;
 }
 
-std::vector<double> numbers(const json& array) {
-    std::vector<double> v;
-    for (const json& x : array) v.push_back(x.is_number() ? x.get<double>() : std::nan(""));
-    return v;
-}
+/// The coordination histogram as bars of fractions, and the panel around them.
+struct Histogram {
+    PlotPanel panel;
+    double total = 0.0;
+    double mean = 0.0;
+};
 
-/// A JSON histogram {"2": 37, "3": 120, ...} sorted by value.
-std::map<long, double> histogram(const json& h) {
-    std::map<long, double> out;
-    for (const auto& [key, count] : h.items()) {
-        std::size_t used = 0;
-        const long f = std::stol(key, &used);
-        if (used != key.size()) throw InputError("histogram key '" + key + "' is not a whole number");
-        out[f] = count.get<double>();
+Histogram histogram_panel(const std::map<std::uint32_t, std::size_t>& h, bool error_bars) {
+    Histogram out;
+    double sum = 0.0;
+    for (const auto& [f, c] : h) {
+        out.total += static_cast<double>(c);
+        sum += static_cast<double>(f) * static_cast<double>(c);
     }
+    if (!(out.total > 0.0)) throw InputError("coordination plot: the histogram is empty");
+    PlotPanel& p = out.panel;
+    p.x_label = "contacts per disc (disc-disc)";
+    p.y_label = "fraction of discs";
+    p.integer_x = true;
+    for (const auto& [f, c] : h) {
+        const double q = static_cast<double>(c) / out.total;
+        const double err = error_bars ? 1.96 * std::sqrt(q * (1.0 - q) / out.total) : 0.0;
+        p.bars.push_back({static_cast<double>(f) - 0.4, static_cast<double>(f) + 0.4, q, err});
+    }
+    out.mean = sum / out.total;
+    p.guides.push_back({true, out.mean, fmt("mean %.2f", out.mean)});
     return out;
 }
 
-template <class Build>
-Figure guarded(const char* what, Build&& build) {
-    try {
-        return build();
-    } catch (const json::exception& e) {
-        throw InputError(std::string(what) + ": " + e.what());
-    } catch (const std::logic_error& e) {  // std::stol
-        throw InputError(std::string(what) + ": " + e.what());
+Figure coordination_plot(Histogram h) {
+    Figure fig;
+    fig.title = "Coordination number of the interior discs";
+    fig.panels.push_back(std::move(h.panel));
+    return fig;
+}
+
+/// One quantity of the profile plot: per bin its value, its error bar (empty
+/// for none) and the discs or runs behind it; and its interior value.
+struct ProfileQuantity {
+    std::vector<double> y, err, weight;
+    double interior = kNaN;
+};
+
+struct ProfileData {
+    bool ensemble = false;
+    std::vector<double> lo, hi;
+    ProfileQuantity packing_fraction, coordination;
+    double rmax = kNaN, zone = kNaN;
+};
+
+Figure profile_plot(const ProfileData& d) {
+    if (d.lo.empty() || d.lo.size() != d.hi.size()) throw InputError("profile plot: there are no profile bins");
+    Figure fig;
+    fig.share_x = true;
+    fig.title = d.ensemble ? "Profiles against the distance from the walls (ensemble mean, 95 % CI)"
+                           : "Profiles against the distance from the walls";
+    const std::string x_label = "distance of the centre from the nearest wall (floor, left, right)" +
+                                (std::isnan(d.rmax) ? std::string() : fmt(";  Rmax = %g", d.rmax));
+    struct Panel {
+        const char* title;
+        const char* y_label;
+        const ProfileQuantity& q;
+        bool skip_empty;
+    };
+    const Panel panels[] = {
+        {"packing fraction", "packing fraction", d.packing_fraction, false},
+        {"mean coordination", "mean contacts per disc", d.coordination, true},
+    };
+    for (const Panel& panel : panels) {
+        const ProfileQuantity& q = panel.q;
+        PlotPanel p;
+        p.title = panel.title;
+        p.x_label = x_label;
+        p.y_label = panel.y_label;
+        PlotSeries s;
+        s.label = d.ensemble ? "mean over runs" : "per band";
+        s.colour = kSeries;
+        for (std::size_t i = 0; i < d.lo.size() && i < q.y.size(); ++i) {
+            if (std::isnan(q.y[i])) continue;
+            if (panel.skip_empty && i < q.weight.size() && !(q.weight[i] > 0.0)) continue;
+            s.x.push_back(0.5 * (d.lo[i] + d.hi[i]));
+            s.y.push_back(q.y[i]);
+            if (!q.err.empty()) s.err.push_back(i < q.err.size() && !std::isnan(q.err[i]) ? q.err[i] : 0.0);
+        }
+        p.series.push_back(std::move(s));
+        if (!std::isnan(q.interior)) p.guides.push_back({false, q.interior, fmt("interior %.3f", q.interior)});
+        if (!std::isnan(d.rmax) && !std::isnan(d.zone) && d.zone > 0.0)
+            p.guides.push_back({true, d.zone * d.rmax, fmt("zone %g Rmax", d.zone)});
+        fig.panels.push_back(std::move(p));
     }
+    return fig;
 }
 
 }  // namespace
@@ -74,116 +134,59 @@ PlotKind parse_plot_kind(std::string_view name) {
     throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius");
 }
 
-Figure coordination_figure(const json& doc) {
-    return guarded("coordination plot", [&] {
-        const bool ensemble = doc.contains("coordination_histogram");
-        if (!ensemble && !doc.contains("coordination"))
-            throw InputError(
-                "coordination plot: neither 'coordination' (analysis.json) nor "
-                "'coordination_histogram' (ensemble.json) is there");
-        const std::map<long, double> h =
-            histogram(ensemble ? doc.at("coordination_histogram") : doc.at("coordination").at("histogram"));
-        double total = 0.0, sum = 0.0;
-        for (const auto& [f, c] : h) {
-            total += c;
-            sum += static_cast<double>(f) * c;
-        }
-        if (!(total > 0.0)) throw InputError("coordination plot: the histogram is empty");
-        Figure fig;
-        fig.title = "Coordination number of the interior discs";
-        PlotPanel p;
-        p.x_label = "contacts per disc (disc-disc)";
-        p.y_label = "fraction of discs";
-        p.integer_x = true;
-        for (const auto& [f, c] : h) {
-            const double q = c / total;
-            const double err = ensemble ? 1.96 * std::sqrt(q * (1.0 - q) / total) : 0.0;
-            p.bars.push_back({static_cast<double>(f) - 0.4, static_cast<double>(f) + 0.4, q, err});
-        }
-        const double mean = sum / total;
-        if (ensemble) {
-            const double runs = number_at(doc, {"runs"});
-            p.title = fmt("%.0f discs", total) + (std::isnan(runs) ? "" : fmt(" pooled over %.0f runs", runs)) +
-                      fmt(", mean %.3f", mean);
-            const double ci = number_at(doc, {"metrics", "f_mean", "ci95"});
-            if (!std::isnan(ci)) p.title += fmt(" +- %.3f", ci);
-            p.bars_label = "pooled fraction (95 % error bars)";
-        } else {
-            const double sd = number_at(doc, {"coordination", "std"});
-            p.title =
-                fmt("%.0f discs", total) + fmt(", mean %.3f", mean) + (std::isnan(sd) ? "" : fmt(", std %.3f", sd));
-            p.bars_label = "interior discs";
-        }
-        p.guides.push_back({true, mean, fmt("mean %.2f", mean)});
-        fig.panels.push_back(std::move(p));
-        return fig;
-    });
+Figure coordination_figure(const AnalysisResult& a) {
+    Histogram h = histogram_panel(a.coordination.histogram, false);
+    h.panel.title = fmt("%.0f discs", h.total) + fmt(", mean %.3f", h.mean) + fmt(", std %.3f", a.coordination.std);
+    h.panel.bars_label = "interior discs";
+    return coordination_plot(std::move(h));
 }
 
-Figure profile_figure(const json& doc) {
-    return guarded("profile plot", [&] {
-        if (!doc.contains("profiles")) throw InputError("profile plot: no 'profiles' in the file");
-        const json& pr = doc.at("profiles");
-        const std::vector<double> lo = numbers(pr.at("d_lo")), hi = numbers(pr.at("d_hi"));
-        if (lo.size() != hi.size() || lo.empty())
-            throw InputError("profile plot: 'd_lo' and 'd_hi' are empty or differ");
-        const bool ensemble = pr.at("packing_fraction").is_object();
-        auto top_or_parameters = [&](const char* key) {
-            const double v = number_at(doc, {key});
-            return std::isnan(v) ? number_at(doc, {"parameters", key}) : v;
-        };
-        const double rmax = top_or_parameters("rmax"), zone = top_or_parameters("zone");
-        Figure fig;
-        fig.share_x = true;
-        fig.title = ensemble ? "Profiles against the distance from the walls (ensemble mean, 95 % CI)"
-                             : "Profiles against the distance from the walls";
-        const std::string x_label = "distance of the centre from the nearest wall (floor, left, right)" +
-                                    (std::isnan(rmax) ? std::string() : fmt(";  Rmax = %g", rmax));
-        struct Quantity {
-            const char* key;
-            const char* title;
-            const char* y_label;
-            double interior;
-            bool skip_empty;
-        };
-        const Quantity quantities[] = {
-            {"packing_fraction", "packing fraction", "packing fraction",
-             ensemble ? number_at(doc, {"metrics", "packing_fraction_interior", "mean"})
-                      : number_at(doc, {"packing_fraction_interior"}),
-             false},
-            {"mean_coordination", "mean coordination", "mean contacts per disc",
-             ensemble ? number_at(doc, {"metrics", "f_mean", "mean"}) : number_at(doc, {"coordination", "mean"}), true},
-        };
-        for (const Quantity& q : quantities) {
-            PlotPanel p;
-            p.title = q.title;
-            p.x_label = x_label;
-            p.y_label = q.y_label;
-            PlotSeries s;
-            s.label = ensemble ? "mean over runs" : "per band";
-            s.colour = kSeries;
-            const json& node = pr.at(q.key);
-            const std::vector<double> y = numbers(ensemble ? node.at("mean") : node);
-            const std::vector<double> err =
-                ensemble && node.contains("ci95") ? numbers(node.at("ci95")) : std::vector<double>{};
-            std::vector<double> weight;  // discs (single) or runs (ensemble) behind each bin
-            if (!ensemble && pr.contains("count")) weight = numbers(pr.at("count"));
-            if (ensemble && node.contains("runs")) weight = numbers(node.at("runs"));
-            for (std::size_t i = 0; i < lo.size() && i < y.size(); ++i) {
-                if (std::isnan(y[i])) continue;
-                if (q.skip_empty && i < weight.size() && !(weight[i] > 0.0)) continue;
-                s.x.push_back(0.5 * (lo[i] + hi[i]));
-                s.y.push_back(y[i]);
-                if (!err.empty()) s.err.push_back(i < err.size() && !std::isnan(err[i]) ? err[i] : 0.0);
-            }
-            p.series.push_back(std::move(s));
-            if (!std::isnan(q.interior)) p.guides.push_back({false, q.interior, fmt("interior %.3f", q.interior)});
-            if (!std::isnan(rmax) && !std::isnan(zone) && zone > 0.0)
-                p.guides.push_back({true, zone * rmax, fmt("zone %g Rmax", zone)});
-            fig.panels.push_back(std::move(p));
+Figure coordination_figure(const EnsembleResult& e) {
+    Histogram h = histogram_panel(e.coordination_histogram, true);
+    h.panel.title = fmt("%.0f discs", h.total) +
+                    (e.runs > 0 ? fmt(" pooled over %.0f runs", static_cast<double>(e.runs)) : std::string()) +
+                    fmt(", mean %.3f", h.mean);
+    const double ci = metric(e, "f_mean", &Estimate::ci95);
+    if (!std::isnan(ci)) h.panel.title += fmt(" +- %.3f", ci);
+    h.panel.bars_label = "pooled fraction (95 % error bars)";
+    return coordination_plot(std::move(h));
+}
+
+Figure profile_figure(const AnalysisResult& a) {
+    ProfileData d;
+    d.rmax = a.rmax;
+    d.zone = a.zone;
+    d.packing_fraction.interior = a.packing_fraction_interior;
+    d.coordination.interior = a.coordination.mean;
+    for (const ProfileBin& b : a.profiles) {
+        d.lo.push_back(b.d_lo);
+        d.hi.push_back(b.d_hi);
+        d.packing_fraction.y.push_back(b.packing_fraction);
+        d.coordination.y.push_back(b.mean_coordination);
+        d.coordination.weight.push_back(static_cast<double>(b.count));
+    }
+    d.packing_fraction.weight = d.coordination.weight;
+    return profile_plot(d);
+}
+
+Figure profile_figure(const EnsembleResult& e) {
+    ProfileData d;
+    d.ensemble = true;
+    d.rmax = e.rmax;
+    d.zone = e.zone;
+    d.packing_fraction.interior = metric(e, "packing_fraction_interior", &Estimate::mean);
+    d.coordination.interior = metric(e, "f_mean", &Estimate::mean);
+    for (const PooledProfileBin& b : e.profiles) {
+        d.lo.push_back(b.d_lo);
+        d.hi.push_back(b.d_hi);
+        for (auto [q, est] : {std::pair{&d.packing_fraction, &b.packing_fraction},
+                              std::pair{&d.coordination, &b.mean_coordination}}) {
+            q->y.push_back(est->mean);
+            q->err.push_back(est->ci95);
+            q->weight.push_back(static_cast<double>(est->count));
         }
-        return fig;
-    });
+    }
+    return profile_plot(d);
 }
 
 namespace {

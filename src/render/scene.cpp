@@ -8,6 +8,7 @@
 #include "encode.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
+#include "pourpack/render/image.hpp"
 #include "svg_canvas.hpp"
 #include "trace_paths.hpp"
 

@@ -1,0 +1,497 @@
+#include "deposition/sphere_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "pourpack/contacts.hpp"
+
+namespace pourpack::detail {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+/// A horizontal direction drawn from a free arc narrower than this (radians)
+/// is the arc's centre: such an arc is a single direction widened by the
+/// tolerance (a balance on two supports in a vertical plane, say).
+constexpr double kSnap = 1e-6;
+/// A contact is tangent to a roll-off direction w when |w . n| <= kTangent:
+/// it stays touching (at first order) and guides the roll-off.
+constexpr double kTangent = 1e-7;
+/// Cap of t = tan(s/2) on a circle: s < pi (an arc is less than a half turn).
+constexpr double kMaxT = 1e8;
+
+constexpr std::int32_t kLeft = wall_partner(Wall::Left);
+constexpr std::int32_t kRight = wall_partner(Wall::Right);
+constexpr std::int32_t kFront = wall_partner(Wall::Front);
+constexpr std::int32_t kBack = wall_partner(Wall::Back);
+
+Vec3 wall_normal(std::int32_t partner) noexcept {
+    const auto n = inward_normal(partner_wall(partner), 3);
+    return {n[0], n[1], n[2]};
+}
+}  // namespace
+
+SphereEngine::SphereEngine(const Container& box, double rmax, const DepositionOptions& options)
+    : box_(box),
+      rmax_(rmax),
+      tol_(kEps * rmax),
+      neck_(options.neck),
+      grid_(box.width, box.depth > 0.0 ? box.depth : box.width, 2.0 * rmax,
+            options.count ? 4.0 * static_cast<double>(options.count) + 64.0 : 1e15) {
+    // SPEC section 6: the depth W defaults to the width L.
+    if (!(box_.depth > 0.0)) box_.depth = box_.width;
+}
+
+void SphereEngine::reserve(std::size_t n) {
+    spheres_.reserve(n);
+    // Rows for n spheres of the largest size at a packing fraction of 1/2:
+    // an upper estimate (reserved, not touched), capped so that a wide
+    // distribution does not reserve far more cells than spheres.
+    const double base = box_.width * box_.depth;
+    const double height = static_cast<double>(n) * (4.0 / 3.0) * std::numbers::pi * rmax_ * rmax_ * rmax_ / (0.5 * base);
+    double rows = std::min(height, box_.height) / grid_.cell_z() + 2.0;
+    const double columns = static_cast<double>(grid_.nx() * grid_.ny());
+    rows = std::min(rows, (8.0 * static_cast<double>(n) + 4.0 * columns) / columns);
+    grid_.reserve(n, static_cast<std::size_t>(std::max(rows, 1.0)));
+}
+
+void SphereEngine::insert(double x, double y, double z, double r) {
+    const auto id = static_cast<std::int32_t>(spheres_.size());
+    spheres_.push_back({x, y, z, contact_radius(r, neck_)});
+    grid_.insert(id, x, y, z);
+}
+
+void SphereEngine::wall_plane(std::int32_t partner, double r, int& axis, double& at) const noexcept {
+    switch (partner) {
+        case kLeft: axis = 0, at = r; return;
+        case kRight: axis = 0, at = box_.width - r; return;
+        case kFront: axis = 1, at = r; return;
+        default: axis = 1, at = box_.depth - r; return;
+    }
+}
+
+// The highest contact of a vertical fall from p (p.z = +inf: from above
+// everything). A sphere touching the start point is left behind by the fall
+// (the motion was chosen so): its contact height is the start itself, which
+// the test top < p.z - tol excludes. Rows are scanned from the column tops
+// down and stop once no lower row can reach the best landing (2D rule).
+SphereEngine::FallHit SphereEngine::fall(Vec3 p, double r, double rho, Near& near) const {
+    FallHit best{-1, r};
+    const double reach = rho + rmax_;
+    const std::int64_t x0 = grid_.column_x(p.x - reach), x1 = grid_.column_x(p.x + reach);
+    const std::int64_t y0 = grid_.column_y(p.y - reach), y1 = grid_.column_y(p.y + reach);
+    std::int64_t row = grid_.top_row(x0, x1, y0, y1);
+    if (row < 0) return best;
+    if (p.z != kInf) row = std::min(row, grid_.row_of(p.z));
+    const double below = p.z - tol_;
+    const Sphere* const s = spheres_.data();
+    for (; row >= 0; --row) {
+        if (rows_below_cannot_matter(best.z, row, reach)) break;
+        grid_.for_each_prefetched(x0, x1, y0, y1, row, s, sizeof(Sphere), [&](std::int32_t id) {
+            const Sphere& q = s[id];
+            const double dx = q.x - p.x, dy = q.y - p.y;
+            const double d = rho + q.rho;
+            const double d2 = dx * dx + dy * dy;
+            const double dt = d + tol_;
+            if ((d2 > dt * dt) | (q.z + dt < best.z)) return;
+            near.add(id);
+            const double top = q.z + std::sqrt(std::max(d * d - d2, 0.0));
+            const bool hit = (d2 < d * d) & (top < below) & (top > best.z);
+            best.z = hit ? top : best.z;
+            best.id = hit ? id : best.id;
+        });
+    }
+    return best;
+}
+
+bool SphereEngine::make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& arc) const {
+    const Sphere& sa = spheres_[static_cast<std::size_t>(m.a)];
+    const Vec3 ca{sa.x, sa.y, sa.z};
+    const double da = rho + sa.rho;
+    if (m.kind == Motion::Meridian) {
+        // The great circle through p on |P - c_a| = D_a whose tangent at p is
+        // the horizontal direction h projected on the tangent plane: for a
+        // roll driven by gravity (h along the normal's horizontal part) the
+        // vertical meridian, steepest descent; for a roll-off from a balance
+        // (h drawn, the normal vertical to within the tolerance) the
+        // meridian along h, passing through p exactly.
+        const Vec3 h = m.dir;
+        const Vec3 n = normalized(p - ca);
+        const Vec3 e2 = normalized(h - dot(h, n) * n);
+        if (!(norm2(e2) > 0.5) || !(n.z > 0.0)) return false;
+        arc.C = ca;
+        arc.rad = da;
+        arc.e1 = n;
+        arc.e2 = e2;
+        // The force n_z(s) = cos s n_z + sin s e2_z reaching zero: the equator.
+        arc.t_end = std::min(kMaxT, arc_entry(0.0, n.z, e2.z, kMaxT, 0.0));
+        return true;
+    }
+    // Circle of a and b (a sphere, b a sphere or a side wall): centre C on
+    // the axis u, radius rad, and cc = n_a . n_b, constant along it.
+    Vec3 u;
+    double cc;
+    Vec3 cb{0.0, 0.0, 0.0};
+    double db = 0.0;
+    const bool wall = m.b < 0;
+    if (!wall) {
+        const Sphere& sb = spheres_[static_cast<std::size_t>(m.b)];
+        cb = {sb.x, sb.y, sb.z};
+        db = rho + sb.rho;
+        const Vec3 dv = cb - ca;
+        const double d2 = norm2(dv);
+        const double d = std::sqrt(d2);
+        if (!(d > 0.0)) return false;
+        u = (1.0 / d) * dv;
+        const double along = (da * da - db * db + d2) / (2.0 * d);
+        const double rad2 = da * da - along * along;
+        if (!(rad2 > 0.0)) return false;
+        arc.C = ca + along * u;
+        arc.rad = std::sqrt(rad2);
+        cc = (da * da + db * db - d2) / (2.0 * da * db);
+    } else {
+        // The plane x = r, x = L - r, y = r or y = W - r.
+        int axis;
+        double plane;
+        wall_plane(m.b, r, axis, plane);
+        u = wall_normal(m.b);
+        Vec3 c = ca;
+        (axis == 0 ? c.x : c.y) = plane;
+        const double off = plane - component(ca, axis);
+        const double rad2 = da * da - off * off;
+        if (!(rad2 > 0.0)) return false;
+        arc.C = c;
+        arc.rad = std::sqrt(rad2);
+        cc = dot(c - ca, u) / da;
+    }
+    Vec3 e1 = p - arc.C;
+    e1 = e1 - dot(e1, u) * u;
+    const double ne = norm(e1);
+    if (!(ne > 0.0)) return false;
+    e1 = (1.0 / ne) * e1;
+    Vec3 e2 = cross(u, e1);
+    if (dot(e2, m.dir) < 0.0) e2 = -e2;
+    arc.e1 = e1;
+    arc.e2 = e2;
+    // The circle's lowest point bounds the arc (a force vanishes before it).
+    double t_low = kMaxT;
+    if (e2.z < 0.0) {
+        const double nz = std::sqrt(e1.z * e1.z + e2.z * e2.z);
+        t_low = e1.z > 0.0 ? (nz + e1.z) / -e2.z : -e2.z / (nz - e1.z);
+        t_low = std::min(t_low, kMaxT);
+    }
+    // The forces: lambda_a det = n_az - cc n_bz, lambda_b det = n_bz - cc n_az,
+    // with n_kz(s) = (C.z - c_kz + rad (cos s e1z + sin s e2z)) / D_k (0 for a wall).
+    const double det = 1.0 - cc * cc;
+    if (!(det > 0.0)) return false;
+    const double a0 = (arc.C.z - ca.z) / da, a1 = 1.0 / da;
+    const double b0 = wall ? 0.0 : (arc.C.z - cb.z) / db, b1 = wall ? 0.0 : 1.0 / db;
+    double t_end = t_low;
+    const double ka = a0 - cc * b0, ga = arc.rad * (a1 - cc * b1);
+    const double kb = b0 - cc * a0, gb = arc.rad * (b1 - cc * a1);
+    if (m.hold != m.a) t_end = std::min(t_end, arc_entry(ka, ga * e1.z, ga * e2.z, t_end, 0.0));
+    if (m.hold != m.b) t_end = std::min(t_end, arc_entry(kb, gb * e1.z, gb * e2.z, t_end, 0.0));
+    arc.t_end = t_end;
+    return true;
+}
+
+// The first event along the arc. z decreases monotonically along it, so the
+// first event is the highest: rows are scanned top-down with the 2D stopping
+// rule, and a sphere whose highest touching point is below the best event so
+// far can neither stop the arc nor touch its end point.
+SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double r, double rho, Near& near) const {
+    ArcEnd best{ArcEnd::Release, -1, arc.t_end, false};
+    const Vec3 C = arc.C, e1 = arc.e1, e2 = arc.e2;
+    const double rad = arc.rad;
+    auto take = [&](double K, double A, double B, ArcEnd::Kind kind, std::int32_t id) {
+        const double t = arc_entry(K, A, B, best.t, tol_);
+        if (t < best.t) best = {kind, id, t, K + A <= tol_};
+    };
+    // The arc's bounding box over [0, t_end]: its end points, and an extreme
+    // of x or y if the arc passes one (less than a half turn: at most one).
+    const Vec3 p0 = C + rad * e1;
+    const Vec3 p1 = arc.at(arc.t_end);
+    double lo[2] = {std::min(p0.x, p1.x), std::min(p0.y, p1.y)};
+    double hi[2] = {std::max(p0.x, p1.x), std::max(p0.y, p1.y)};
+    {
+        const double t = arc.t_end, q = 1.0 / (1.0 + t * t);
+        const double cs = (1.0 - t * t) * q, sn = 2.0 * t * q;
+        const double u1[2] = {e1.x, e1.y}, u2[2] = {e2.x, e2.y}, c[2] = {C.x, C.y};
+        for (int k = 0; k < 2; ++k) {
+            const double d0 = u2[k], d1 = -sn * u1[k] + cs * u2[k];
+            const double ext = rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
+            if (d0 > 0.0 && d1 < 0.0) hi[k] = c[k] + ext;
+            if (d0 < 0.0 && d1 > 0.0) lo[k] = c[k] - ext;
+        }
+    }
+    // Side walls and the floor (gaps linear in cos s, sin s), when the box
+    // reaches them.
+    if (m.b != kLeft && lo[0] - r <= tol_) take(C.x - r, rad * e1.x, rad * e2.x, ArcEnd::Wall, kLeft);
+    if (m.b != kRight && box_.width - r - hi[0] <= tol_)
+        take(box_.width - r - C.x, -rad * e1.x, -rad * e2.x, ArcEnd::Wall, kRight);
+    if (m.b != kFront && lo[1] - r <= tol_) take(C.y - r, rad * e1.y, rad * e2.y, ArcEnd::Wall, kFront);
+    if (m.b != kBack && box_.depth - r - hi[1] <= tol_)
+        take(box_.depth - r - C.y, -rad * e1.y, -rad * e2.y, ArcEnd::Wall, kBack);
+    if (std::min(p0.z, p1.z) - r <= tol_) take(C.z - r, rad * e1.z, rad * e2.z, ArcEnd::Floor, -1);
+
+    const double reach = rho + rmax_;
+    const std::int64_t x0 = grid_.column_x(lo[0] - reach), x1 = grid_.column_x(hi[0] + reach);
+    const std::int64_t y0 = grid_.column_y(lo[1] - reach), y1 = grid_.column_y(hi[1] + reach);
+    const std::int64_t top = grid_.top_row(x0, x1, y0, y1);
+    if (top < 0) return best;
+    const std::int64_t r1 = std::min(top, grid_.row_of(p0.z + reach));
+    const std::int64_t r0 = grid_.row_of(p1.z - reach);
+    // The box of centres that can reach the arc: its bounding box widened by
+    // rho + Rmax, as a centre and half-widths (one branch for the test).
+    const double mx = 0.5 * (lo[0] + hi[0]), hx = 0.5 * (hi[0] - lo[0]) + reach + tol_;
+    const double my = 0.5 * (lo[1] + hi[1]), hy = 0.5 * (hi[1] - lo[1]) + reach + tol_;
+    const double mz = 0.5 * (p0.z + p1.z), hz = 0.5 * std::abs(p0.z - p1.z) + reach + tol_;
+    const double rad2 = rad * rad;
+    double z_best = best.t < arc.t_end ? arc.at(best.t).z : p1.z;
+    const Sphere* const s = spheres_.data();
+    // The supports themselves need no exclusion: their gap is identically
+    // zero along the arc (K = A = B = 0), never an entry.
+    auto consider = [&](std::int32_t id) {
+        const Sphere& q = s[id];
+        const bool outside = (std::abs(q.x - mx) > hx) | (std::abs(q.y - my) > hy) | (std::abs(q.z - mz) > hz);
+        if (outside) return;
+        const double dq = rho + q.rho;
+        if (q.z + dq + tol_ < z_best) return;
+        const Vec3 w{C.x - q.x, C.y - q.y, C.z - q.z};
+        const double inv = 1.0 / dq;
+        const double K = 0.5 * (norm2(w) + rad2 - dq * dq) * inv;
+        const double A = rad * dot(e1, w) * inv;
+        const double B = rad * dot(e2, w) * inv;
+        // Its ball must reach the circle (within tol) to matter at all.
+        const double R = std::sqrt(A * A + B * B);
+        if (K - R > tol_) return;
+        near.add(id);
+        const double t = arc_entry(K, A, B, best.t, tol_);
+        if (t < best.t) {
+            best = {ArcEnd::Sphere, id, t, K + A <= tol_};
+            z_best = arc.at(t).z;
+        }
+    };
+    for (std::int64_t row = r1; row >= r0; --row) {
+        if (rows_below_cannot_matter(z_best, row, reach)) break;
+        grid_.for_each_prefetched(x0, x1, y0, y1, row, s, sizeof(Sphere), consider);
+    }
+    return best;
+}
+
+void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, Contacts& cs) const {
+    cs.count = 0;
+    cs.floor = p.z - r <= tol_;
+    auto add_wall = [&](std::int32_t partner, double gap) {
+        if (gap <= tol_ && cs.count < kMaxContacts) {
+            cs.ids[cs.count] = partner;
+            cs.normals[cs.count] = wall_normal(partner);
+            ++cs.count;
+        }
+    };
+    add_wall(kLeft, p.x - r);
+    add_wall(kRight, box_.width - r - p.x);
+    add_wall(kFront, p.y - r);
+    add_wall(kBack, box_.depth - r - p.y);
+    auto consider = [&](std::int32_t id) {
+        const Sphere& q = spheres_[static_cast<std::size_t>(id)];
+        const Vec3 v{p.x - q.x, p.y - q.y, p.z - q.z};
+        const double lim = rho + q.rho + tol_;
+        const double v2 = norm2(v);
+        if (v2 > lim * lim || cs.count >= kMaxContacts) return;
+        cs.ids[cs.count] = id;
+        cs.normals[cs.count] = v2 > 0.0 ? (1.0 / std::sqrt(v2)) * v : Vec3{0.0, 0.0, 1.0};
+        ++cs.count;
+    };
+    if (!near.overflow) {
+        for (int k = 0; k < near.count; ++k) consider(near.ids[k]);
+        return;
+    }
+    const double reach = rho + rmax_ + tol_;
+    const std::int64_t x0 = grid_.column_x(p.x - reach), x1 = grid_.column_x(p.x + reach);
+    const std::int64_t y0 = grid_.column_y(p.y - reach), y1 = grid_.column_y(p.y + reach);
+    if (grid_.top_row(x0, x1, y0, y1) < 0) return;
+    const std::int64_t r0 = grid_.row_of(p.z - reach), r1 = grid_.row_of(p.z + reach);
+    for (std::int64_t row = r0; row <= r1; ++row) grid_.for_each(x0, x1, y0, y1, row, consider);
+}
+
+SphereEngine::Motion SphereEngine::decide(const Contacts& cs, SplitMix64& coins, std::uint32_t& balances) const {
+    const GravityProjection g = project_gravity(cs.normals, cs.count, kEps);
+    Motion m;
+    if (g.size < 0) {
+        m.kind = Motion::Locked;
+        return m;
+    }
+    if (!g.balanced) {
+        if (g.size == 0) {
+            m.kind = Motion::Fall;
+            return m;
+        }
+        if (g.size == 1) {
+            const Vec3 n = cs.normals[g.active[0]];
+            m.kind = Motion::Meridian;
+            m.a = cs.ids[g.active[0]];
+            m.dir = normalized(Vec3{n.x, n.y, 0.0});
+            return m;
+        }
+        // Two: a sphere first (two walls never both hold a force).
+        std::int32_t a = cs.ids[g.active[0]], b = cs.ids[g.active[1]];
+        if (a < 0) std::swap(a, b);
+        if (a < 0) {
+            m.kind = Motion::Locked;
+            return m;
+        }
+        m.kind = Motion::Circle;
+        m.a = a;
+        m.b = b;
+        m.dir = g.v;
+        return m;
+    }
+    // Balanced: at rest if no horizontal direction is free, else an exact
+    // balance to roll off from along a free direction drawn at random.
+    if (strictly_held_by_three(g, kEps)) {
+        m.kind = Motion::Rest;
+        return m;
+    }
+    const FreeDirections f = free_directions(cs.normals, cs.count, kEps);
+    if (f.empty()) {
+        m.kind = Motion::Rest;
+        return m;
+    }
+    double u = coins.uniform() * f.total;
+    int k = 0;
+    for (; k + 1 < f.count && u > f.width[k]; ++k) u -= f.width[k];
+    const double angle = f.width[k] < kSnap ? f.start[k] + 0.5 * f.width[k] : f.start[k] + std::min(u, f.width[k]);
+    ++balances;
+    return roll_off(cs, horizontal(angle));
+}
+
+// The motion that rolls off an exact balance along the horizontal direction
+// w: the contacts tangent to w (w . n = 0) stay and guide it: one sphere
+// with a vertical normal (a dead-centre landing), its meridian along w; two
+// contacts (the top of their common circle), that circle along w.
+SphereEngine::Motion SphereEngine::roll_off(const Contacts& cs, Vec3 w) const {
+    int spheres[3], nsph = 0;
+    int walls[4], nwall = 0;
+    for (int k = 0; k < cs.count; ++k) {
+        if (std::abs(dot(w, cs.normals[k])) > kTangent) continue;
+        if (cs.ids[k] >= 0) {
+            if (nsph < 3) spheres[nsph] = k;
+            ++nsph;
+        } else if (nwall < 4) {
+            walls[nwall++] = k;
+        }
+    }
+    Motion m;
+    m.kind = Motion::Locked;
+    m.dir = w;
+    if (nsph == 1) {
+        const Vec3 n = cs.normals[spheres[0]];
+        m.a = cs.ids[spheres[0]];
+        if (std::sqrt(n.x * n.x + n.y * n.y) <= kTangent) {
+            m.kind = Motion::Meridian;
+            return m;
+        }
+        int found = -1, nfound = 0;
+        for (int j = 0; j < nwall; ++j)
+            if (std::abs(dot(cs.normals[walls[j]], n)) > kTangent) found = walls[j], ++nfound;
+        if (nfound == 1) {
+            m.kind = Motion::Circle;
+            m.b = cs.ids[found];
+        }
+        return m;
+    }
+    if (nsph == 2) {
+        m.kind = Motion::Circle;
+        m.a = cs.ids[spheres[0]];
+        m.b = cs.ids[spheres[1]];
+    }
+    return m;
+}
+
+SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& coins) const {
+    const double rho = contact_radius(r, neck_);
+    SpherePlacement out{x0, y0, r, false, 0, 0};
+    Vec3 p{x0, y0, kInf};
+    Motion m;
+    Contacts cs;
+    auto finish = [&](bool locked) {
+        out.x = p.x;
+        out.y = p.y;
+        out.z = p.z;
+        out.locked = locked;
+        return out;
+    };
+    for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
+        out.events = segment;
+        Near near;
+        if (m.kind == Motion::Fall) {
+            const FallHit hit = fall(p, r, rho, near);
+            p.z = hit.z;
+            if (hit.id < 0) return finish(false);
+        } else {
+            Arc arc;
+            if (!make_arc(m, p, r, rho, arc)) return finish(true);
+            const ArcEnd end = roll(arc, m, r, rho, near);
+            if (end.t == 0.0 && end.touching && end.kind != ArcEnd::Floor) {
+                // A touching contact the arc enters at once (at second
+                // order): roll along the circle of the support and it.
+                if (m.kind == Motion::Meridian && (end.kind == ArcEnd::Sphere || end.kind == ArcEnd::Wall)) {
+                    m = {Motion::Circle, m.a, end.id, arc.e2, end.id};
+                    continue;
+                }
+                return finish(true);
+            }
+            p = arc.at(end.t);
+            if (end.kind == ArcEnd::Floor) {
+                p.z = r;
+                return finish(false);
+            }
+            // The supports are in `near`: they touch every point of the arc,
+            // so the scan that found its end met them.
+        }
+        contacts_at(p, r, rho, near, cs);
+        if (cs.floor) return finish(false);
+        m = decide(cs, coins, out.balances);
+        if (m.kind == Motion::Rest) return finish(false);
+        if (m.kind == Motion::Locked) return finish(true);
+    }
+    return finish(true);
+}
+
+SpherePour pour_spheres(const DepositionOptions& o) {
+    SpherePour out;
+    SphereEngine engine(o.box, o.radii.rmax(), o);
+    if (o.count) {
+        engine.reserve(o.count);
+        out.x.reserve(o.count);
+        out.y.reserve(o.count);
+        out.z.reserve(o.count);
+        out.r.reserve(o.count);
+    }
+    std::uint64_t consecutive = 0;
+    for (std::uint64_t k = 0;; ++k) {
+        if (o.count && out.x.size() >= o.count) break;
+        SphereDraw d = draw_sphere_attempt(o, k);
+        const SpherePlacement p = engine.drop(d.radius, d.x0, d.y0, d.stream);
+        ++out.attempts;
+        out.events += p.events;
+        if (o.box.has_lid() && p.z + d.radius > o.box.height) {
+            ++out.discards;
+            if (++consecutive >= o.max_failures) break;
+            continue;
+        }
+        consecutive = 0;
+        out.locked += p.locked ? 1 : 0;
+        out.balances += p.balances;
+        engine.insert(p.x, p.y, p.z, d.radius);
+        out.x.push_back(p.x);
+        out.y.push_back(p.y);
+        out.z.push_back(p.z);
+        out.r.push_back(d.radius);
+    }
+    return out;
+}
+
+}  // namespace pourpack::detail

@@ -1,0 +1,195 @@
+// The exact, event-driven deposition engine for spheres (SPEC section 6),
+// the 3D counterpart of ExactEngine. A dropped sphere moves through segments,
+// each solved in closed form, never stepped:
+//   fall      - vertical, to the highest contact height z_i + sqrt(D^2 - d_xy^2)
+//               among the spheres within reach, or the floor;
+//   meridian  - roll on one support along the vertical great circle through
+//               both centres (steepest descent on the sphere |P - c_i| = D_i),
+//               down to the support's equator, where it detaches and falls;
+//   circle    - roll on two supports (two spheres, or a sphere and a side
+//               wall) along the circle where the two constraint surfaces
+//               meet, downward, until one contact force falls to zero.
+// Along an arc c(s) = C + rho (cos s e1 + sin s e2) every event (another
+// sphere, a side wall, the floor, a force reaching zero, the equator) is
+// K + A cos s + B sin s = 0, solved as a quadratic in t = tan(s/2)
+// (arc_entry). At each segment's end the contacts there decide the next
+// motion by projecting gravity onto their cone (geometry/sphere_support.hpp):
+// fall, meridian, circle, rest (floor, or up strictly inside the cone), or an
+// exact balance (a zero force: a dead-centre landing, the 2:1 coincidence of
+// SPEC section 6 item 4), from which the sphere rolls off along a horizontal
+// direction drawn from its random stream among those its contacts leave free.
+//
+// Tolerance: one number, kEps = 1e-10. Lengths (touching, events) use
+// kEps * Rmax, directions and multipliers (the cone tests) use kEps.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "deposition/engine.hpp"
+#include "deposition/sphere_grid.hpp"
+#include "geometry/sphere_support.hpp"
+#include "geometry/vec3.hpp"
+#include "memory/huge_pages.hpp"
+
+namespace pourpack::detail {
+
+/// Where a dropped sphere came to rest.
+struct SpherePlacement {
+    double x;
+    double y;
+    double z;
+    bool locked = false;         ///< rest only because no motion was possible (degenerate)
+    std::uint32_t events = 0;    ///< fall / roll segments it took
+    std::uint32_t balances = 0;  ///< exact balances it rolled off (SPEC section 6 item 4)
+};
+
+/// The random draws of attempt k in 3D, as draw_attempt in 2D: radius, then
+/// x0 uniform on [R, L - R], then y0 uniform on [R, W - R]; tie-breaking
+/// draws come from the same stream afterwards.
+struct SphereDraw {
+    double radius;
+    double x0;
+    double y0;
+    SplitMix64 stream;
+};
+
+inline SphereDraw draw_sphere_attempt(const DepositionOptions& o, std::uint64_t k) {
+    SplitMix64 g(derive_seed(o.seed, k));
+    const double r = o.radii.sample(g.uniform());
+    const double x0 = r + (o.box.width - 2.0 * r) * g.uniform();
+    const double y0 = r + (o.box.depth - 2.0 * r) * g.uniform();
+    return {r, x0, y0, g};
+}
+
+/// The first s in (0, s_end] where f(s) = K + A cos s + B sin s enters the
+/// negative side (crosses zero decreasing), as t = tan(s/2) in [0, t_end];
+/// +infinity when there is none. f is a gap-like quantity (length units);
+/// `tol` is the touching tolerance: a dip that never goes below -tol is a
+/// graze, not an entry, and a contact touching at s = 0 (f(0) <= tol) that
+/// the motion enters (f decreasing by more than tol from there) is entered at
+/// t = 0, so a touching contact is never skipped. Arcs are shorter than a
+/// half turn (t_end finite).
+inline double arc_entry(double K, double A, double B, double t_end, double tol) noexcept {
+    const double R = std::sqrt(A * A + B * B);
+    if (K - R >= -tol) return std::numeric_limits<double>::infinity();  // never below -tol
+    const double c = K + A;                                                // f(0)
+    if (c <= tol && B <= 0.0) return R + A > tol ? 0.0 : std::numeric_limits<double>::infinity();
+    // h(t) = f(s) (1 + t^2) = a t^2 + 2 b t + c; the entering root has h' < 0:
+    // t = (-b - sqrt(D)) / a = c / (sqrt(D) - b), whichever form does not cancel.
+    const double a = K - A, b = B;
+    const double disc = (R - K) * (R + K);
+    if (!(disc >= 0.0)) return c <= tol ? 0.0 : std::numeric_limits<double>::infinity();
+    const double sq = std::sqrt(disc);
+    const double t = b > 0.0 ? -(b + sq) / a : c / (sq - b);
+    if (!(t >= 0.0) || t > t_end) return std::numeric_limits<double>::infinity();
+    return t;
+}
+
+class SphereEngine {
+public:
+    /// box: dimension 3, width (x), depth (y), height (z; +inf for an open
+    /// top). options.neck: set overlap (contact radius sqrt(r^2 - neck^2));
+    /// options.count (when set) bounds the grid's columns.
+    SphereEngine(const Container& box, double rmax, const DepositionOptions& options);
+
+    /// Where a sphere of radius r dropped at (x0, y0) from above everything
+    /// comes to rest. Does not change the engine's state; `coins` gives the
+    /// directions of roll-offs from exact balances.
+    SpherePlacement drop(double r, double x0, double y0, SplitMix64& coins) const;
+    /// Adds a sphere at rest (after an accepted drop).
+    void insert(double x, double y, double z, double r);
+    void reserve(std::size_t n);
+    std::size_t size() const noexcept { return spheres_.size(); }
+
+    static constexpr double kEps = 1e-10;
+
+private:
+    static constexpr int kMaxContacts = 32;
+    static constexpr int kMaxNear = 128;
+    static constexpr std::uint32_t kMaxSegments = 100000;
+
+    struct Sphere {
+        double x, y, z, rho;  // rho: contact radius (the radius, for hard spheres)
+    };
+    /// Contacts of the moving sphere at one point: partner ids (spheres >= 0,
+    /// walls as wall_partner) and unit normals (partner -> centre).
+    struct Contacts {
+        bool floor = false;
+        int count = 0;
+        std::int32_t ids[kMaxContacts + 1];
+        Vec3 normals[kMaxContacts + 1];
+    };
+    /// The spheres a segment looked at that could touch its end point.
+    struct Near {
+        int count = 0;
+        bool overflow = false;
+        std::int32_t ids[kMaxNear];
+        void add(std::int32_t id) noexcept {
+            if (count < kMaxNear) ids[count++] = id;
+            else overflow = true;
+        }
+    };
+    struct Motion {
+        enum Kind { Fall, Meridian, Circle, Rest, Locked } kind = Fall;
+        std::int32_t a = -1;  // the support (sphere)
+        std::int32_t b = -1;  // the second support (sphere or wall partner), Circle
+        Vec3 dir{0.0, 0.0, -1.0};  // Meridian: horizontal direction; Circle: initial direction
+        std::int32_t hold = -2;    // Circle: a support whose release is not an event (fallback)
+    };
+    /// One rolling segment: c(t) = C + rad (cos s e1 + sin s e2), t = tan(s/2) in [0, t_end].
+    struct Arc {
+        Vec3 C, e1, e2;
+        double rad;
+        double t_end;
+        Vec3 at(double t) const noexcept {
+            const double q = 1.0 / (1.0 + t * t);
+            const double cs = (1.0 - t * t) * q, sn = 2.0 * t * q;
+            return {C.x + rad * (cs * e1.x + sn * e2.x), C.y + rad * (cs * e1.y + sn * e2.y),
+                    C.z + rad * (cs * e1.z + sn * e2.z)};
+        }
+    };
+    struct ArcEnd {
+        enum Kind { Release, Sphere, Wall, Floor } kind = Release;
+        std::int32_t id = -1;
+        double t = 0.0;
+        bool touching = false;  // the event's partner touched at the start (t = 0: immediate entry)
+    };
+    struct FallHit {
+        std::int32_t id;  // -1: floor
+        double z;
+    };
+
+    FallHit fall(Vec3 p, double r, double rho, Near& near) const;
+    bool make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& arc) const;
+    ArcEnd roll(const Arc& arc, const Motion& m, double r, double rho, Near& near) const;
+    void contacts_at(Vec3 p, double r, double rho, const Near& near, Contacts& cs) const;
+    Motion decide(const Contacts& cs, SplitMix64& coins, std::uint32_t& balances) const;
+    Motion roll_off(const Contacts& cs, Vec3 w) const;
+    /// Plane of a side wall for a sphere of radius r: axis and coordinate.
+    void wall_plane(std::int32_t partner, double r, int& axis, double& at) const noexcept;
+    bool rows_below_cannot_matter(double best_z, std::int64_t row, double reach) const noexcept {
+        return best_z >= static_cast<double>(row + 1) * grid_.cell_z() + reach + tol_;
+    }
+
+    Container box_;
+    double rmax_;
+    double tol_;  // absolute geometric tolerance: kEps * Rmax
+    double neck_;
+    SphereGrid grid_;
+    HugeVector<Sphere> spheres_;
+};
+
+/// A whole deposition with the sphere engine, as the 2D driver runs one
+/// (SPEC sections 1 and 6): attempt k draws radius and start from
+/// draw_sphere_attempt, a sphere poking above the lid is discarded, filling
+/// stops after max_failures consecutive discards or at count. A helper for
+/// tests and benchmarks until the driver gets its --dim 3 path.
+struct SpherePour {
+    std::vector<double> x, y, z, r;
+    std::uint64_t attempts = 0, discards = 0, locked = 0, balances = 0, events = 0;
+};
+SpherePour pour_spheres(const DepositionOptions& options);
+
+}  // namespace pourpack::detail

@@ -1,0 +1,155 @@
+// The sphere engine's neighbour index: the 3D counterpart of GrowingGrid
+// (growing_grid.hpp). Columns over the base (x, y), cells of side >= 2 Rmax
+// in each direction, so a sphere only touches spheres in its own and the 26
+// neighbouring cells; each cell an intrusive singly linked list through one
+// int32 per sphere; rows of cells are added as the pile grows upward, so an
+// open-top run needs no height up front. The number of columns is bounded
+// (max_columns): a base far wider than its spheres need gets wider cells
+// rather than a grid that grows with the box. Nothing is allocated per sphere
+// beyond amortised growth of flat arrays, which sit on huge pages.
+//
+// (Kept separate from GrowingGrid on purpose: the 2D grid is tuned for the 2D
+// engine's speed and results, and sharing it would touch that hot loop.)
+#pragma once
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "memory/huge_pages.hpp"
+
+namespace pourpack::detail {
+
+class SphereGrid {
+public:
+    /// Cells of side >= min_cell over a width x depth base, at most
+    /// max_columns columns in all (both axes shrink in proportion), and
+    /// rows of height min_cell.
+    SphereGrid(double width, double depth, double min_cell, double max_columns) {
+        double fx = std::max(1.0, std::floor(width / min_cell));
+        double fy = std::max(1.0, std::floor(depth / min_cell));
+        const double cap = std::max(1.0, max_columns);
+        if (fx * fy > cap) {
+            const double shrink = std::sqrt(cap / (fx * fy));
+            fx = std::max(1.0, std::floor(fx * shrink));
+            fy = std::max(1.0, std::floor(fy * shrink));
+            while (fx * fy > cap && (fx > 1.0 || fy > 1.0)) (fx >= fy ? fx : fy) -= 1.0;
+        }
+        nx_ = static_cast<std::int64_t>(fx);
+        ny_ = static_cast<std::int64_t>(fy);
+        columns_ = nx_ * ny_;
+        inv_x_ = static_cast<double>(nx_) / width;
+        inv_y_ = static_cast<double>(ny_) / depth;
+        cell_z_ = min_cell;
+        inv_z_ = 1.0 / min_cell;
+        last_x_ = static_cast<double>(nx_ - 1);
+        last_y_ = static_cast<double>(ny_ - 1);
+        column_top_.assign(static_cast<std::size_t>(columns_), -1);
+    }
+
+    double cell_z() const noexcept { return cell_z_; }
+    std::int64_t nx() const noexcept { return nx_; }
+    std::int64_t ny() const noexcept { return ny_; }
+    std::int64_t rows() const noexcept { return rows_; }
+
+    // Clamping before the conversion makes truncation equal floor.
+    std::int64_t column_x(double x) const noexcept {
+        return static_cast<std::int64_t>(std::clamp(x * inv_x_, 0.0, last_x_));
+    }
+    std::int64_t column_y(double y) const noexcept {
+        return static_cast<std::int64_t>(std::clamp(y * inv_y_, 0.0, last_y_));
+    }
+    /// Row of height z, clamped to [0, rows) (-1 when the grid is empty).
+    /// NaN-safe: a NaN height gives row 0.
+    std::int64_t row_of(double z) const noexcept {
+        if (rows_ == 0) return -1;
+        const double top = static_cast<double>(rows_ - 1);
+        const double v = z * inv_z_;
+        return static_cast<std::int64_t>(v >= top ? top : (v > 0.0 ? v : 0.0));
+    }
+    /// Highest row holding a sphere among columns [x0, x1] x [y0, y1], or -1.
+    std::int64_t top_row(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1) const noexcept {
+        std::int64_t t = -1;
+        for (std::int64_t cy = y0; cy <= y1; ++cy) {
+            const std::int32_t* col = column_top_.data() + cy * nx_;
+            for (std::int64_t cx = x0; cx <= x1; ++cx) t = std::max<std::int64_t>(t, col[cx]);
+        }
+        return t;
+    }
+
+    /// Room for `spheres` spheres and `rows` rows of cells (an estimate: both
+    /// still grow if it is exceeded).
+    void reserve(std::size_t spheres, std::size_t rows) {
+        next_.reserve(spheres);
+        head_.reserve(rows * static_cast<std::size_t>(columns_));
+    }
+
+    /// Adds sphere `id` with centre (x, y, z); ids are consecutive from 0.
+    void insert(std::int32_t id, double x, double y, double z) {
+        const std::int64_t c = column_y(y) * nx_ + column_x(x);
+        const double v = std::max(0.0, z) * inv_z_;
+        const auto r = static_cast<std::int64_t>(std::min(v, 4e18));
+        if (r >= rows_) {
+            rows_ = r + 1;
+            head_.resize(static_cast<std::size_t>(rows_ * columns_), -1);
+        }
+        const auto cell = static_cast<std::size_t>(r * columns_ + c);
+        assert(static_cast<std::size_t>(id) == next_.size());
+        next_.push_back(head_[cell]);
+        head_[cell] = id;
+        auto& top = column_top_[static_cast<std::size_t>(c)];
+        top = std::max<std::int32_t>(top, static_cast<std::int32_t>(r));
+    }
+
+    /// Calls f(id) for every sphere in the cells [x0, x1] x [y0, y1] of row `row`.
+    template <class F>
+    void for_each(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
+                  F&& f) const {
+        // Local copies of the array pointers: f may store through int32
+        // pointers, after which the compiler would reload the members.
+        const std::int32_t* const next = next_.data();
+        const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
+        for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_)
+            for (std::int64_t cx = x0; cx <= x1; ++cx)
+                for (std::int32_t id = line[cx]; id >= 0; id = next[id]) f(id);
+    }
+
+    /// The same, the lists' heads read first and the first record of each
+    /// (`records`, `stride` bytes apart) and its link prefetched, so that the
+    /// cache misses of a row of cells overlap instead of queueing.
+    template <class F>
+    void for_each_prefetched(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
+                             const void* records, std::size_t stride, F&& f) const {
+        constexpr std::int64_t kBatch = 64;
+        std::int32_t first[kBatch];
+        const std::int32_t* const next = next_.data();
+        const char* const base = static_cast<const char*>(records);
+        const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
+        if ((y1 - y0 + 1) * (x1 - x0 + 1) > kBatch) return for_each(x0, x1, y0, y1, row, f);
+        int n = 0;
+        for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_)
+            for (std::int64_t cx = x0; cx <= x1; ++cx) {
+                const std::int32_t id = line[cx];
+                __builtin_prefetch(base + static_cast<std::size_t>(id < 0 ? 0 : id) * stride);
+                __builtin_prefetch(next + (id < 0 ? 0 : id));
+                first[n] = id;
+                n += id >= 0;
+            }
+        for (int k = 0; k < n; ++k)
+            for (std::int32_t id = first[k]; id >= 0; id = next[id]) f(id);
+    }
+
+private:
+    std::int64_t nx_ = 1, ny_ = 1, columns_ = 1;
+    std::int64_t rows_ = 0;
+    double inv_x_ = 1.0, inv_y_ = 1.0;
+    double cell_z_ = 1.0, inv_z_ = 1.0;
+    double last_x_ = 0.0, last_y_ = 0.0;
+    HugeVector<std::int32_t> head_;         // rows_ * columns_, row-major, x fastest
+    HugeVector<std::int32_t> next_;         // per sphere
+    std::vector<std::int32_t> column_top_;  // per column, highest occupied row
+};
+
+}  // namespace pourpack::detail

@@ -1,0 +1,27 @@
+// particles.csv (io::read_particles_csv). An accepted file must hold finite
+// values and positive radii, and write back and read back bit for bit.
+#include <cmath>
+
+#include "fuzz_support.hpp"
+#include "pourpack/io.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    using namespace pourpack;
+    static const std::string in = fuzz::scratch("particles.csv");
+    static const std::string out = fuzz::scratch("particles-again.csv");
+    fuzz::write_file(in, data, size);
+    Packing p;
+    if (!fuzz::accepts(in, [&] { io::read_particles_csv(in, p); })) return 0;
+    FUZZ_CHECK(p.x.size() == p.size() && p.y.size() == p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        FUZZ_CHECK(std::isfinite(p.x[i]) && std::isfinite(p.y[i]) && std::isfinite(p.r[i]));
+        FUZZ_CHECK(p.r[i] > 0.0);
+    }
+    io::write_particles_csv(out, p);
+    Packing back;
+    io::read_particles_csv(out, back);
+    FUZZ_CHECK(back.size() == p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+        FUZZ_CHECK(fuzz::same(back.x[i], p.x[i]) && fuzz::same(back.y[i], p.y[i]) && fuzz::same(back.r[i], p.r[i]));
+    return 0;
+}
