@@ -22,6 +22,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(std::isfinite(s.eps) && s.eps >= 0.0);
     FUZZ_CHECK(std::isfinite(s.neck) && s.neck >= 0.0);
     FUZZ_CHECK(std::isfinite(s.zone) && s.zone >= 0.0);
+    FUZZ_CHECK(std::isfinite(s.rmin) && std::isfinite(s.rmax) && s.rmin >= 0.0 && s.rmax >= 0.0);
+    if (s.has_n) FUZZ_CHECK(static_cast<double>(s.n) <= 9007199254740992.0);
     FUZZ_CHECK(s.json == text);
     return 0;
 }
