@@ -17,7 +17,12 @@ namespace pourpack {
 namespace {
 
 /// The option's text for a message: in quotes, control characters escaped.
-std::string shown(std::string_view text) { return "'" + io::detail::printable(text) + "'"; }
+std::string shown(std::string_view text) {
+    std::string out = "'";  // (appended, not "'" + ...: g++ 12 warns falsely on that, -Wrestrict)
+    out += io::detail::printable(text);
+    out += '\'';
+    return out;
+}
 
 std::vector<std::string_view> split(std::string_view s, char sep) {
     std::vector<std::string_view> parts;

@@ -247,7 +247,14 @@ ContactGraph read_contacts_mtx(const std::string& path, int dimension) {
             bad_line(path, k, "row index " + detail::quote(tok[0]) + " is not a positive integer");
         if (!detail::parse_uint(tok[1], j))
             bad_line(path, k, "column index " + detail::quote(tok[1]) + " is not a positive integer");
-        const auto pair = [&] { return "(" + std::to_string(i) + ", " + std::to_string(j) + ")"; };
+        const auto pair = [&] {
+            std::string text = "(";  // (appended: g++ 12 warns falsely on "(" + std::string, -Wrestrict)
+            text += std::to_string(i);
+            text += ", ";
+            text += std::to_string(j);
+            text += ')';
+            return text;
+        };
         if (i < 1 || i > nodes || j < 1 || j > nodes)
             bad_line(path, k, "index " + pair() + " out of range 1.." + std::to_string(nodes));
         if (i == j) bad_line(path, k, "diagonal entry " + pair());
