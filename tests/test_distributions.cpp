@@ -665,3 +665,26 @@ TEST(RadiusDistribution, DescribeAndKinds) {
     EXPECT_EQ(RadiusDistribution::lognormal(5, 1, 3, 7).kind(), Kind::LogNormal);
     EXPECT_FALSE(RadiusDistribution::normal(5, 1, 3, 7).is_monodisperse());
 }
+
+// Found by the radius_option fuzzer: parameters near the limits of double made
+// the moments overflow (a normal sd of 1e308) or the log-normal's ratio
+// range / median overflow (median 1e-259, range up to 2e104).
+TEST(RadiusDistribution, MomentsStayFiniteAtTheLimitsOfDouble) {
+    const auto normal = RadiusDistribution::normal(1.0, 1e308, 1.0, 1e308);
+    EXPECT_TRUE(std::isfinite(normal.mean()));
+    EXPECT_GE(normal.mean(), 1.0);
+    EXPECT_LE(normal.mean(), 1e308);
+    // Z = (R - 1) / 1e308 is a standard normal truncated to [0, 1]:
+    // E[Z] = (phi(0) - phi(1)) / (Phi(1) - Phi(0)) = 0.4598622...
+    EXPECT_NEAR(normal.mean() / 1e308, 0.45986222, 1e-7);
+
+    const auto wide = RadiusDistribution::lognormal(1.1e-259, 1.1e13, 1.0, 2.1e104);
+    EXPECT_TRUE(std::isfinite(wide.mean()));
+    EXPECT_GE(wide.mean(), 1.0);
+    EXPECT_LE(wide.mean(), 2.1e104);
+    EXPECT_GE(wide.cdf(1e50), 0.0);
+    EXPECT_LE(wide.cdf(1e50), 1.0);
+    const double r = wide.sample(0.5);
+    EXPECT_GE(r, 1.0);
+    EXPECT_LE(r, 2.1e104);
+}

@@ -10,6 +10,7 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <numeric>
 
 #include "distributions/normal_quantile.hpp"
@@ -53,6 +54,13 @@ void require_ordered(double rmin, double rmax) {
 double clamp_unit(double u) {
     if (!(u > 0.0)) return 0.0;
     return u < 1.0 ? u : 1.0;
+}
+
+// ln(x / m) for positive x, m; when the ratio overflows or underflows (a range
+// and median far apart near the limits of double), ln x - ln m instead.
+double log_of_ratio(double x, double m) {
+    const double q = x / m;
+    return std::isfinite(q) && q >= std::numeric_limits<double>::min() ? std::log(q) : std::log(x) - std::log(m);
 }
 
 // ---- Truncated standard normal on [a, b] ------------------------------------
@@ -129,15 +137,18 @@ double log_gauss_integral(double lo, double hi, double x_peak, LogF log_f, G g) 
 // E[R^k], k = 1 or 2, for R = mu + sd Z, Z standard normal truncated to [a, b].
 // Integrated numerically in R itself (R > 0 throughout), so there is none of
 // the cancellation the closed forms suffer for narrow or far-out ranges.
-double truncated_normal_moment(double mu, double sd, double a, double b, int k) {
+// R is integrated as a share of rmax (in (0, 1]): the sums cannot overflow
+// even when sd or the range come near the largest double.
+double truncated_normal_moment(double mu, double sd, double a, double b, double rmax, int k) {
     const double x_peak = std::clamp(0.0, a, b);
     const auto log_phi = [](double x) { return -0.5 * x * x; };
     const auto one = [](double) { return 1.0; };
+    const double m = mu / rmax, s = sd / rmax;
     const auto rk = [&](double x) {
-        const double r = mu + sd * x;
+        const double r = m + s * x;
         return k == 1 ? r : r * r;
     };
-    return std::exp(log_gauss_integral(a, b, x_peak, log_phi, rk) -
+    return std::exp(k * std::log(rmax) + log_gauss_integral(a, b, x_peak, log_phi, rk) -
                     log_gauss_integral(a, b, x_peak, log_phi, one));
 }
 
@@ -280,8 +291,8 @@ RadiusDistribution RadiusDistribution::lognormal(double median, double sigma, do
     require_positive("Rmin", rmin);
     require_positive("Rmax", rmax);
     require_ordered(rmin, rmax);
-    const double a = std::log(rmin / median) / sigma;
-    const double b = std::log(rmax / median) / sigma;
+    const double a = log_of_ratio(rmin, median) / sigma;
+    const double b = log_of_ratio(rmax, median) / sigma;
     require_truncation_mass("lognormal", a, b, rmin, rmax,
                             "median " + fmt(median) + ", sigma " + fmt(sigma));
     RadiusDistribution d;
@@ -377,8 +388,8 @@ double RadiusDistribution::sample(double u) const {
             return std::isnan(r) ? rmax_ : std::clamp(r, rmin_, rmax_);
         }
         case Kind::LogNormal: {
-            const double a = std::log(rmin_ / p1_) / p2_;
-            const double b = std::log(rmax_ / p1_) / p2_;
+            const double a = log_of_ratio(rmin_, p1_) / p2_;
+            const double b = log_of_ratio(rmax_, p1_) / p2_;
             const double r = p1_ * std::exp(p2_ * truncated_normal_quantile(a, b, u));
             return std::isnan(r) ? rmax_ : std::clamp(r, rmin_, rmax_);
         }
@@ -414,8 +425,8 @@ double RadiusDistribution::cdf(double r) const {
         case Kind::Normal:
             return truncated_normal_cdf((rmin_ - p1_) / p2_, (rmax_ - p1_) / p2_, (r - p1_) / p2_);
         case Kind::LogNormal:
-            return truncated_normal_cdf(std::log(rmin_ / p1_) / p2_, std::log(rmax_ / p1_) / p2_,
-                                        std::log(r / p1_) / p2_);
+            return truncated_normal_cdf(log_of_ratio(rmin_, p1_) / p2_, log_of_ratio(rmax_, p1_) / p2_,
+                                        log_of_ratio(r, p1_) / p2_);
         case Kind::Tabulated: {
             const std::size_t k =
                 static_cast<std::size_t>(std::upper_bound(radii_.begin(), radii_.end(), r) - radii_.begin()) - 1;
@@ -448,9 +459,9 @@ double RadiusDistribution::moment(int k) const {
             return s;
         }
         case Kind::Normal:
-            return truncated_normal_moment(p1_, p2_, (rmin_ - p1_) / p2_, (rmax_ - p1_) / p2_, k);
+            return truncated_normal_moment(p1_, p2_, (rmin_ - p1_) / p2_, (rmax_ - p1_) / p2_, rmax_, k);
         case Kind::LogNormal:
-            return truncated_lognormal_moment(p1_, p2_, std::log(rmin_ / p1_) / p2_, std::log(rmax_ / p1_) / p2_, k);
+            return truncated_lognormal_moment(p1_, p2_, log_of_ratio(rmin_, p1_) / p2_, log_of_ratio(rmax_, p1_) / p2_, k);
         case Kind::Tabulated: {
             double s = 0.0;
             for (std::size_t m = 0; m + 1 < radii_.size(); ++m) {

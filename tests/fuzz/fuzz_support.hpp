@@ -6,7 +6,10 @@
 // is a finding: the harness aborts and libFuzzer saves the input.
 #pragma once
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <cmath>
 #include <cstddef>
@@ -34,14 +37,28 @@ namespace fuzz {
         if (!(cond)) ::fuzz::fail(std::string(__FILE__ ":") + std::to_string(__LINE__) + ": " #cond); \
     } while (0)
 
-/// A folder of this process's own for scratch files, removed at exit. In
-/// /dev/shm when there is one (no disk writes), else in the temp folder.
+/// A folder of this process's own for scratch files, removed at exit (libFuzzer
+/// often ends without running atexit handlers: the folders of dead processes
+/// are removed when the next harness starts). In /dev/shm when there is one
+/// (no disk writes), else in the temp folder.
 inline const std::filesystem::path& scratch_dir() {
     static const std::filesystem::path dir = [] {
         std::error_code ec;
         std::filesystem::path base = "/dev/shm";
         if (!std::filesystem::is_directory(base, ec)) base = std::filesystem::temp_directory_path();
-        std::filesystem::path d = base / ("pourpack-fuzz-" + std::to_string(::getpid()));
+        const std::string prefix = "pourpack-fuzz-";
+        try {
+            for (const auto& entry : std::filesystem::directory_iterator(base, ec)) {
+                const std::string name = entry.path().filename().string();
+                if (name.rfind(prefix, 0) != 0) continue;
+                const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+                if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+                    std::filesystem::remove_all(entry.path(), ec);
+            }
+        } catch (const std::filesystem::filesystem_error&) {
+            // Another harness cleaning up at the same time: leave it to it.
+        }
+        std::filesystem::path d = base / (prefix + std::to_string(::getpid()));
         std::filesystem::create_directories(d);
         std::atexit([] {
             std::error_code e;
