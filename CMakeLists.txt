@@ -38,9 +38,11 @@ add_library(pourpack
   src/deposition/deposition.cpp
   src/deposition/exact_engine.cpp
   src/deposition/sphere_engine.cpp
+  src/deposition/sphere_stepped_engine.cpp
   src/deposition/stepped_engine.cpp
   src/contacts/contact_graph.cpp
   src/geometry/disc_rectangle_area.cpp
+  src/geometry/sphere_box_volume.cpp
   src/analysis/coordination.cpp
   src/analysis/packing_analysis.cpp
   src/analysis/statistics.cpp

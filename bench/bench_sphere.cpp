@@ -2,11 +2,12 @@
 // R = 1 poured into a 400 x 400 base with an open top, single thread. A plain
 // main (no Google Benchmark):
 //
-//   pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1]
+//   pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic]
 //
 // One line per case: n, the best and the first (cold) run's rate in spheres
 // per second (wall clock), the best rate by CPU time, segments per sphere, balances rolled off, locked spheres, the
-// packing fraction below the top surface and peak RSS per sphere.
+// packing fraction below the top surface and peak RSS per sphere. --periodic:
+// periodic side boundaries (SPEC section 7) instead of walls.
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
     int repeat = 3;
     double base = 400.0;
     std::uint64_t seed = 1;
+    bool periodic = false;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -59,11 +61,13 @@ int main(int argc, char** argv) {
         } else if (a == "--base" && v) {
             base = std::atof(v);
             ++i;
+        } else if (a == "--periodic") {
+            periodic = true;
         } else if (a == "--seed" && v) {
             seed = std::strtoull(v, nullptr, 10);
             ++i;
         } else {
-            std::fprintf(stderr, "usage: pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1]\n");
+            std::fprintf(stderr, "usage: pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic]\n");
             return 2;
         }
     }
@@ -71,6 +75,7 @@ int main(int argc, char** argv) {
         const auto n = static_cast<std::uint64_t>(nd);
         DepositionOptions o;
         o.box = Container{base, std::numeric_limits<double>::infinity(), base, 3};
+        o.box.periodic = periodic;
         o.radii = RadiusDistribution::mono(1.0);
         o.count = n;
         o.seed = seed;
@@ -95,9 +100,9 @@ int main(int argc, char** argv) {
             if (p.z[i] < zcut) vol += 4.0 / 3.0 * std::numbers::pi * p.r[i] * p.r[i] * p.r[i];
         rusage u{};
         getrusage(RUSAGE_SELF, &u);
-        std::printf("sphere n=%llu base=%g rate_per_s=%.4g cold_rate_per_s=%.4g cpu_rate_per_s=%.4g segments_per_sphere=%.3f balances=%llu "
+        std::printf("sphere%s n=%llu base=%g rate_per_s=%.4g cold_rate_per_s=%.4g cpu_rate_per_s=%.4g segments_per_sphere=%.3f balances=%llu "
                     "locked=%llu eta_below_0.8top=%.4f peak_rss_per_sphere_B=%.1f\n",
-                    static_cast<unsigned long long>(n), base, best, cold, best_cpu,
+                    periodic ? " periodic" : "", static_cast<unsigned long long>(n), base, best, cold, best_cpu,
                     static_cast<double>(p.events) / static_cast<double>(n), static_cast<unsigned long long>(p.balances),
                     static_cast<unsigned long long>(p.locked), vol / (base * base * zcut),
                     1024.0 * static_cast<double>(u.ru_maxrss) / static_cast<double>(n));

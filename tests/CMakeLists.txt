@@ -10,16 +10,19 @@ set(POURPACK_TEST_FILES
   test_stepped_engine
   test_exact_engine
   test_sphere_engine
+  test_sphere_stepped
   test_contacts
   test_deposition_properties
   test_methods_agree
   test_cli
   test_cli_paper
+  test_cli_3d
   test_circle_rectangle
   test_statistics
   test_analysis
   test_ensemble
   test_render
+  test_render_spheres
   test_plot
   test_percolation
   test_npy
@@ -42,7 +45,7 @@ endforeach()
 # These run the `pourpack` program, so it is built with them. The byte-identity
 # test (its packing files against tests/data/packing-checksums.txt) names its
 # tests from that file: a change there rebuilds it and lists them again.
-foreach(name IN ITEMS test_cli test_packing_checksums)
+foreach(name IN ITEMS test_cli test_cli_3d test_exact_engine test_packing_checksums)
   if(TARGET ${name})
     add_dependencies(${name} pourpack_cli)
   endif()

@@ -1,6 +1,7 @@
 // PackingAnalysis on hand-built packings whose answers are known.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -129,4 +130,104 @@ TEST(PackingAnalysis, ByRadiusForAMixtureUsesItsRadii) {
     EXPECT_NEAR(a.by_radius[0].mean_coordination, 4.0, 1e-12);  // a small disc touches four big ones
     EXPECT_NEAR(a.by_radius[1].mean_coordination, 8.0, 1e-12);  // a big one: four big, four small
     EXPECT_EQ(a.by_radius[0].count + a.by_radius[1].count, a.interior_n);
+}
+
+// ---- 3D ------------------------------------------------------------------------
+
+namespace {
+
+Packing cubic_lattice(int n, double r, bool periodic = false) {
+    Packing p;
+    p.box = Container{2.0 * r * n, 2.0 * r * n, 2.0 * r * n, 3, periodic};
+    for (int k = 0; k < n; ++k)
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) p.push_back((2 * i + 1) * r, (2 * j + 1) * r, (2 * k + 1) * r, r);
+    return p;
+}
+
+}  // namespace
+
+TEST(SphereBoxVolume, ClosedFormCuts) {
+    const double r = 1.3, v = 4.0 / 3.0 * std::numbers::pi * r * r * r;
+    const double c[3] = {0.0, 0.0, 0.0};
+    auto in = [&](double x0, double x1, double y0, double y1, double z0, double z1) {
+        const double lo[3] = {x0, y0, z0}, hi[3] = {x1, y1, z1};
+        return sphere_box_volume(c, r, lo, hi);
+    };
+    EXPECT_NEAR(in(-9, 9, -9, 9, -9, 9), v, 1e-15 * v);
+    EXPECT_NEAR(in(0, 9, -9, 9, -9, 9), v / 2, 1e-13 * v);  // a face through the centre
+    EXPECT_NEAR(in(0, 9, 0, 9, -9, 9), v / 4, 1e-13 * v);   // an edge
+    EXPECT_NEAR(in(0, 9, 0, 9, 0, 9), v / 8, 1e-13 * v);    // a corner
+    // A cap cut off by a side plane x = r - h: pi h^2 (3r - h) / 3, the same
+    // as the closed form for the plane z = r - h.
+    for (const double h : {0.01, 0.4, 1.0, 2.2}) {
+        const double cap = std::numbers::pi * h * h * (3 * r - h) / 3;
+        EXPECT_NEAR(in(r - h, 9, -9, 9, -9, 9), cap, 1e-12 * v) << h;
+        EXPECT_NEAR(in(-9, 9, -9, 9, r - h, 9), cap, 1e-13 * v) << h;
+        EXPECT_NEAR(in(-9, 9, r - h, 9, -9, 9), cap, 1e-12 * v) << h;
+    }
+    // Two side cuts and two height cuts: the eight octant boxes add up to the sphere.
+    const double cut[3] = {0.3, -0.7, 0.55};
+    double sum = 0.0;
+    for (int m = 0; m < 8; ++m) {
+        double lo[3], hi[3];
+        for (int a = 0; a < 3; ++a) {
+            const bool upper = (m >> a) & 1;
+            lo[a] = upper ? cut[a] : -9.0;
+            hi[a] = upper ? 9.0 : cut[a];
+        }
+        sum += sphere_box_volume(c, r, lo, hi);
+    }
+    EXPECT_NEAR(sum, v, 1e-12 * v);
+    EXPECT_EQ(in(2, 3, -9, 9, -9, 9), 0.0);
+}
+
+TEST(SphereBoxVolume, LensVolume) {
+    // Two unit spheres at distance d: pi (4 + d) (2 - d)^2 / 12.
+    for (const double d : {0.5, 1.0, 1.9})
+        EXPECT_NEAR(lens_volume(1, 1, d), std::numbers::pi * (4 + d) * (2 - d) * (2 - d) / 12, 1e-14);
+    EXPECT_EQ(lens_volume(1, 2, 3.0), 0.0);
+    EXPECT_NEAR(lens_volume(1, 3, 0.5), 4.0 / 3.0 * std::numbers::pi, 1e-14);  // the small one inside
+}
+
+TEST(PackingAnalysis3D, CubicLatticeHasSixNeighboursAndPiOverSix) {
+    const Packing p = cubic_lattice(12, 1.0);
+    const AnalysisResult a = analyse(p);
+    EXPECT_EQ(a.dimension, 3);
+    EXPECT_NEAR(a.packing_fraction, std::numbers::pi / 6, 1e-12);
+    // Window planes at 4R from the walls and the top fall between cells.
+    EXPECT_NEAR(a.packing_fraction_interior, std::numbers::pi / 6, 1e-12);
+    EXPECT_EQ(a.coordination.min, 6u);
+    EXPECT_EQ(a.coordination.max, 6u);
+    EXPECT_EQ(a.interior_n, 8u * 8u * 8u);  // centres 5..19 of 1..23 along each axis
+    EXPECT_EQ(a.wall_contacts, (WallCounts{144, 144, 144, 144, 144, 144}));
+    EXPECT_NEAR(a.window[4], 4.0, 1e-12);
+    EXPECT_NEAR(a.window[5], 20.0, 1e-12);
+    // The bands weighted by their volumes add up to the region below the
+    // window's top, which holds ten whole layers: pi/6 of it.
+    ASSERT_FALSE(a.profiles.empty());
+    auto region = [](double d) { return std::max(0.0, 24 - 2 * d) * std::max(0.0, 24 - 2 * d) * std::max(0.0, 20 - d); };
+    double volume = 0.0;
+    for (const ProfileBin& b : a.profiles) volume += b.packing_fraction * (region(b.d_lo) - region(b.d_hi));
+    EXPECT_NEAR(volume / region(0), std::numbers::pi / 6, 1e-12);
+}
+
+TEST(PackingAnalysis3D, PeriodicLatticeHasNoSideWallsAndAWholeWindow) {
+    Packing p = cubic_lattice(12, 1.0, true);
+    const AnalysisResult a = analyse(p);
+    EXPECT_TRUE(a.periodic);
+    EXPECT_EQ(a.coordination.min, 6u);  // neighbours across the boundary count
+    // Only the floor and the top layers miss a neighbour (the one beyond them).
+    EXPECT_EQ(a.coordination_all.histogram, (std::map<std::uint32_t, std::size_t>{{5, 288}, {6, 1440}}));
+    EXPECT_EQ(a.wall_contacts, (WallCounts{144, 0, 0, 0, 0, 144}));
+    EXPECT_EQ(a.window[0], 0.0);
+    EXPECT_EQ(a.window[1], 24.0);
+    EXPECT_NEAR(a.packing_fraction_interior, std::numbers::pi / 6, 1e-12);
+    EXPECT_EQ(a.interior_n, 12u * 12u * 8u);
+    // Shift the lattice by half a cell across the x seam: the spheres cut by
+    // it wrap around, and nothing changes.
+    for (double& x : p.x) x = std::fmod(x + 1.0, 24.0);
+    const AnalysisResult b = analyse(p);
+    EXPECT_NEAR(b.packing_fraction_interior, std::numbers::pi / 6, 1e-12);
+    EXPECT_EQ(b.coordination.min, 6u);
 }

@@ -415,9 +415,38 @@ TEST(LoadFolder, RefusesABadSummary) {
     expect_input_error([&] { (void)load_folder(d.path().string()); }, {"summary.json"});
 }
 
-TEST(LoadFolder, ThreeDimensionalFoldersAreNotReadYet) {
+TEST(LoadFolder, ThreeDimensionalFolders) {
+    // Three spheres on the floor of a 10 x 10 box, the first two touching,
+    // the first touching the left wall (x = 0) and the front wall (y = 0).
+    Packing p;
+    p.box = Container{10, 8, 10, 3};
+    p.push_back(1, 1, 1, 1);
+    p.push_back(3, 1, 1, 1);
+    p.push_back(7, 5, 1, 1);
     TempDir d;
-    io::write_particles_csv(d.file("particles.csv"), three_discs());
+    io::write_particles_csv(d.file("particles.csv"), p);
     spit(d.file("summary.json"), summary_json("10", "8", "\"depth\": 10, ", "\"dimension\": 3, "));
-    expect_input_error([&] { (void)load_folder(d.path().string()); }, {"3D packings are not supported yet"});
+    const LoadedFolder f = load_folder(d.path().string());
+    EXPECT_EQ(f.packing.dimension(), 3);
+    EXPECT_EQ(f.packing.z, (std::vector<double>{1, 1, 1}));
+    EXPECT_EQ(f.graph.dimension(), 3);
+    EXPECT_EQ(f.graph.nodes(), 9u);
+    EXPECT_TRUE(has_edge(f.graph, 1, 0));
+    EXPECT_FALSE(has_edge(f.graph, 2, 1));
+    EXPECT_TRUE(has_edge(f.graph, f.graph.wall_node(Wall::Left), 0));
+    EXPECT_TRUE(has_edge(f.graph, f.graph.wall_node(Wall::Front), 0));
+    EXPECT_TRUE(has_edge(f.graph, f.graph.wall_node(Wall::Front), 1));
+    EXPECT_EQ(f.graph.wall_contacts()[static_cast<std::size_t>(Wall::Floor)], 3u);
+
+    // The particles' dimension must agree with summary.json's.
+    TempDir d2;
+    io::write_particles_csv(d2.file("particles.csv"), three_discs());
+    spit(d2.file("summary.json"), summary_json("10", "8", "\"depth\": 10, ", "\"dimension\": 3, "));
+    expect_input_error([&] { (void)load_folder(d2.path().string()); }, {"holds discs (2D)", "dimension 3"});
+    // A sphere outside the box along y.
+    p.y[2] = 12;
+    TempDir d3;
+    io::write_particles_csv(d3.file("particles.csv"), p);
+    spit(d3.file("summary.json"), summary_json("10", "8", "\"depth\": 10, ", "\"dimension\": 3, "));
+    expect_input_error([&] { (void)load_folder(d3.path().string()); }, {"particle 3", "wholly outside"});
 }

@@ -303,9 +303,10 @@ std::vector<Malformed> malformed_particles() {
                  "fortran_order"});
     v.push_back({"order_not_bool", particles_file("{'descr': '<f8', 'fortran_order': 0, 'shape': (1, 4), }", ok_row),
                  "True or False"});
-    v.push_back({"five_columns",
-                 particles_file("{'descr': '<f8', 'fortran_order': False, 'shape': (1, 5), }", ok_row + le64(1.0)),
-                 "shape (1, 5)"});
+    // (n, 5) is a sphere file (id, x, y, z, r): five columns are fine, six are not.
+    v.push_back({"six_columns",
+                 particles_file("{'descr': '<f8', 'fortran_order': False, 'shape': (1, 6), }", ok_row + le64(1.0) + le64(1.0)),
+                 "shape (1, 6)"});
     v.push_back({"one_dimensional", particles_file("{'descr': '<f8', 'fortran_order': False, 'shape': (4,), }", ok_row),
                  "shape (4,)"});
     v.push_back({"three_dimensional",

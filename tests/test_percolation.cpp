@@ -13,13 +13,16 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <queue>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "percolation/random_order.hpp"
+#include "percolation/union_find.hpp"
 #include "test_support.hpp"
+#include "pourpack/deposition.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/percolation.hpp"
@@ -507,6 +510,348 @@ TEST(PercolationNetwork, TopZoneTouchesTheLid) {
     EXPECT_EQ(h.edges(), (std::vector<Edge>{{lid, 1}, {lid, 3}}));
 }
 
+// ---------------------------------------------------------------- 3D and periodic boxes
+
+namespace {
+
+const std::vector<SpanDirection> kAll3{SpanDirection::Vertical, SpanDirection::Horizontal, SpanDirection::Depth};
+
+/// Spheres of radius 1 at the given centres in a 10 x 10 x 10 box (lid at
+/// z = 10), periodic sides if asked; contacts from the geometry.
+Packing spheres(const std::vector<std::array<double, 3>>& centres, bool periodic = false, double L = 10.0) {
+    Packing p;
+    p.box = Container{L, 10.0, L, 3};
+    p.box.periodic = periodic;
+    for (const auto& c : centres) p.push_back(c[0], c[1], c[2], 1.0);
+    return p;
+}
+
+/// Site percolation over every direction of a hand-built packing: which
+/// directions span when every sphere is present, and at what threshold.
+struct Spans {
+    std::array<bool, kSpanDirections> defined{};
+    std::array<double, kSpanDirections> mean{};
+    std::array<bool, kSpanDirections> conducts{};
+};
+Spans spans_of(const Packing& p, PercolationMode mode = PercolationMode::Site) {
+    const ContactGraph g = ContactGraph::build(p, 1e-9);
+    EXPECT_EQ(g.dimension(), 3);
+    Percolation perc(opts(20, mode, kAll3));
+    perc.compute(g, NetworkGeometry::of(p));
+    const Conduction c = conduction(g, std::vector<bool>(p.size(), true), NetworkGeometry::of(p));
+    Spans s;
+    for (SpanDirection d : kAll3) {
+        const auto k = static_cast<std::size_t>(d);
+        s.defined[k] = perc.threshold(d).defined;
+        s.mean[k] = perc.threshold(d).mean;
+        s.conducts[k] = c.spans[k];
+        // Conduction (everything present) agrees with the fully occupied sweep.
+        EXPECT_EQ(s.defined[k], s.conducts[k]) << direction_name(d);
+    }
+    return s;
+}
+
+constexpr auto kV = static_cast<std::size_t>(SpanDirection::Vertical);
+constexpr auto kH = static_cast<std::size_t>(SpanDirection::Horizontal);
+constexpr auto kD = static_cast<std::size_t>(SpanDirection::Depth);
+
+}  // namespace
+
+TEST(Percolation3D, DirectionNamesAndParsing) {
+    EXPECT_STREQ(direction_name(SpanDirection::Depth), "depth");
+    EXPECT_EQ(parse_direction("depth", 3), SpanDirection::Depth);
+    EXPECT_FALSE(parse_direction("depth", 2).has_value());
+    EXPECT_EQ(parse_direction("x", 2), SpanDirection::Horizontal);
+    EXPECT_EQ(parse_direction("y", 2), SpanDirection::Vertical);
+    EXPECT_EQ(parse_direction("y", 3), SpanDirection::Depth);
+    EXPECT_EQ(parse_direction("z", 3), SpanDirection::Vertical);
+    EXPECT_FALSE(parse_direction("z", 2).has_value());
+    EXPECT_FALSE(parse_direction("up", 3).has_value());
+    EXPECT_EQ(direction_axis(SpanDirection::Vertical, 3), 2);
+    EXPECT_EQ(direction_axis(SpanDirection::Vertical, 2), 1);
+    // The terminal bits are the Wall values, all six walls distinct.
+    std::uint8_t all = 0;
+    for (Wall w : walls_of(3)) {
+        EXPECT_EQ(pd::wall_bit(w), 1u << static_cast<unsigned>(w));
+        EXPECT_EQ(all & pd::wall_bit(w), 0);
+        all |= pd::wall_bit(w);
+    }
+    EXPECT_EQ(all & (pd::kWrapXBit | pd::kWrapYBit), 0);
+}
+
+TEST(Percolation3D, VerticalColumnSpansOnlyVertically) {
+    std::vector<std::array<double, 3>> c;
+    for (int k = 0; k < 5; ++k) c.push_back({5.0, 5.0, 1.0 + 2.0 * k});  // z = 1..9: floor to lid
+    const Spans s = spans_of(spheres(c));
+    EXPECT_TRUE(s.defined[kV]);
+    EXPECT_DOUBLE_EQ(s.mean[kV], 1.0);  // every sphere is needed
+    EXPECT_FALSE(s.defined[kH]);
+    EXPECT_FALSE(s.defined[kD]);
+    // One sphere short of the lid: no spanning.
+    c.pop_back();
+    EXPECT_FALSE(spans_of(spheres(c)).defined[kV]);
+}
+
+TEST(Percolation3D, RowLeftToRightSpansHorizontally) {
+    std::vector<std::array<double, 3>> c;
+    for (int k = 0; k < 5; ++k) c.push_back({1.0 + 2.0 * k, 5.0, 5.0});
+    const Spans s = spans_of(spheres(c));
+    EXPECT_TRUE(s.defined[kH]);
+    EXPECT_DOUBLE_EQ(s.mean[kH], 1.0);
+    EXPECT_FALSE(s.defined[kV]);
+    EXPECT_FALSE(s.defined[kD]);
+    const Spans b = spans_of(spheres(c), PercolationMode::Bond);
+    EXPECT_TRUE(b.defined[kH]);
+    EXPECT_FALSE(b.defined[kD]);
+}
+
+TEST(Percolation3D, RowFrontToBackSpansInDepth) {
+    std::vector<std::array<double, 3>> c;
+    for (int k = 0; k < 5; ++k) c.push_back({5.0, 1.0 + 2.0 * k, 5.0});
+    const Spans s = spans_of(spheres(c));
+    EXPECT_TRUE(s.defined[kD]);
+    EXPECT_DOUBLE_EQ(s.mean[kD], 1.0);
+    EXPECT_FALSE(s.defined[kV]);
+    EXPECT_FALSE(s.defined[kH]);
+}
+
+TEST(Percolation3D, DepthOfA2DNetworkIsAnInputError) {
+    const ContactGraph g = Builder{3, {}}.wall(0, kFloor).disc(0, 1).disc(1, 2).wall(2, kLid).graph();
+    Percolation perc(opts(5, PercolationMode::Site, {SpanDirection::Depth}));
+    EXPECT_THROW(perc.compute(g), InputError);
+    // Positions of the wrong dimension are named too.
+    const Packing p = spheres({{5, 5, 1}, {5, 5, 3}, {5, 5, 5}});
+    Percolation vert(opts(5));
+    EXPECT_THROW(vert.compute(g, NetworkGeometry::of(p)), InputError);
+}
+
+TEST(PercolationPeriodic, RingAroundXWrapsAndOneShortDoesNot) {
+    // Five spheres 2 apart along x in a periodic box of width 10: the last
+    // (x = 8.5) touches the first (x = 0.5) through the boundary.
+    std::vector<std::array<double, 3>> c;
+    for (int k = 0; k < 5; ++k) c.push_back({0.5 + 2.0 * k, 5.0, 5.0});
+    const Packing ring = spheres(c, true);
+    const ContactGraph g = ContactGraph::build(ring, 1e-9);
+    ASSERT_EQ(g.edges().size(), 5u);  // a closed ring, no wall contacts
+    for (PercolationMode mode : {PercolationMode::Site, PercolationMode::Bond}) {
+        const Spans s = spans_of(ring, mode);
+        EXPECT_TRUE(s.defined[kH]) << mode_name(mode);
+        EXPECT_DOUBLE_EQ(s.mean[kH], 1.0) << mode_name(mode);
+        EXPECT_FALSE(s.defined[kD]) << mode_name(mode);
+        EXPECT_FALSE(s.defined[kV]) << mode_name(mode);
+    }
+    Percolation perc(opts(3, PercolationMode::Site, kAll3));
+    perc.compute(g, NetworkGeometry::of(ring));
+    EXPECT_TRUE(perc.wraps(SpanDirection::Horizontal));
+    EXPECT_TRUE(perc.wraps(SpanDirection::Depth));
+    EXPECT_FALSE(perc.wraps(SpanDirection::Vertical));
+    // Without positions the wrapping cannot be seen: nothing spans.
+    Percolation blind(opts(3, PercolationMode::Site, {SpanDirection::Horizontal}));
+    blind.compute(g);
+    EXPECT_FALSE(blind.threshold().defined);
+    // The same row missing one sphere is a chain, not a ring.
+    for (std::size_t drop = 0; drop < c.size(); ++drop) {
+        auto d = c;
+        d.erase(d.begin() + static_cast<std::ptrdiff_t>(drop));
+        const Spans s = spans_of(spheres(d, true));
+        EXPECT_FALSE(s.defined[kH]) << "without sphere " << drop;
+    }
+    // The same ring along y wraps in depth only.
+    std::vector<std::array<double, 3>> e;
+    for (int k = 0; k < 5; ++k) e.push_back({5.0, 9.5 - 2.0 * k, 5.0});
+    const Spans sy = spans_of(spheres(e, true));
+    EXPECT_TRUE(sy.defined[kD]);
+    EXPECT_FALSE(sy.defined[kH]);
+}
+
+TEST(PercolationPeriodic, ALoopAcrossTheBoundaryDoesNotWrap) {
+    // Four spheres on a square of side 2 straddling x = 0 and y = 0: a
+    // closed loop of contacts, two of them through the boundary, that does
+    // not go around the box.
+    const Packing p = spheres({{9.5, 9.5, 5}, {1.5, 9.5, 5}, {1.5, 1.5, 5}, {9.5, 1.5, 5}}, true);
+    ASSERT_EQ(ContactGraph::build(p, 1e-9).edges().size(), 4u);
+    for (PercolationMode mode : {PercolationMode::Site, PercolationMode::Bond}) {
+        const Spans s = spans_of(p, mode);
+        EXPECT_FALSE(s.defined[kH]) << mode_name(mode);
+        EXPECT_FALSE(s.defined[kD]) << mode_name(mode);
+    }
+    // A ring that winds around x while stepping in y: wraps along x only.
+    std::vector<std::array<double, 3>> c;
+    const double dx = 10.0 / 6.0, dy = std::sqrt(4.0 - dx * dx);  // contacts of length 2 exactly
+    for (int k = 0; k < 6; ++k) c.push_back({0.5 + k * dx, 5.0 + (k % 2) * dy, 5.0});
+    const Spans w = spans_of(spheres(c, true));
+    EXPECT_TRUE(w.defined[kH]);
+    EXPECT_FALSE(w.defined[kD]);
+}
+
+TEST(PercolationPeriodic, TwoDimensionalRingWrapsHorizontally) {
+    Packing p;
+    p.box = Container{10.0, 10.0};
+    p.box.periodic = true;
+    for (int k = 0; k < 5; ++k) p.push_back(1.5 + 2.0 * k, 5.0, 1.0);
+    const ContactGraph g = ContactGraph::build(p, 1e-9);
+    ASSERT_EQ(g.edges().size(), 5u);
+    Percolation perc(opts(10, PercolationMode::Site, kBoth));
+    perc.compute(g, NetworkGeometry::of(p));
+    EXPECT_TRUE(perc.threshold(SpanDirection::Horizontal).defined);
+    EXPECT_FALSE(perc.threshold(SpanDirection::Vertical).defined);
+    EXPECT_TRUE(conduction(g, std::vector<bool>(5, true), NetworkGeometry::of(p)).spans[kH]);
+    EXPECT_FALSE(conduction(g, {true, true, false, true, true}, NetworkGeometry::of(p)).spans[kH]);
+}
+
+namespace {
+
+/// Brute force at occupation k of the run's order: breadth-first search over
+/// the occupied spheres, with each cluster's unwrapped image shifts; returns
+/// whether any cluster spans d, and the largest cluster's size.
+struct Brute {
+    bool spans = false;
+    std::size_t largest = 0;
+};
+Brute brute_force(const Packing& p, const ContactGraph& g, const std::vector<std::uint32_t>& order, std::size_t k,
+                  SpanDirection d) {
+    const std::size_t n = p.size();
+    std::vector<char> on(n, 0);
+    for (std::size_t i = 0; i < k; ++i) on[order[i]] = 1;
+    std::vector<std::vector<std::uint32_t>> adj(n);
+    std::vector<std::uint8_t> walls(n, 0);
+    for (const Edge& e : g.edges()) {
+        if (e.row >= n) {
+            walls[e.col] |= static_cast<std::uint8_t>(1u << static_cast<unsigned>(g.wall_of_node(e.row)));
+            continue;
+        }
+        adj[e.row].push_back(e.col);
+        adj[e.col].push_back(e.row);
+    }
+    const int axis = direction_axis(d, 3);
+    const bool wrap = p.box.wraps(axis);
+    const double L = p.box.extent(axis);
+    const auto ends = direction_walls(d);
+    const unsigned need = (1u << static_cast<unsigned>(ends[0])) | (1u << static_cast<unsigned>(ends[1]));
+    std::vector<char> seen(n, 0);
+    std::vector<double> u(n, 0.0);  // unwrapped coordinate along the axis
+    Brute out;
+    for (std::uint32_t s = 0; s < n; ++s) {
+        if (!on[s] || seen[s]) continue;
+        std::queue<std::uint32_t> q;
+        q.push(s);
+        seen[s] = 1;
+        u[s] = p.coord(axis)[s];
+        std::size_t size = 0;
+        unsigned touched = 0;
+        bool wraps = false;
+        while (!q.empty()) {
+            const std::uint32_t i = q.front();
+            q.pop();
+            ++size;
+            touched |= walls[i];
+            for (std::uint32_t j : adj[i]) {
+                if (!on[j]) continue;
+                const double step = p.box.min_image(axis, p.coord(axis)[j] - p.coord(axis)[i]);
+                if (!seen[j]) {
+                    seen[j] = 1;
+                    u[j] = u[i] + step;
+                    q.push(j);
+                } else if (wrap && std::abs(u[j] - (u[i] + step)) > 0.5 * L) {
+                    wraps = true;
+                }
+            }
+        }
+        out.largest = std::max(out.largest, size);
+        if (wrap ? wraps : (touched & need) == need) out.spans = true;
+    }
+    return out;
+}
+
+Packing poured_spheres(bool periodic, std::uint64_t seed) {
+    DepositionOptions o;
+    o.box = Container{10.0, 60.0, 10.0, 3};  // width, height, depth, dimension
+    o.box.periodic = periodic;
+    o.radii = RadiusDistribution::mono(1.0);
+    o.seed = seed;
+    o.count = 400;
+    Deposition dep(o);
+    dep.compute();
+    return dep.packing();
+}
+
+}  // namespace
+
+TEST(Percolation3D, NewmanZiffThresholdOfAPouredPackingAgreesWithBruteForce) {
+    for (const bool periodic : {false, true}) {
+        const Packing p = poured_spheres(periodic, 5);
+        ASSERT_EQ(p.size(), 400u);
+        ASSERT_EQ(p.dimension(), 3);
+        const ContactGraph g = ContactGraph::build(p, 1e-6);
+        for (SpanDirection d : {SpanDirection::Horizontal, SpanDirection::Depth}) {
+            PercolationOptions o = opts(1, PercolationMode::Site, {d});
+            o.seed = 11;
+            Percolation perc(o);
+            perc.compute(g, NetworkGeometry::of(p));
+            EXPECT_EQ(perc.wraps(d), periodic);
+            const ThresholdEstimate& t = perc.threshold();
+            ASSERT_TRUE(t.defined) << direction_name(d) << (periodic ? " periodic" : "");
+            EXPECT_GT(t.mean, 0.0);
+            EXPECT_LT(t.mean, 1.0);
+            // The run's order, as the sweep draws it.
+            std::vector<std::uint32_t> order(p.size());
+            for (std::uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+            SplitMix64 rng(derive_seed(11, 0));
+            pd::shuffle(order, rng);
+            const auto k = static_cast<std::size_t>(std::llround(t.mean * static_cast<double>(p.size())));
+            const Brute at = brute_force(p, g, order, k, d);
+            const Brute before = brute_force(p, g, order, k - 1, d);
+            EXPECT_TRUE(at.spans) << direction_name(d) << " k " << k;
+            EXPECT_FALSE(before.spans) << direction_name(d) << " k " << k;
+            EXPECT_DOUBLE_EQ(perc.microcanonical().largest[k] * static_cast<double>(p.size()),
+                             static_cast<double>(at.largest));
+        }
+        // Vertically the poured top does not reach the lid; with the top
+        // zone it does.
+        Percolation vert(opts(5));
+        const ContactGraph lid = with_lid_contacts(g, top_zone(p, 1.0, 1.0));
+        vert.compute(lid, NetworkGeometry::of(p));
+        EXPECT_TRUE(vert.threshold().defined);
+    }
+}
+
+TEST(Percolation3D, FractalDimensionOfAFullCubicLatticeIsThree) {
+    const int L = 32;
+    auto id = [L](int i, int j, int k) { return static_cast<std::uint32_t>((k * L + j) * L + i); };
+    const auto n = static_cast<std::uint32_t>(L * L * L);
+    std::vector<Edge> e;
+    std::vector<double> x, y, z;
+    for (int k = 0; k < L; ++k)
+        for (int j = 0; j < L; ++j)
+            for (int i = 0; i < L; ++i) {
+                x.push_back(i);
+                y.push_back(j);
+                z.push_back(k);
+                if (i + 1 < L) e.push_back(edge(id(i, j, k), id(i + 1, j, k)));
+                if (j + 1 < L) e.push_back(edge(id(i, j, k), id(i, j + 1, k)));
+                if (k + 1 < L) e.push_back(edge(id(i, j, k), id(i, j, k + 1)));
+                if (k == 0) e.push_back(edge(id(i, j, k), n + static_cast<std::uint32_t>(wall_offset(Wall::Floor, 3))));
+            }
+    const ContactGraph g(n, std::move(e), 3);
+    NetworkGeometry geo;
+    geo.dimension = 3;
+    geo.x = x;
+    geo.y = y;
+    geo.z = z;
+    PercolationOptions o = opts(2);
+    o.fractal_at = 1.0;
+    Percolation perc(o);
+    perc.compute(g, geo);
+    const FractalDimension& f = perc.fractal();
+    ASSERT_TRUE(f.defined);
+    EXPECT_DOUBLE_EQ(f.spacing, 1.0);
+    EXPECT_DOUBLE_EQ(f.mean_mass, static_cast<double>(n));
+    // Distances and boxes in 3D: in the plane the same points would give 2.
+    EXPECT_NEAR(f.mass_radius.exponent, 3.0, 0.1);
+    EXPECT_NEAR(f.mass_radius_centre.exponent, 3.0, 0.1);
+    EXPECT_NEAR(f.box_counting.exponent, 3.0, 0.1);
+}
+
 // ---------------------------------------------------------------- command line
 
 namespace {
@@ -639,4 +984,56 @@ TEST(PercolationCli, BadInputIsExit2AndWritesNothing) {
     EXPECT_NE(r.err.find("r<<5"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(d / "percolation.csv"));
     EXPECT_FALSE(fs::exists(d / "percolation.json"));
+}
+
+TEST(PercolationCli, SphereFoldersAndPeriodicBoxes) {
+    const fs::path d = scratch("cli-3d");
+    ASSERT_EQ(cli("generate --dim 3 --width 12 --count 1500 --radius 1 --seed 2 --quiet --out " + (d / "walls").string())
+                  .status,
+              0);
+    ASSERT_EQ(cli("generate --dim 3 --width 12 --count 1500 --radius 1 --seed 2 --periodic --quiet --out " +
+                  (d / "periodic").string())
+                  .status,
+              0);
+    for (const char* kind : {"walls", "periodic"}) {
+        const bool periodic = std::string(kind) == "periodic";
+        const Result r = cli("percolate " + (d / kind).string() + " --runs 20 --direction all --top-zone 1 --json");
+        ASSERT_EQ(r.status, 0) << kind << ": " << r.err;
+        const auto j = nlohmann::json::parse(r.out);
+        EXPECT_EQ(j["dimension"], 3);
+        EXPECT_EQ(j["periodic"], periodic);
+        EXPECT_EQ(j["directions"], (nlohmann::json{"vertical", "horizontal", "depth"}));
+        EXPECT_EQ(j["spanning"]["vertical"], "floor to lid");
+        EXPECT_EQ(j["spanning"]["horizontal"], periodic ? "wraps around x" : "left to right");
+        EXPECT_EQ(j["spanning"]["depth"], periodic ? "wraps around y" : "front to back");
+        for (const char* dir : {"vertical", "horizontal", "depth"}) {
+            EXPECT_TRUE(j["thresholds"][dir]["defined"].get<bool>()) << kind << " " << dir;
+            EXPECT_GT(j["thresholds"][dir]["mean"].get<double>(), 0.1) << kind << " " << dir;
+            EXPECT_LT(j["thresholds"][dir]["mean"].get<double>(), 0.9) << kind << " " << dir;
+        }
+        const std::string csv = slurp(d / kind / "percolation.csv");
+        EXPECT_EQ(csv.substr(0, csv.find('\n')), "p,R_vertical,R_horizontal,R_depth,P_inf,S");
+        // Axis names and a conducting class work too.
+        const Result y = cli("percolate " + (d / kind).string() + " --runs 5 --direction y,x --conducting 'r<2'");
+        ASSERT_EQ(y.status, 0) << y.err;
+        EXPECT_NE(y.out.find("depth"), std::string::npos) << y.out;
+        EXPECT_NE(y.out.find("yes, cluster of 1500"), std::string::npos) << y.out;
+    }
+    // 'depth' on a 2D folder is bad input, named.
+    const fs::path flat = d / "flat";
+    ASSERT_EQ(cli("generate --width 60 --height 60 --radius 3 --quiet --out " + flat.string()).status, 0);
+    for (const char* dir : {"depth", "vertical,depth", "z"}) {
+        const Result r = cli("percolate " + flat.string() + " --direction " + dir);
+        EXPECT_EQ(r.status, 2) << dir;
+        EXPECT_NE(r.err.find(std::string(dir).substr(std::string(dir).rfind(',') + 1)), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("3D"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(flat / "percolation.json"));
+    }
+    // 2D outputs keep their form: no dimension or spanning keys.
+    const Result two = cli("percolate " + flat.string() + " --runs 5 --json");
+    ASSERT_EQ(two.status, 0) << two.err;
+    const auto j2 = nlohmann::json::parse(two.out);
+    EXPECT_FALSE(j2.contains("dimension"));
+    EXPECT_FALSE(j2.contains("spanning"));
+    EXPECT_EQ(cli("percolate " + flat.string() + " --direction x,horizontal").status, 2);
 }

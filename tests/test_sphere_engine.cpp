@@ -16,6 +16,7 @@
 #include "deposition/exact_engine.hpp"
 #include "deposition/sphere_engine.hpp"
 #include "geometry/sphere_support.hpp"
+#include "pourpack/error.hpp"
 
 using pourpack::Container;
 using pourpack::DepositionOptions;
@@ -31,6 +32,11 @@ namespace {
 constexpr double kOpen = std::numeric_limits<double>::infinity();
 
 Container box3(double L, double W, double H = kOpen) { return Container{L, H, W, 3}; }
+Container periodic3(double L, double W, double H = kOpen) {
+    Container c{L, H, W, 3};
+    c.periodic = true;
+    return c;
+}
 
 DepositionOptions options_with(double neck) {
     DepositionOptions o;
@@ -45,6 +51,7 @@ struct Scene {
     SplitMix64 coins{99};
     Scene(double L, double W, double rmax, double neck = 0.0)
         : box(box3(L, W)), options(options_with(neck)), engine(box, rmax, options) {}
+    Scene(const Container& c, double rmax) : box(c), options(options_with(0.0)), engine(box, rmax, options) {}
     SpherePlacement drop(double r, double x, double y) { return engine.drop(r, x, y, coins); }
     SpherePlacement place(double r, double x, double y) {
         const SpherePlacement p = drop(r, x, y);
@@ -414,24 +421,32 @@ struct CheckResult {
     double worst_overlap = 0;
 };
 
-/// Brute force, O(n^2), sharing no code with the engine.
-CheckResult check_packing(const SpherePour& p, double L, double W, double neck, double rmax) {
+/// Brute force, O(n^2), sharing no code with the engine. Periodic: centres
+/// in [0, L) x [0, W), no side walls, displacements by the minimum image.
+CheckResult check_packing(const SpherePour& p, double L, double W, double neck, double rmax, bool periodic = false) {
     CheckResult out;
     const double tol = 1e-9 * rmax;
     const std::size_t n = p.x.size();
     auto rho = [&](std::size_t i) { return neck > 0 ? std::sqrt(p.r[i] * p.r[i] - neck * neck) : p.r[i]; };
+    auto image = [&](double d, double period) { return periodic ? d - period * std::nearbyint(d / period) : d; };
     for (std::size_t i = 0; i < n; ++i) {
         const double r = p.r[i];
-        if (p.x[i] < r - tol || p.x[i] > L - r + tol || p.y[i] < r - tol || p.y[i] > W - r + tol || p.z[i] < r - tol)
+        if (periodic) {
+            if (!(p.x[i] >= 0 && p.x[i] < L && p.y[i] >= 0 && p.y[i] < W) || p.z[i] < r - tol) ++out.outside;
+        } else if (p.x[i] < r - tol || p.x[i] > L - r + tol || p.y[i] < r - tol || p.y[i] > W - r + tol ||
+                   p.z[i] < r - tol) {
             ++out.outside;
+        }
         std::vector<V> normals;
-        if (p.x[i] - r <= tol) normals.push_back({1, 0, 0});
-        if (L - r - p.x[i] <= tol) normals.push_back({-1, 0, 0});
-        if (p.y[i] - r <= tol) normals.push_back({0, 1, 0});
-        if (W - r - p.y[i] <= tol) normals.push_back({0, -1, 0});
+        if (!periodic) {
+            if (p.x[i] - r <= tol) normals.push_back({1, 0, 0});
+            if (L - r - p.x[i] <= tol) normals.push_back({-1, 0, 0});
+            if (p.y[i] - r <= tol) normals.push_back({0, 1, 0});
+            if (W - r - p.y[i] <= tol) normals.push_back({0, -1, 0});
+        }
         for (std::size_t j = 0; j < n; ++j) {
             if (j == i) continue;
-            const V d{p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
+            const V d{image(p.x[i] - p.x[j], L), image(p.y[i] - p.y[j], W), p.z[i] - p.z[j]};
             const double dd = std::sqrt(vdot(d, d));
             const double contact = rho(i) + rho(j);
             if (j > i && dd < contact - tol) {
@@ -463,8 +478,8 @@ SpherePour pour(double L, double W, std::uint64_t count, RadiusDistribution radi
 }
 
 void expect_valid(const SpherePour& p, double L, double W, double rmax, const char* what, std::uint64_t seed,
-                  double neck = 0.0) {
-    const CheckResult c = check_packing(p, L, W, neck, rmax);
+                  double neck = 0.0, bool periodic = false) {
+    const CheckResult c = check_packing(p, L, W, neck, rmax, periodic);
     EXPECT_EQ(c.outside, 0u) << what << " seed " << seed;
     EXPECT_EQ(c.overlaps, 0u) << what << " seed " << seed << " worst " << c.worst_overlap;
     EXPECT_EQ(c.unsupported, 0u) << what << " seed " << seed;
@@ -553,6 +568,42 @@ TEST(SphereEngineChecker, WithALid) {
     EXPECT_GT(p.x.size(), 100u);
 }
 
+TEST(SphereEngineChecker, BalanceOnTwoSupportsInAVerticalPlaneRollsOnTheirCircle) {
+    // Regression: a small sphere rolling down a support's meridian meets,
+    // just above that support's equator, a sphere nearly dead-centre under it
+    // (|h| ~ 1e-4 .. 1e-5, normals in one vertical plane): an exact balance
+    // on two positive forces. The free arc around the plane's normal is
+    // widened by tol / |h|, the drawn direction missed the tangency of the
+    // first support by more than 1e-7, and the sphere was left "locked" on
+    // an unstable rest. It rolls on the circle of the two instead. These are
+    // the runs of a sweep (200 seeds per distribution) that locked before.
+    struct Case {
+        double L, W;
+        std::uint64_t count;
+        RadiusDistribution radii;
+        std::uint64_t seed;
+    };
+    const Case cases[] = {
+        {10, 8, 1200, RadiusDistribution::mixture({0.5, 1.0}, {0.7, 0.3}), 177},
+        {10, 8, 1200, RadiusDistribution::mixture({0.5, 1.0}, {0.7, 0.3}), 2},
+        {10, 10, 2000, RadiusDistribution::mixture({0.5, 1.0}, {0.7, 0.3}), 176},
+        {10, 10, 2000, RadiusDistribution::mixture({0.5, 1.0}, {0.7, 0.3}), 186},  // against a side wall
+        {10, 10, 2000, RadiusDistribution::mixture({0.25, 1.0}, {0.8, 0.2}), 101},
+        {10, 10, 2000, RadiusDistribution::mixture({0.25, 1.0}, {0.8, 0.2}), 168},
+    };
+    for (const Case& c : cases) {
+        DepositionOptions o;
+        o.box = Container{c.L, kOpen, c.W, 3};  // width, height (open), depth, dimension
+        o.radii = c.radii;
+        o.count = c.count;
+        o.seed = c.seed;
+        const SpherePour p = pourpack::detail::pour_spheres(o);
+        ASSERT_EQ(p.x.size(), c.count);
+        EXPECT_GT(p.balances, 0u) << c.seed;
+        expect_valid(p, c.L, c.W, 1.0, "balance in a vertical plane", c.seed);
+    }
+}
+
 // ---- the bulk of the monodisperse pile -------------------------------------------------
 
 TEST(SphereEngineScience, BulkPackingFractionAndCoordination) {
@@ -629,3 +680,323 @@ TEST(SphereEngineScience, BulkPackingFractionAndCoordination) {
     EXPECT_GT(mean_z, 5.7);
     EXPECT_LT(mean_z, 6.3);
 }
+
+// ---- periodic side boundaries (SPEC section 7) ----------------------------------------
+
+TEST(SpherePeriodic, DropNextToTheSeamRollsOffASphereAcrossIt) {
+    // L = W = 10. A floor sphere at x = L - 0.9; one dropped at x0 = 0.1 is
+    // 1.0 away from it through the boundary (10 away directly): it lands on
+    // it at height 1 + sqrt 3, rolls away from it (+x) and reaches the floor
+    // where the image distance is 2R: x = L - 0.9 + 2 - L = 1.1.
+    const double L = 10, W = 10;
+    {
+        Scene s(periodic3(L, W), 1);
+        s.put(L - 0.9, 5, 1, 1);
+        const SpherePlacement p = s.drop(1.0, 0.1, 5.0);
+        EXPECT_NEAR(p.x, 1.1, 1e-12);
+        EXPECT_NEAR(p.y, 5.0, 1e-12);
+        EXPECT_DOUBLE_EQ(p.z, 1.0);
+        EXPECT_EQ(p.events, 2u);  // the fall onto it, the roll down to the floor
+        EXPECT_FALSE(p.locked);
+        EXPECT_NEAR(p.x + L - (L - 0.9), 2.0, 1e-12);  // image distance 2R
+    }
+    {
+        // The mirror image: support at x = 0.4, dropped at L - 0.6, rolls to -x.
+        Scene s(periodic3(L, W), 1);
+        s.put(0.4, 5, 1, 1);
+        const SpherePlacement p = s.drop(1.0, L - 0.6, 5.0);
+        EXPECT_NEAR(p.x, L - 1.6, 1e-12);
+        EXPECT_NEAR(p.y, 5.0, 1e-12);
+        EXPECT_DOUBLE_EQ(p.z, 1.0);
+    }
+    {
+        // Along y, with W != L: support at y = W - 0.5, dropped at y0 = 0.3
+        // (0.8 away through the seam), ends at y = W - 0.5 + 2 - W = 1.5.
+        Scene s(periodic3(L, 7.5), 1);
+        s.put(5, 7.5 - 0.5, 1, 1);
+        const SpherePlacement p = s.drop(1.0, 5.0, 0.3);
+        EXPECT_NEAR(p.x, 5.0, 1e-12);
+        EXPECT_NEAR(p.y, 1.5, 1e-12);
+        EXPECT_DOUBLE_EQ(p.z, 1.0);
+    }
+    {
+        // The same scene with walls: the support is out of reach; the
+        // dropped sphere (at x0 = 1.1, its lowest start) falls to the floor.
+        Scene s(L, W, 1);
+        s.put(L - 0.9, 5, 1, 1);
+        const SpherePlacement p = s.drop(1.0, 1.1, 5.0);
+        EXPECT_EQ(p.x, 1.1);
+        EXPECT_EQ(p.events, 1u);
+    }
+}
+
+TEST(SpherePeriodic, RestsInAPocketOfThreeAcrossTheCorner) {
+    // The tetrahedral pocket of RestsOnThreeTouchingSpheresAtTheirCentroid,
+    // centred on the corner (0, 0): its three spheres sit in three different
+    // quarters of the base. Dropped near the corner (on both sides of the
+    // seams) it rolls into the pocket and rests at (0, 0) mod (L, W).
+    const double L = 9, W = 8, zp = 1.0 + 2.0 * std::sqrt(2.0 / 3.0);
+    const double starts[][2] = {{0.05, W - 0.03}, {L - 0.2, 0.1}, {0.3, 0.2}, {L - 0.1, W - 0.25}};
+    for (const auto& st : starts) {
+        Scene s(periodic3(L, W), 1);
+        s.put(L - 1, W - kS3 / 3, 1, 1);
+        s.put(1, W - kS3 / 3, 1, 1);
+        s.put(0, 2 * kS3 / 3, 1, 1);
+        const SpherePlacement p = s.drop(1.0, st[0], st[1]);
+        EXPECT_GE(p.x, 0.0);
+        EXPECT_LT(p.x, L);
+        EXPECT_GE(p.y, 0.0);
+        EXPECT_LT(p.y, W);
+        EXPECT_NEAR(std::min(p.x, L - p.x), 0.0, 1e-10) << st[0] << "," << st[1];
+        EXPECT_NEAR(std::min(p.y, W - p.y), 0.0, 1e-10) << st[0] << "," << st[1];
+        EXPECT_NEAR(p.z, zp, 1e-10);
+        EXPECT_FALSE(p.locked);
+        EXPECT_EQ(p.balances, 0u);
+    }
+}
+
+TEST(SpherePeriodic, RollsDownAGrooveThatStraddlesTheSeam) {
+    // Two floor spheres touching through x = 0 (at L - 1 and 1): dropped on
+    // the first, the sphere rolls into their groove (the plane x = 0) and
+    // down it to the floor at y = 5 + sqrt 3.
+    const double L = 10;
+    Scene s(periodic3(L, L), 1);
+    s.put(L - 1, 5, 1, 1);
+    s.put(1, 5, 1, 1);
+    const SpherePlacement p = s.drop(1.0, L - 0.7, 5.4);
+    EXPECT_NEAR(std::min(p.x, L - p.x), 0.0, 1e-12);
+    EXPECT_LT(p.x, L);
+    EXPECT_NEAR(p.y, 5.0 + kS3, 1e-12);
+    EXPECT_DOUBLE_EQ(p.z, 1.0);
+    EXPECT_EQ(p.events, 3u);
+    EXPECT_FALSE(p.locked);
+}
+
+TEST(SpherePeriodic, SceneAwayFromTheSeamsMatchesTheWalledBox) {
+    // The 2:1 coincidence of TwoToOneCoincidenceRollsOffTheSmallSphereTop,
+    // far from every seam and wall: the periodic box gives the same rest,
+    // bit for bit, with the same coins; and shifted across the corner by
+    // (-10, -10) it gives the same rest shifted (to rounding).
+    for (std::uint64_t seed = 0; seed < 10; ++seed) {
+        Scene w(24, 20, 2), q(periodic3(24, 20), 2), t(periodic3(24, 20), 2);
+        w.coins = q.coins = t.coins = SplitMix64(seed);
+        for (Scene* s : {&w, &q}) {
+            s->put(10, 8, 2, 2);
+            s->put(10, 12, 2, 2);
+            s->put(12, 10, 1, 1);
+        }
+        t.put(24, 18, 2, 2);
+        t.put(0, 2, 2, 2);
+        t.put(2, 0, 1, 1);
+        const SpherePlacement a = w.drop(1.0, 10.3, 10.0), b = q.drop(1.0, 10.3, 10.0), c = t.drop(1.0, 0.3, 0.0);
+        EXPECT_EQ(a.balances, 1u);
+        EXPECT_EQ(b.balances, 1u);
+        EXPECT_EQ(c.balances, 1u);
+        EXPECT_EQ(a.x, b.x);
+        EXPECT_EQ(a.y, b.y);
+        EXPECT_EQ(a.z, b.z);
+        EXPECT_NEAR(c.x, a.x - 10.0, 1e-9);
+        EXPECT_NEAR(c.y < 10 ? c.y : c.y - 20.0, a.y - 10.0, 1e-9);
+        EXPECT_NEAR(c.z, a.z, 1e-9);
+    }
+}
+
+TEST(SpherePeriodic, StartsAreUniformOnTheWholeBase) {
+    DepositionOptions o;
+    o.box = periodic3(10, 6);
+    o.radii = RadiusDistribution::mono(1.0);
+    o.seed = 7;
+    int below_r = 0, beyond = 0;
+    for (std::uint64_t k = 0; k < 2000; ++k) {
+        const auto d = pourpack::detail::draw_sphere_attempt(o, k);
+        ASSERT_GE(d.x0, 0.0);
+        ASSERT_LT(d.x0, 10.0);
+        ASSERT_GE(d.y0, 0.0);
+        ASSERT_LT(d.y0, 6.0);
+        below_r += d.x0 < 1.0 ? 1 : 0;
+        beyond += d.y0 > 5.0 ? 1 : 0;
+    }
+    EXPECT_GT(below_r, 120);  // 10 % of the starts expected in [0, R)
+    EXPECT_GT(beyond, 250);   // 1/6 in (W - R, W)
+    // The walled box keeps its draws: x0 = R + (L - 2R) u, y0 = R + (W - 2R) u.
+    o.box.periodic = false;
+    for (std::uint64_t k = 0; k < 50; ++k) {
+        const auto d = pourpack::detail::draw_sphere_attempt(o, k);
+        SplitMix64 g(pourpack::derive_seed(o.seed, k));
+        const double r = o.radii.sample(g.uniform());
+        EXPECT_EQ(d.x0, r + (10.0 - 2.0 * r) * g.uniform());
+        EXPECT_EQ(d.y0, r + (6.0 - 2.0 * r) * g.uniform());
+    }
+}
+
+TEST(SpherePeriodic, NeedsABaseWiderThanFourRmax) {
+    DepositionOptions o;
+    o.box = periodic3(4.0, 10.0);
+    o.radii = RadiusDistribution::mono(1.0);
+    o.count = 10;
+    EXPECT_THROW(pourpack::detail::pour_spheres(o), pourpack::InputError);
+    o.box = periodic3(10.0, 3.9);
+    EXPECT_THROW(pourpack::detail::pour_spheres(o), pourpack::InputError);
+    o.box = periodic3(4.01, 4.01);
+    EXPECT_EQ(pourpack::detail::pour_spheres(o).x.size(), 10u);
+}
+
+namespace {
+
+SpherePour pour_periodic(double L, double W, std::uint64_t count, RadiusDistribution radii, std::uint64_t seed,
+                         double neck = 0.0, double H = kOpen) {
+    DepositionOptions o;
+    o.box = periodic3(L, W, H);
+    o.radii = std::move(radii);
+    o.count = count;
+    o.seed = seed;
+    o.neck = neck;
+    o.max_failures = 200;
+    return pourpack::detail::pour_spheres(o);
+}
+
+/// Spheres whose minimum-image neighbourhood crosses a seam: their count
+/// shows that the checker saw the wrap at work.
+std::size_t across_seams(const SpherePour& p, double L, double W) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < p.x.size(); ++i)
+        n += (p.x[i] < p.r[i] || p.x[i] > L - p.r[i] || p.y[i] < p.r[i] || p.y[i] > W - p.r[i]) ? 1 : 0;
+    return n;
+}
+
+}  // namespace
+
+TEST(SpherePeriodicChecker, InvariantsOverSeedsAndDistributions) {
+    std::uint64_t balances = 0;
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+        const SpherePour a = pour_periodic(10, 10, 1500, RadiusDistribution::mono(1.0), seed);
+        ASSERT_EQ(a.x.size(), 1500u);
+        expect_valid(a, 10, 10, 1.0, "periodic mono", seed, 0.0, true);
+        EXPECT_GT(across_seams(a, 10, 10), 200u);
+        const SpherePour b = pour_periodic(10, 8, 1500, RadiusDistribution::uniform(0.5, 1.0), seed);
+        expect_valid(b, 10, 8, 1.0, "periodic uniform", seed, 0.0, true);
+        const SpherePour c = pour_periodic(9, 11, 1500, RadiusDistribution::mixture({0.5, 1.0}, {0.7, 0.3}), seed);
+        expect_valid(c, 9, 11, 1.0, "periodic 2:1", seed, 0.0, true);
+        const SpherePour d = pour_periodic(10, 10, 1200, RadiusDistribution::uniform(0.2, 1.0), seed);
+        expect_valid(d, 10, 10, 1.0, "periodic 0.2..1", seed, 0.0, true);
+        balances += a.balances + c.balances;
+    }
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+        const SpherePour e = pour_periodic(10, 10, 800, RadiusDistribution::uniform(0.5, 1.0), seed, 0.2);
+        expect_valid(e, 10, 10, 1.0, "periodic neck", seed, 0.2, true);
+        const SpherePour f = pour_periodic(8, 8, 0, RadiusDistribution::uniform(0.5, 1.0), seed, 0.0, 12.0);
+        expect_valid(f, 8, 8, 1.0, "periodic lid", seed, 0.0, true);
+        EXPECT_GT(f.x.size(), 100u);
+        for (std::size_t i = 0; i < f.z.size(); ++i) EXPECT_LE(f.z[i] + f.r[i], 12.0);
+    }
+    std::printf("periodic: %llu balances rolled off\n", static_cast<unsigned long long>(balances));
+}
+
+TEST(SpherePeriodicChecker, BasesBarelyWiderThanFourRmax) {
+    // Two grid columns (or one) per axis: a scan's range covers a column
+    // through two images, a sphere can meet one partner through both.
+    for (double w : {4.0 + 1e-9, 4.01, 4.5, 5.0, 6.3}) {
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            const SpherePour p = pour_periodic(w, w, 300, RadiusDistribution::mono(1.0), seed);
+            expect_valid(p, w, w, 1.0, "periodic narrow", seed, 0.0, true);
+            const SpherePour q = pour_periodic(w, 11.0, 300, RadiusDistribution::uniform(0.6, 1.0), seed);
+            expect_valid(q, w, 11.0, 1.0, "periodic narrow x", seed, 0.0, true);
+        }
+    }
+}
+
+TEST(SpherePeriodicScience, NoWallEffect) {
+    // Without walls the bulk fills the base up to its edges: the fraction
+    // of sphere volume with centres within 2 R of x = 0 or x = L matches
+    // the fraction of the base there (a walled box has a depleted layer).
+    const double L = 20;
+    auto edge_share = [&](const SpherePour& p) {
+        double edge = 0, all = 0;
+        for (std::size_t i = 0; i < p.x.size(); ++i) {
+            if (p.z[i] < 4 || p.z[i] > 30) continue;
+            all += 1;
+            edge += (p.x[i] < 2 || p.x[i] > L - 2) ? 1 : 0;
+        }
+        return edge / all;
+    };
+    const double periodic = edge_share(pour_periodic(L, L, 4000, RadiusDistribution::mono(1.0), 5));
+    const double walled = edge_share(pour(L, L, 4000, RadiusDistribution::mono(1.0), 5));
+    std::printf("share of centres within 2R of x = 0, L: periodic %.4f, walled %.4f (base share 0.2)\n", periodic,
+                walled);
+    EXPECT_NEAR(periodic, 0.2, 0.02);
+    EXPECT_LT(walled, 0.19);
+}
+
+// ---- non-periodic packings stay bit for bit what they were -------------------------------
+
+namespace {
+
+/// FNV-1a over the %.17g-printed x, y, z, r of every sphere, in order.
+std::uint64_t packing_hash(const SpherePour& p) {
+    std::uint64_t h = 1469598103934665603ull;
+    char line[128];
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+        const int n = std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g\n", p.x[i], p.y[i], p.z[i], p.r[i]);
+        for (int k = 0; k < n; ++k) h = (h ^ static_cast<unsigned char>(line[k])) * 1099511628211ull;
+    }
+    return h;
+}
+
+SpherePour checksum_case(int which, std::uint64_t seed) {
+    DepositionOptions o;
+    o.box = box3(10, 10);
+    o.count = 2000;
+    o.seed = seed;
+    switch (which) {
+        case 0: o.radii = RadiusDistribution::mono(1.0); break;
+        case 1: o.radii = RadiusDistribution::uniform(0.5, 1.0); break;
+        case 2: o.radii = RadiusDistribution::mixture({0.5, 1.0}, {0.7, 0.3}); break;
+        case 3:
+            o.box = box3(8, 8, 12);
+            o.count = 0;
+            o.max_failures = 200;
+            o.radii = RadiusDistribution::uniform(0.5, 1.0);
+            break;
+        case 4:
+            o.radii = RadiusDistribution::uniform(0.5, 1.0);
+            o.neck = 0.2;
+            break;
+        case 5:  // many grid columns, unequal sides
+            o.box = box3(60, 45);
+            o.count = 8000;
+            o.radii = RadiusDistribution::uniform(0.5, 1.0);
+            break;
+        default:  // the benchmark's base, at 10^5
+            o.box = box3(400, 400);
+            o.count = 100000;
+            o.radii = RadiusDistribution::mono(1.0);
+            break;
+    }
+    return pourpack::detail::pour_spheres(o);
+}
+
+}  // namespace
+
+TEST(SphereEngineChecksums, NonPeriodicPackingsAreByteIdentical) {
+    // Recorded with the engine before periodic boundaries and the speed work:
+    // rows mono, uniform [0.5, 1], 2:1 70 % small, lid 8x8x12, neck 0.2; seeds 1..5.
+    // Then 60x45 uniform (8000 spheres) and 400x400 mono (10^5 spheres), seeds 1, 2.
+    const std::uint64_t expected[7][5] = {
+        {0xf97b281965304e4aull, 0xf254c5a0e32dc905ull, 0xbb9b44e5e416f8adull, 0x4e2d1c9ce726a829ull, 0x85605ba4a3c4c371ull},
+        {0xdc919140ffd76dbcull, 0x8ac4f312cee8b770ull, 0xde044c81691239b5ull, 0xb9f55730cfb54509ull, 0x9b1c62a41c9ab741ull},
+        {0x44eac159c154a18aull, 0xa8fc9f9e2b8d6641ull, 0x176810243cdd8810ull, 0xd2e04c7398fa540full, 0x382906c5615bb2a3ull},
+        {0xa45a4ad00e68c0b6ull, 0x1a7845318c943e20ull, 0xff6747d74b5e3942ull, 0xd04b73acedd41bc8ull, 0xed4575a1835842d9ull},
+        {0x19b632a22090c756ull, 0xc6cff0f22297e942ull, 0x6ad9d38b7938d9a3ull, 0x63ca28ab7b54aa47ull, 0xb770058f7ef8ad75ull},
+        {0xb0acbfe8d0884fe0ull, 0x9bc5b1b8bd527f74ull, 0, 0, 0},
+        {0x975630c5f88b4d9bull, 0x1ea3de6d97744207ull, 0, 0, 0},
+    };
+    for (int which = 0; which < 7; ++which)
+        for (std::uint64_t seed = 1; seed <= (which < 5 ? 5u : 2u); ++seed) {
+            const SpherePour p = checksum_case(which, seed);
+            const std::uint64_t h = packing_hash(p);
+            std::printf("checksum case %d seed %llu: n %zu hash 0x%016llxull\n", which,
+                        static_cast<unsigned long long>(seed), p.x.size(), static_cast<unsigned long long>(h));
+            EXPECT_EQ(h, expected[which][seed - 1]) << "case " << which << " seed " << seed;
+        }
+}
+

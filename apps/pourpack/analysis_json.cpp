@@ -29,8 +29,11 @@ nlohmann::json to_json(const Estimate& e) {
 nlohmann::json to_json(const AnalysisResult& a) {
     nlohmann::json j;
     j["n"] = a.n;
+    j["dimension"] = a.dimension;
     j["width"] = a.width;
+    if (a.dimension == 3) j["depth"] = a.depth;
     j["height"] = a.height;
+    if (a.periodic) j["periodic"] = true;
     j["rmin"] = a.rmin;
     j["rmax"] = a.rmax;
     j["polydisperse"] = a.polydisperse;
@@ -39,6 +42,10 @@ nlohmann::json to_json(const AnalysisResult& a) {
     j["packing_fraction_interior"] = a.packing_fraction_interior;
     j["zone"] = a.zone;
     j["window"] = {{"x0", a.window[0]}, {"x1", a.window[1]}, {"y0", a.window[2]}, {"y1", a.window[3]}};
+    if (a.dimension == 3) {
+        j["window"]["z0"] = a.window[4];
+        j["window"]["z1"] = a.window[5];
+    }
     j["interior_n"] = a.interior_n;
     j["coordination"] = to_json(a.coordination);
     j["coordination_all"] = to_json(a.coordination_all);
@@ -103,13 +110,26 @@ std::string runs_csv(const Ensemble& e) {
 
 std::string analysis_table(const AnalysisResult& a) {
     std::string s;
-    s += format("discs                      %zu\n", a.n);
-    s += format("packing fraction           %.4f   (pi sum r^2 / (%g x %g))\n", a.packing_fraction, a.width, a.height);
-    s += format("interior packing fraction  %.4f   (window %.4g..%.4g x %.4g..%.4g, zone %g Rmax)\n",
-                a.packing_fraction_interior, a.window[0], a.window[1], a.window[2], a.window[3], a.zone);
-    s += format("interior coordination      mean %.3f  std %.3f  range %u..%u  over %zu discs\n", a.coordination.mean,
-                a.coordination.std, a.coordination.min, a.coordination.max, a.coordination.count);
-    s += format("all discs coordination     mean %.3f  range %u..%u\n", a.coordination_all.mean, a.coordination_all.min,
+    const bool spheres = a.dimension == 3;
+    const char* const what = spheres ? "spheres" : "discs";
+    s += format("%-27s%zu\n", what, a.n);
+    if (spheres)
+        s += format("packing fraction           %.4f   (4/3 pi sum r^3 / (%g x %g x %g))\n", a.packing_fraction, a.width,
+                    a.depth, a.height);
+    else
+        s += format("packing fraction           %.4f   (pi sum r^2 / (%g x %g))\n", a.packing_fraction, a.width, a.height);
+    if (spheres)
+        s += format("interior packing fraction  %.4f   (window %.4g..%.4g x %.4g..%.4g x %.4g..%.4g, zone %g Rmax)\n",
+                    a.packing_fraction_interior, a.window[0], a.window[1], a.window[2], a.window[3], a.window[4],
+                    a.window[5], a.zone);
+    else
+        s += format("interior packing fraction  %.4f   (window %.4g..%.4g x %.4g..%.4g, zone %g Rmax)\n",
+                    a.packing_fraction_interior, a.window[0], a.window[1], a.window[2], a.window[3], a.zone);
+    s += format("interior coordination      mean %.3f  std %.3f  range %u..%u  over %zu %s\n", a.coordination.mean,
+                a.coordination.std, a.coordination.min, a.coordination.max, a.coordination.count, what);
+    s += format(spheres ? "all spheres coordination   mean %.3f  range %u..%u\n"
+                        : "all discs coordination     mean %.3f  range %u..%u\n",
+                a.coordination_all.mean, a.coordination_all.min,
                 a.coordination_all.max);
     s += "interior histogram        ";
     for (const auto& [f, c] : a.coordination.histogram) s += format(" f=%u: %zu", f, c);
@@ -118,7 +138,7 @@ std::string analysis_table(const AnalysisResult& a) {
         s += format(" %s %zu", wall_name(w), a.wall_contacts[static_cast<std::size_t>(w)]);
     s += "\n";
     for (const RadiusClass& c : a.by_radius)
-        s += format("  r in [%.4g, %.4g]: %zu interior discs, mean coordination %.3f\n", c.r_lo, c.r_hi, c.count,
+        s += format("  r in [%.4g, %.4g]: %zu interior %s, mean coordination %.3f\n", c.r_lo, c.r_hi, c.count, what,
                     c.mean_coordination);
     return s;
 }

@@ -20,11 +20,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-Progress::Progress(bool enabled) : enabled_(enabled && isatty(STDERR_FILENO)) {}
+Progress::Progress(bool enabled, const char* what) : enabled_(enabled && isatty(STDERR_FILENO)), what_(what) {}
 
 void Progress::operator()(std::uint64_t placed, std::uint64_t attempts) {
     if (!enabled_) return;
-    std::fprintf(stderr, "\rpourpack: %llu discs placed, %llu attempts", static_cast<unsigned long long>(placed),
+    std::fprintf(stderr, "\rpourpack: %llu %s placed, %llu attempts", static_cast<unsigned long long>(placed), what_,
                  static_cast<unsigned long long>(attempts));
     shown_ = true;
 }
@@ -48,7 +48,8 @@ int run_generate(const GenerateArgs& args) {
     DepositionOptions options = make_deposition_options(args);
     const double eps = contact_eps(args, options.radii);
     const double zone_width = zone(args);
-    Progress progress(!args.quiet);
+    const char* const noun = options.box.dimension == 3 ? "spheres" : "discs";
+    Progress progress(!args.quiet, noun);
     options.progress = [&progress](std::uint64_t placed, std::uint64_t attempts) { progress(placed, attempts); };
     OutputFolder folder(args.out);
 
@@ -87,10 +88,10 @@ int run_generate(const GenerateArgs& args) {
     folder.keep();
 
     if (!args.quiet)
-        std::printf("%zu discs, packing fraction %.4f, mean coordination %.3f (interior %.3f over %zu discs) -> %s\n",
-                    packing.size(), packing.packing_fraction(), s["mean_coordination"].get<double>(),
+        std::printf("%zu %s, packing fraction %.4f, mean coordination %.3f (interior %.3f over %zu %s) -> %s\n",
+                    packing.size(), noun, packing.packing_fraction(), s["mean_coordination"].get<double>(),
                     s["mean_coordination_interior"].get<double>(),
-                    s["coordination_interior"]["count"].get<std::size_t>(), args.out.c_str());
+                    s["coordination_interior"]["count"].get<std::size_t>(), noun, args.out.c_str());
     return 0;
 }
 

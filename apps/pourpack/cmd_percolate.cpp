@@ -20,6 +20,7 @@
 #include "pourpack/percolation/network.hpp"
 #include "pourpack/percolation/newman_ziff.hpp"
 #include "pourpack/version.hpp"
+#include "pourpack/wall.hpp"
 
 namespace pourpack::cli {
 
@@ -27,7 +28,8 @@ namespace fs = std::filesystem;
 
 void add_percolate_options(CLI::App& cmd, PercolateArgs& a) {
     cmd.add_option("input", a.input,
-                   "output folder of `pourpack generate` (CSV or npy), or a .mtx file (walls = last 4 nodes)")
+                   "output folder of `pourpack generate` (CSV or npy, 2D or 3D), or a .mtx file (walls = last 4 nodes, "
+                   "6 in 3D)")
         ->required();
     auto* site = cmd.add_flag("--site", a.site, "site percolation: discs occupied in random order (default)");
     auto* bond = cmd.add_flag("--bond", a.bond, "bond percolation: contacts added in random order");
@@ -35,7 +37,10 @@ void add_percolate_options(CLI::App& cmd, PercolateArgs& a) {
     bond->excludes(site);
     cmd.add_option("--runs", a.runs, "random orders averaged over (default 100)");
     cmd.add_option("--seed", a.seed, "random seed, any 64-bit unsigned integer (default 1)");
-    cmd.add_option("--direction", a.direction, "vertical (floor-lid), horizontal (left-right) or both (default vertical)");
+    cmd.add_option("--direction", a.direction,
+                   "vertical (floor-lid), horizontal (x: left-right), depth (y: front-back, 3D), both (vertical and "
+                   "horizontal), all, or a comma list; along a periodic axis spanning is wrapping around the box "
+                   "(default vertical)");
     cmd.add_option("--top-zone", a.top_zone,
                    "discs within Z*Rmax of the highest disc top touch the lid (default 0: off; needs positions)");
     cmd.add_option("--conducting", a.conducting,
@@ -49,12 +54,48 @@ void add_percolate_options(CLI::App& cmd, PercolateArgs& a) {
 
 namespace {
 
-std::vector<SpanDirection> parse_directions(const std::string& text) {
-    if (text == "vertical") return {SpanDirection::Vertical};
-    if (text == "horizontal") return {SpanDirection::Horizontal};
-    if (text == "both" || text == "vertical,horizontal") return {SpanDirection::Vertical, SpanDirection::Horizontal};
-    if (text == "horizontal,vertical") return {SpanDirection::Horizontal, SpanDirection::Vertical};
-    throw InputError("--direction: '" + text + "' is not vertical, horizontal or both");
+/// The names of --direction, checked before anything is read: a list of
+/// direction names (or "both", "all"), resolved per dimension by
+/// resolve_directions once the input is loaded.
+std::vector<std::string> direction_names(const std::string& text) {
+    if (text == "both") return {"vertical", "horizontal"};
+    std::vector<std::string> names;
+    std::size_t at = 0;
+    while (true) {
+        const std::size_t comma = text.find(',', at);
+        names.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        if (comma == std::string::npos) break;
+        at = comma + 1;
+    }
+    for (const std::string& n : names) {
+        if (n == "all" && names.size() == 1) continue;
+        if (!parse_direction(n, 3))
+            throw InputError("--direction: '" + text + "' is not vertical, horizontal, depth, both or all");
+    }
+    for (std::size_t i = 0; i < names.size(); ++i)
+        for (std::size_t j = 0; j < i; ++j)
+            if (parse_direction(names[i], 3) == parse_direction(names[j], 3))
+                throw InputError("--direction: '" + text + "' names one direction twice");
+    return names;
+}
+
+std::vector<SpanDirection> resolve_directions(const std::vector<std::string>& names, int dimension,
+                                              const std::string& input) {
+    if (names.size() == 1 && names[0] == "all") {
+        if (dimension == 3) return {SpanDirection::Vertical, SpanDirection::Horizontal, SpanDirection::Depth};
+        return {SpanDirection::Vertical, SpanDirection::Horizontal};
+    }
+    std::vector<SpanDirection> dirs;
+    for (const std::string& n : names) {
+        const std::optional<SpanDirection> d = parse_direction(n, dimension);
+        if (!d)
+            throw InputError("--direction: '" + n + "' needs a 3D packing, and '" + input + "' is " +
+                             std::to_string(dimension) + "D");
+        for (SpanDirection e : dirs)
+            if (e == *d) throw InputError("--direction: '" + n + "' repeats direction " + direction_name(*d));
+        dirs.push_back(*d);
+    }
+    return dirs;
 }
 
 std::size_t parse_count(const std::string& text, const char* option, std::uint64_t min, std::uint64_t max) {
@@ -171,7 +212,7 @@ int run_percolate(const PercolateArgs& a) {
     options.mode = a.bond ? PercolationMode::Bond : PercolationMode::Site;
     options.runs = parse_count(a.runs, "--runs", 1, 100000000);
     options.seed = parse_unsigned(a.seed, "--seed");
-    options.directions = parse_directions(a.direction);
+    const std::vector<std::string> direction_list = direction_names(a.direction);
     options.points = parse_count(a.points, "--points", 2, 10000000);
     const double zone = parse_number(a.top_zone, "--top-zone");
     if (zone < 0.0) throw InputError("--top-zone: '" + a.top_zone + "' is negative");
@@ -184,6 +225,8 @@ int run_percolate(const PercolateArgs& a) {
     if (!a.conducting.empty()) condition = RadiusCondition::parse(a.conducting);
 
     const Input in = load_input(a);
+    const int dim = in.graph.dimension();
+    options.directions = resolve_directions(direction_list, dim, a.input);
     if (zone > 0.0 && !in.packing)
         throw InputError("--top-zone: '" + a.top_zone + "' needs disc positions, and '" + a.input +
                          "' has no particles.csv (give --particles FILE)");
@@ -201,24 +244,23 @@ int run_percolate(const PercolateArgs& a) {
     }
 
     std::optional<Conduction> cond;
-    std::vector<double> xs, ys;
+    // The positions of the percolated discs (and the periodic axes).
+    std::optional<Packing> kept;
     if (condition) {
         std::vector<bool> mask(graph.discs());
         for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = (*condition)(in.packing->r[i]);
-        cond = conduction(graph, mask);
-        std::vector<std::uint32_t> ids;
-        graph = induced_subgraph(graph, mask, &ids);
-        for (std::uint32_t i : ids) {
-            xs.push_back(in.packing->x[i]);
-            ys.push_back(in.packing->y[i]);
-        }
+        cond = conduction(graph, mask, NetworkGeometry::of(*in.packing));
+        graph = induced_subgraph(graph, mask);
+        kept = induced_packing(*in.packing, mask);
     } else if (in.packing) {
-        xs = in.packing->x;
-        ys = in.packing->y;
+        kept = *in.packing;
     }
+    NetworkGeometry geometry;
+    geometry.dimension = dim;
+    if (kept) geometry = NetworkGeometry::of(*kept);
 
     Percolation perc(options);
-    perc.compute(graph, xs, ys);
+    perc.compute(graph, geometry);
     const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     // percolation.json
@@ -231,6 +273,22 @@ int run_percolate(const PercolateArgs& a) {
     j["seed"] = options.seed;
     j["points"] = options.points;
     j["discs"] = in.graph.discs();
+    // 2D packings with walls keep their form; 3D and periodic ones say so.
+    const bool plain_2d = dim == 2 && !geometry.periodic();
+    if (!plain_2d) {
+        j["dimension"] = dim;
+        j["periodic"] = geometry.periodic();
+        nlohmann::json how = nlohmann::json::object();
+        for (SpanDirection d : options.directions) {
+            if (perc.wraps(d)) {
+                how[direction_name(d)] = std::string("wraps around ") + "xyz"[direction_axis(d, dim)];
+            } else {
+                const auto w = direction_walls(d);
+                how[direction_name(d)] = std::string(wall_name(w[0])) + " to " + wall_name(w[1]);
+            }
+        }
+        j["spanning"] = how;
+    }
     j["network"] = {{"discs", perc.discs()}, {"edges", graph.edges().size()}, {"elements", perc.elements()}};
     j["top_zone"] = zone > 0.0 ? nlohmann::json{{"zone", zone},
                                                 {"rmax", in.rmax},
@@ -298,23 +356,34 @@ int run_percolate(const PercolateArgs& a) {
         std::fputs(text.c_str(), stdout);
         return 0;
     }
-    std::printf("%s percolation on %s: %zu discs, %zu %s, %zu runs, seed %llu\n", mode_name(options.mode),
-                a.input.c_str(), perc.discs(), perc.elements(),
+    const char* const noun = dim == 3 ? "spheres" : "discs";
+    std::printf("%s percolation on %s: %zu %s, %zu %s, %zu runs, seed %llu\n", mode_name(options.mode),
+                a.input.c_str(), perc.discs(), noun, perc.elements(),
                 options.mode == PercolationMode::Site ? "sites" : "bonds", options.runs,
                 static_cast<unsigned long long>(options.seed));
+    if (!plain_2d) {
+        std::string how;
+        for (SpanDirection d : options.directions) {
+            if (!how.empty()) how += ", ";
+            how += direction_name(d);
+            how += ": ";
+            how += j["spanning"][direction_name(d)].get<std::string>();
+        }
+        std::printf("%dD%s; spanning %s\n", dim, geometry.periodic() ? ", periodic sides" : "", how.c_str());
+    }
     if (zone > 0.0)
-        std::printf("top zone %g Rmax (Rmax %g): %zu discs touch the lid\n", zone, in.rmax, zone_discs);
+        std::printf("top zone %g Rmax (Rmax %g): %zu %s touch the lid\n", zone, in.rmax, zone_discs, noun);
     if (cond)
-        std::printf("conducting %s: %zu of %zu discs (fraction %.4f); clusters %zu, largest %zu discs\n",
-                    condition->text().c_str(), cond->conducting, cond->discs, cond->fraction, cond->clusters,
-                    cond->largest_cluster);
+        std::printf("conducting %s: %zu of %zu %s (fraction %.4f); clusters %zu, largest %zu %s\n",
+                    condition->text().c_str(), cond->conducting, cond->discs, noun, cond->fraction, cond->clusters,
+                    cond->largest_cluster, noun);
     std::printf("%-11s %-8s %-8s %-8s %s\n", "direction", "p_c", "ci95", "sd", "conducts");
     for (SpanDirection d : options.directions) {
         const ThresholdEstimate& t = perc.threshold(d);
         std::string conducts = "-";
         if (cond) {
             const auto k = static_cast<std::size_t>(d);
-            conducts = cond->spans[k] ? "yes, cluster of " + std::to_string(cond->spanning_cluster[k]) + " discs"
+            conducts = cond->spans[k] ? "yes, cluster of " + std::to_string(cond->spanning_cluster[k]) + " " + noun
                                       : "no";
         }
         std::printf("%-11s %-8s %-8s %-8s %s\n", direction_name(d), fmt("%.4f", t.mean).c_str(),
@@ -325,11 +394,11 @@ int run_percolate(const PercolateArgs& a) {
                                         : "");
     }
     if (ns.defined)
-        std::printf("clusters at p = %.4f: %.1f per run, mean largest %.1f discs (%.4f of the discs)\n", ns.p,
-                    ns.mean_clusters, ns.mean_largest,
-                    perc.discs() > 0 ? ns.mean_largest / static_cast<double>(perc.discs()) : 0.0);
+        std::printf("clusters at p = %.4f: %.1f per run, mean largest %.1f %s (%.4f of the %s)\n", ns.p,
+                    ns.mean_clusters, ns.mean_largest, noun,
+                    perc.discs() > 0 ? ns.mean_largest / static_cast<double>(perc.discs()) : 0.0, noun);
     if (fd.defined) {
-        std::printf("fractal dimension of the largest cluster at p = %.4f (mean %.1f discs):\n", fd.p, fd.mean_mass);
+        std::printf("fractal dimension of the largest cluster at p = %.4f (mean %.1f %s):\n", fd.p, fd.mean_mass, noun);
         std::printf("  mass-radius (sandbox)  %s +- %s\n", fmt("%.3f", fd.mass_radius.exponent).c_str(),
                     fmt("%.3f", fd.mass_radius.error).c_str());
         std::printf("  mass-radius (centre)   %s +- %s\n", fmt("%.3f", fd.mass_radius_centre.exponent).c_str(),

@@ -14,6 +14,7 @@
 #include "pourpack/io.hpp"
 #include "pourpack/render/frames.hpp"
 #include "pourpack/render/image.hpp"
+#include "pourpack/render/spheres.hpp"
 
 namespace fs = std::filesystem;
 
@@ -22,7 +23,10 @@ namespace pourpack::cli {
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("dir", a.dir, "a packing folder (particles.csv or .npy, contacts.mtx or .npy, summary.json)")->required();
     cmd.add_option("--out", a.out, "picture FILE.png|.svg|.pdf; with --frames, a folder")->required();
-    cmd.add_option("--color", a.color, "none|radius|coordination|order|cluster (default none)");
+    cmd.add_option("--color", a.color, "none|radius|coordination|order|cluster, 3D also height (default none)");
+    cmd.add_option("--slice", a.slice,
+                   "3D: the circles a plane cuts, AXIS=VALUE (z=20: horizontal; x=... or y=...: vertical) "
+                   "(default: a perspective view from above at an angle)");
     cmd.add_flag("--contacts", a.contacts, "draw the contact network (centre to centre, and to the walls)");
     cmd.add_option("--scale", a.scale, "pixels per length unit (default: the box's longer side at 1024 px)");
     cmd.add_option("--width-px", a.width_px, "picture width in pixels (the height follows the box)");
@@ -36,7 +40,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
 int run_render(const RenderArgs& a) {
     const auto start = std::chrono::steady_clock::now();
     render::RenderOptions options;
-    options.coloring = render::parse_coloring(a.color);
+    // "height" (3D only) is told apart once the packing is read.
+    if (a.color != "height") options.coloring = render::parse_coloring(a.color);
     options.contacts = a.contacts;
     options.legend = !a.no_legend;
     if (!a.scale.empty()) {
@@ -64,6 +69,18 @@ int run_render(const RenderArgs& a) {
     // The contacts from contacts.mtx / contacts.npy, else from the geometry
     // with the run's gap and neck.
     const LoadedFolder in = load_folder(a.dir);
+    const bool spheres = in.packing.dimension() == 3;
+    render::SphereView view;
+    if (spheres) {
+        if (frames > 0) throw InputError("--frames: snapshots of the filling are 2D only, '" + a.dir + "' holds spheres");
+        if (!a.trace.empty()) throw InputError("--trace: paths are 2D only, '" + a.dir + "' holds spheres");
+        if (a.contacts) throw InputError("--contacts: the contact network is drawn in 2D only, '" + a.dir + "' holds spheres");
+        if (!a.slice.empty()) view = render::parse_slice(a.slice);
+        render::parse_sphere_coloring(a.color, options, view);
+    } else {
+        if (!a.slice.empty()) throw InputError("--slice " + a.slice + ": slices are of 3D packings, '" + a.dir + "' holds discs");
+        if (a.color == "height") throw InputError("--color height: for 3D packings, '" + a.dir + "' holds discs");
+    }
     if (!a.trace.empty()) {
         const fs::path file = fs::path(a.dir) / "trace.csv";
         if (!fs::exists(file))
@@ -94,7 +111,17 @@ int run_render(const RenderArgs& a) {
             options.radius_hi = (*par)["rmax"].get<double>();
         }
     }
-    const render::ImageLayout layout = render::image_layout(in.packing, options);  // checks the size
+    // Checks the size before anything is written.
+    int width_px = 0, height_px = 0;
+    if (spheres) {
+        const render::PictureSize size = render::sphere_picture_size(in.packing, options, view);
+        width_px = size.width;
+        height_px = size.height;
+    } else {
+        const render::ImageLayout layout = render::image_layout(in.packing, options);
+        width_px = layout.width;
+        height_px = layout.height;
+    }
 
     if (frames == 0) {
         const fs::path out(a.out);
@@ -103,7 +130,10 @@ int run_render(const RenderArgs& a) {
             fs::create_directories(out.parent_path(), ec);
             if (ec) throw InputError("--out: cannot create '" + out.parent_path().string() + "': " + ec.message());
         }
-        render::write_image(in.packing, in.graph, options, a.out);
+        if (spheres)
+            render::write_spheres(in.packing, &in.graph, options, view, a.out);
+        else
+            render::write_image(in.packing, in.graph, options, a.out);
     } else {
         OutputFolder folder(a.out);
         render::render_frames(
@@ -114,11 +144,11 @@ int run_render(const RenderArgs& a) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!a.quiet) {
         if (frames == 0)
-            std::printf("%s: %zu discs, %d x %d px, %.2f s\n", a.out.c_str(), in.packing.size(), layout.width,
-                        layout.height, seconds);
+            std::printf("%s: %zu %s, %d x %d px, %.2f s\n", a.out.c_str(), in.packing.size(),
+                        spheres ? "spheres" : "discs", width_px, height_px, seconds);
         else
             std::printf("%s: %d frames of %d x %d px and contact_sheet.png, %zu discs, %.2f s\n", a.out.c_str(), frames,
-                        layout.width, layout.height, in.packing.size(), seconds);
+                        width_px, height_px, in.packing.size(), seconds);
     }
     return 0;
 }

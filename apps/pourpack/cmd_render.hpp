@@ -17,6 +17,7 @@ struct RenderArgs {
     std::string width_px;  // empty: from the scale
     std::string frames;    // empty: one picture
     std::string trace;     // disc ids or "all": paths from trace.csv
+    std::string slice;     // 3D: "z=VALUE" (or x=, y=): the circles that plane cuts
     bool no_legend = false;
     bool quiet = false;
 };

@@ -56,8 +56,8 @@ int run_validate(const ValidateArgs& a) {
     }
     const bool ok = report.ok();
     if (!a.quiet || !ok)
-        std::printf("%s: %zu discs, %zu contacts: %s\n", a.dir.c_str(), packing.size(), matrix.edges().size(),
-                    ok ? "valid" : "INVALID");
+        std::printf("%s: %zu %s, %zu contacts: %s\n", a.dir.c_str(), packing.size(),
+                    packing.dimension() == 3 ? "spheres" : "discs", matrix.edges().size(), ok ? "valid" : "INVALID");
     return ok ? 0 : 1;
 }
 

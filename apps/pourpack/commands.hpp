@@ -52,7 +52,8 @@ int run_paper(const PaperArgs& args);
 /// Progress on stderr, only when stderr is a terminal.
 class Progress {
 public:
-    explicit Progress(bool enabled);
+    /// `what`: the particles counted ("discs" or "spheres").
+    explicit Progress(bool enabled, const char* what = "discs");
     void operator()(std::uint64_t placed, std::uint64_t attempts);
     /// A bar for k of n units of work, e.g. ensemble runs.
     void bar(std::size_t k, std::size_t n, const char* what);
@@ -60,6 +61,7 @@ public:
 
 private:
     bool enabled_;
+    const char* what_;
     bool shown_ = false;
 };
 

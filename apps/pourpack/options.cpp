@@ -9,20 +9,6 @@
 
 namespace pourpack::cli {
 
-namespace {
-
-std::vector<std::string_view> split(std::string_view s, char sep) {
-    std::vector<std::string_view> parts;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t k = s.find(sep, start);
-        parts.push_back(s.substr(start, k == std::string_view::npos ? std::string_view::npos : k - start));
-        if (k == std::string_view::npos) return parts;
-        start = k + 1;
-    }
-}
-
-}  // namespace
 
 double parse_number(std::string_view text, std::string_view option) { return parse_option_number(text, option); }
 
@@ -41,7 +27,7 @@ unsigned checked_threads(std::int64_t threads) {
 
 std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_view option) {
     std::vector<std::uint64_t> ids;
-    for (std::string_view entry : split(text, ',')) {
+    for (std::string_view entry : split_list(text, ',')) {
         std::uint64_t id = 0;
         const auto [ptr, ec] = std::from_chars(entry.data(), entry.data() + entry.size(), id);
         if (entry.empty() || ec != std::errc() || ptr != entry.data() + entry.size() || id == 0)
@@ -99,13 +85,17 @@ const CLI::Validator kNotEmpty(
 }  // namespace
 
 void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
-    cmd.add_option("--width", a.width, "container width L (default 512)");
+    cmd.add_option("--dim", a.dim, "2 (discs, default) or 3 (spheres, gravity along -z)");
+    cmd.add_option("--width", a.width, "container width L along x (default 512)");
+    cmd.add_option("--depth", a.depth, "3D: container depth W along y (default: the width)");
     cmd.add_option("--height", a.height, "container height H (default 512; with --count and no --height the top is open)");
+    cmd.add_flag("--periodic", a.periodic, "periodic side boundaries instead of side walls (x, and y in 3D)");
     cmd.add_option("--radius", a.radii.radius,
                    "R (monodisperse) or RMIN:RMAX (uniform); with --normal/--lognormal the truncation range (default 7)")
         ->check(kNotEmpty);
     cmd.add_option("--mixture", a.radii.mixture, "discrete mixture R:FRACTION,R:FRACTION,... (e.g. 3.5:0.7,7:0.3)")->check(kNotEmpty);
-    cmd.add_option("--by", a.radii.by, "fractions of --mixture/--sieve are by 'number' (default) or 'area'");
+    cmd.add_option("--by", a.radii.by,
+                   "fractions of --mixture/--sieve are by 'number' (default), 'area' (2D) or 'volume' (3D: mass)");
     cmd.add_option("--normal", a.radii.normal, "truncated normal MEAN:SD (range --radius, default mean +- 3 sd)")->check(kNotEmpty);
     cmd.add_option("--lognormal", a.radii.lognormal,
                    "truncated log-normal MEDIAN:SIGMA of ln R (range --radius, default median * exp(+-3 sigma))")->check(kNotEmpty);
@@ -133,7 +123,16 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
 
 DepositionOptions make_deposition_options(const GenerateArgs& a) {
     DepositionOptions o;
+    if (a.dim != 2 && a.dim != 3) throw InputError("--dim must be 2 or 3, got " + std::to_string(a.dim));
+    o.box.dimension = static_cast<int>(a.dim);
+    o.box.periodic = a.periodic;
     o.box.width = parse_number(a.width, "--width");
+    if (a.dim == 3) o.box.depth = a.depth.empty() ? o.box.width : parse_number(a.depth, "--depth");
+    else if (!a.depth.empty()) throw InputError("--depth " + a.depth + " needs --dim 3");
+    if (a.dim == 3 && a.radii.by == "area")
+        throw InputError("--by area is for discs (2D); fractions of spheres by mass are --by volume");
+    if (a.dim == 2 && a.radii.by == "volume")
+        throw InputError("--by volume is for spheres (--dim 3); fractions of discs by mass are --by area");
     if (!a.height.empty()) o.box.height = parse_number(a.height, "--height");
     else if (a.count > 0) o.box.height = std::numeric_limits<double>::infinity();
     o.radii = make_distribution(a.radii);

@@ -41,8 +41,11 @@ DistributionArgs distribution_args_from_json(const nlohmann::json& j);
 
 /// Everything `generate` (and later `ensemble`) takes.
 struct GenerateArgs {
+    std::int64_t dim = 2;  // 2: discs, 3: spheres
     std::string width = "512";
+    std::string depth;   // 3D: empty means the width
     std::string height;  // empty: 512, or open when --count is given
+    bool periodic = false;
     DistributionArgs radii;
     std::string seed = "1";
     std::string eps;     // empty: 1e-6 * Rmin

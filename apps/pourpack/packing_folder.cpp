@@ -37,6 +37,7 @@ nlohmann::json make_summary(const GenerateArgs& args, const DepositionOptions& o
     const auto walls = graph.wall_contacts();
     nlohmann::json s;
     s["version"] = version;
+    s["dimension"] = options.box.dimension;
     s["parameters"] = {
         {"width", options.box.width},
         {"height", options.box.has_lid() ? nlohmann::json(options.box.height) : nlohmann::json(nullptr)},
@@ -54,11 +55,14 @@ nlohmann::json make_summary(const GenerateArgs& args, const DepositionOptions& o
         {"zone", zone},
         {"dense", dense},
     };
+    if (options.box.dimension == 3) s["parameters"]["depth"] = options.box.depth;
+    if (options.box.periodic) s["parameters"]["periodic"] = true;
     s["n"] = packing.size();
     s["attempts"] = deposition.stats().attempts;
     s["discards"] = deposition.stats().discards;
     s["locked"] = deposition.stats().locked;
     s["segments"] = deposition.stats().events;
+    if (options.box.dimension == 3) s["balances"] = deposition.stats().balances;
     s["top"] = packing.top();
     s["packing_fraction"] = packing.packing_fraction();
     s["contacts"] = graph.edges().size();

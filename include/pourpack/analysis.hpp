@@ -37,28 +37,31 @@ struct RadiusClass {
     double mean_coordination;
 };
 
-/// One bin of the boundary profile: discs whose centre's distance to the
-/// nearest of floor, left and right wall lies in [d_lo, d_hi), below the
-/// interior window's top.
+/// One bin of the boundary profile: particles whose centre's distance to the
+/// nearest of floor and side walls (none when periodic) lies in [d_lo, d_hi),
+/// below the interior window's top.
 struct ProfileBin {
     double d_lo, d_hi;
-    double packing_fraction;  ///< exact disc area inside the band / band area
+    double packing_fraction;  ///< exact particle area (volume) inside the band / band area (volume)
     std::size_t count;        ///< disc centres in the band
     double mean_coordination; ///< over those discs (0 when none)
 };
 
 struct AnalysisResult {
     std::size_t n = 0;
-    double width = 0.0, height = 0.0;  ///< height: the lid, or the highest disc top for an open box
+    double width = 0.0, height = 0.0;  ///< height: the lid, or the highest particle top for an open box
+    double depth = 0.0;                ///< 3D only
+    bool periodic = false;
     double rmin = 0.0, rmax = 0.0;
     bool polydisperse = false;
-    double packing_fraction = 0.0;           ///< pi * sum r^2 / (L * H)
-    /// Area of the union of the discs over L * H: overlapping pairs (a set
-    /// neck) counted once; exact while no point lies in three discs.
+    double packing_fraction = 0.0;           ///< pi * sum r^2 / (L * H); 3D: (4/3) pi * sum r^3 / (L * W * H)
+    /// Area (volume) of the union of the particles over the box's: overlapping
+    /// pairs (a set neck) counted once; exact while no point lies in three.
     double packing_fraction_union = 0.0;
     double zone = 0.0;                       ///< in units of Rmax
-    std::array<double, 4> window{};          ///< interior window x0, x1, y0, y1
-    double packing_fraction_interior = 0.0;  ///< exact disc area in the window / window area
+    /// Interior window: x0, x1, y0, y1 in 2D (y up); x0, x1, y0, y1, z0, z1 in 3D.
+    std::array<double, 6> window{};
+    double packing_fraction_interior = 0.0;  ///< exact particle area (volume) in the window / window area (volume)
     std::size_t interior_n = 0;              ///< discs counted as interior
     CoordinationSummary coordination;        ///< interior discs
     CoordinationSummary coordination_all;    ///< all discs
@@ -87,5 +90,14 @@ double lens_area(double a, double b, double d) noexcept;
 /// Area of the intersection of the disc (cx, cy, r) with the rectangle
 /// [x0, x1] x [y0, y1], in closed form.
 double disc_rectangle_area(double cx, double cy, double r, double x0, double x1, double y0, double y1) noexcept;
+
+/// Volume of the lens common to two spheres of radii a and b whose centres
+/// are d apart (0 when they do not overlap).
+double lens_volume(double a, double b, double d) noexcept;
+
+/// Volume of the intersection of the sphere (centre c, radius r) with the box
+/// [lo, hi] (relative error about 1e-13: closed form without side cuts, else
+/// exact cross-sections integrated by tanh-sinh quadrature).
+double sphere_box_volume(const double c[3], double r, const double lo[3], const double hi[3]);
 
 }  // namespace pourpack

@@ -3,6 +3,7 @@
 // 3D, gravity along the last axis; its walls are the objects of wall.hpp.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <span>
@@ -18,6 +19,10 @@ struct Container {
     double height = 512.0;
     double depth = 0.0;  ///< 3D only: the extent along y
     int dimension = 2;   ///< 2 (discs) or 3 (spheres)
+    /// Periodic side boundaries (SPEC section 7): x (and y in 3D) wrap around,
+    /// distances use the minimum image, centres lie in [0, L) (x [0, W)); the
+    /// side walls keep their nodes but touch nothing.
+    bool periodic = false;
 
     bool has_lid() const noexcept { return height < std::numeric_limits<double>::infinity(); }
 
@@ -39,9 +44,18 @@ struct Container {
     /// crosses it. An open top is infinitely far away.
     double gap(Wall w, const double* c, double r) const noexcept {
         const int axis = wall_axis(w, dimension);
+        if (periodic && axis < dimension - 1) return std::numeric_limits<double>::infinity();
         if (!wall_at_upper_end(w)) return c[axis] - r;
         if (w == Wall::Lid && !has_lid()) return std::numeric_limits<double>::infinity();
         return extent(axis) - c[axis] - r;
+    }
+    /// Whether axis wraps around (a side axis of a periodic box).
+    bool wraps(int axis) const noexcept { return periodic && axis < dimension - 1; }
+    /// Displacement d along axis, as its minimum image when the axis wraps.
+    double min_image(int axis, double d) const noexcept {
+        if (!wraps(axis)) return d;
+        const double L = extent(axis);
+        return d - L * std::round(d / L);
     }
     /// The 2D form: a disc at (x, y).
     double gap(Wall w, double x, double y, double r) const noexcept {

@@ -46,6 +46,9 @@ struct DepositionStats {
     std::uint64_t discards = 0;   ///< discs that would have poked above the lid
     std::uint64_t locked = 0;     ///< discs that came to rest only because no roll was free
     std::uint64_t events = 0;     ///< fall and roll segments computed
+    /// 3D: exact balances rolled off (SPEC section 6 item 4: dead-centre
+    /// landings, the 2:1 coincidence); 0 in 2D.
+    std::uint64_t balances = 0;
 };
 
 /// Checks the options; throws InputError naming the bad value.

@@ -14,6 +14,7 @@ namespace pourpack {
 enum class FractionBasis {
     Number,  ///< fraction of the number of discs
     Area,    ///< fraction of the total disc area (2D analogue of a mass fraction)
+    Volume,  ///< fraction of the total sphere volume (a mass fraction, 3D)
 };
 
 class RadiusDistribution {
@@ -75,8 +76,7 @@ private:
     // Mixture and tabulated: radii and the number CDF at them.
     std::vector<double> radii_;
     std::vector<double> cum_;
-    // Tabulated by area: per-bin flag that the number density is ~ 1/R^2.
-    bool area_bins_ = false;
+    // Tabulated: by area the number density in a bin is ~ 1/R^2, by volume ~ 1/R^3.
     FractionBasis basis_ = FractionBasis::Number;
     std::vector<double> input_fractions_;
 };
@@ -89,7 +89,7 @@ private:
 struct DistributionSpec {
     std::string radius;         ///< "R" or "A:B"; with normal/lognormal the truncation range
     std::string mixture;        ///< "R:F,R:F,..."
-    std::string by = "number";  ///< "number" or "area": the basis of mixture and sieve fractions
+    std::string by = "number";  ///< "number", "area" or "volume": the basis of mixture and sieve fractions
     std::string normal;         ///< "MEAN:SD"
     std::string lognormal;      ///< "MEDIAN:SIGMA"
     std::string sieve;          ///< path of a sieve CSV (RadiusDistribution::from_sieve_file)
@@ -102,11 +102,14 @@ struct DistributionSpec {
 /// InputError naming the option and the bad value.
 RadiusDistribution make_distribution(const DistributionSpec& spec);
 
+/// `text` cut at each `sep` (an empty text gives one empty part).
+std::vector<std::string_view> split_list(std::string_view text, char sep);
+
 /// The whole of `text` as one finite number (a leading '+' allowed), else
 /// InputError "OPTION: 'TEXT' is not a number" (or "not a finite number").
 double parse_option_number(std::string_view text, std::string_view option);
 
-/// The basis of fractions: "number" or "area" (InputError naming the text).
+/// The basis of fractions: "number", "area" or "volume" (InputError naming the text).
 FractionBasis parse_fraction_basis(std::string_view text);
 
 /// A --mixture list "R:F,R:F,...": radii and fractions in the order given

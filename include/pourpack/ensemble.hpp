@@ -50,6 +50,8 @@ struct PooledProfileBin {
 /// ensemble.json but the parameters (the per-run records stay in Ensemble).
 struct EnsembleResult {
     std::size_t runs = 0;
+    int dimension = 2;      ///< of the packings: 2 (discs) or 3 (spheres)
+    bool periodic = false;  ///< periodic side boundaries
     /// Rmax of the requested size distribution (NaN when unknown) and the
     /// boundary zone of the analyses, in units of Rmax.
     double rmax = std::numeric_limits<double>::quiet_NaN();

@@ -5,6 +5,7 @@
 //   render/frames.hpp   the filling process as snapshots and a contact sheet
 //   render/figure.hpp   figures (panels of bars and series) and their drawing
 //   render/plots.hpp    the plots of the analysis as figures
+//   render/spheres.hpp  pictures of 3D packings: perspective view, slices
 // This header includes them all.
 #pragma once
 
@@ -14,3 +15,4 @@
 #include "pourpack/render/frames.hpp"
 #include "pourpack/render/image.hpp"
 #include "pourpack/render/plots.hpp"
+#include "pourpack/render/spheres.hpp"

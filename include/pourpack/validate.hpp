@@ -1,9 +1,27 @@
-// Independent checks of a packing and its contact matrix (SPEC section 5).
-// Uses only the final geometry and a brute-force-free sweep of its own, never
-// the deposition engine's structures.
+// Independent checks of a packing and its contact matrix (SPEC section 5):
+// discs (2D) and spheres (3D, SPEC section 6), with side walls or periodic
+// side boundaries (SPEC section 7). Uses only the final geometry and a cell
+// grid of its own, never the deposition engines' structures nor
+// ContactGraph::build.
+//
+// The checks, in report order:
+//   inside   every particle within the box (within tolerance * Rmax); along
+//            a periodic axis the centre lies in [0, L) and there is no wall;
+//   overlap  no two particles closer than rho_i + rho_j - tolerance * Rmax
+//            (minimum image when periodic);
+//   stable   every particle touches the floor, or is held up by particles
+//            placed before it and side walls (within eps + tolerance * Rmax):
+//            in 2D two normals whose cone holds the upward direction, in 3D
+//            the upward direction strictly inside the cone of the normals
+//            (detail::is_supported_3d with the sphere engine's tolerance);
+//   matrix   exactly the pairs within rho_i + rho_j + eps and the walls
+//            within eps (no side walls when periodic), of a graph of the
+//            packing's dimension;
+//   radii    (with a distribution) the radii follow it.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -16,8 +34,8 @@ namespace pourpack {
 struct ValidationOptions {
     /// Contact gap of the matrix (absolute), as used to write it.
     double eps = 0.0;
-    /// Set overlap of the packing: discs touch at rho_i + rho_j
-    /// (contact_radius in contacts.hpp); 0 for hard discs.
+    /// Set overlap of the packing: particles touch at rho_i + rho_j
+    /// (contact_radius in contacts.hpp); 0 for hard discs and spheres.
     double neck = 0.0;
     /// Relative tolerance for overlaps, containment and stability, in units
     /// of Rmax.
@@ -30,7 +48,8 @@ struct ValidationOptions {
     /// attempts 1..attempts are recomputed from the seed, the placed radii
     /// must be a subsequence of them (discarded attempts are the gaps), and
     /// the Kolmogorov-Smirnov test runs on all attempts' radii, which discards
-    /// do not bias (a full lid refuses mostly the larger discs).
+    /// do not bias (a full lid refuses mostly the larger discs). The same in
+    /// 2D and 3D: an attempt's first draw is its radius.
     bool draws_known = false;
     std::uint64_t seed = 0;
     std::uint64_t attempts = 0;
@@ -51,6 +70,7 @@ struct ValidationReport {
     }
 };
 
+/// Throws InputError when the packing's dimension is neither 2 nor 3.
 ValidationReport validate(const Packing& packing, const ContactGraph& matrix,
                           const ValidationOptions& options);
 

@@ -1,6 +1,7 @@
 #include "pourpack/coordination.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -8,27 +9,44 @@ namespace pourpack {
 
 namespace {
 
-// The top surface sampled in columns of width >= 2 Rmax: the highest disc top
-// whose centre lies in each column.
+// The top surface sampled in columns of side >= 2 Rmax over the base (x in
+// 2D; x and y in 3D): the highest particle top whose centre lies in each
+// column.
 struct Surface {
-    double width;
+    std::array<std::size_t, 2> count{1, 1};
+    std::array<double, 2> side{1.0, 1.0};
     std::vector<double> height;
-    std::size_t column_of(double x) const noexcept {
-        return static_cast<std::size_t>(std::clamp(x / width, 0.0, static_cast<double>(height.size() - 1)));
+    std::size_t along(int a, double v) const noexcept {
+        const auto k = static_cast<std::size_t>(a);
+        return static_cast<std::size_t>(std::clamp(v / side[k], 0.0, static_cast<double>(count[k] - 1)));
     }
+    double at(std::size_t cx, std::size_t cy) const noexcept { return height[cy * count[0] + cx]; }
 };
 
-// At most a few columns per disc, so that a sparse packing in a very wide box
-// does not get a surface array that grows with the box.
+// At most a few columns per particle, so that a sparse packing in a very wide
+// box does not get a surface array that grows with the box.
 Surface top_surface(const Packing& p) {
-    const double L = p.box.width;
-    const double fit = std::clamp(std::floor(L / (2.0 * p.max_radius())), 1.0,
-                                  4.0 * static_cast<double>(p.size()) + 16.0);
-    const auto columns = static_cast<std::size_t>(fit);
-    Surface s{L / static_cast<double>(columns), std::vector<double>(columns, 0.0)};
+    const int base_axes = p.dimension() - 1;
+    const double cap = 4.0 * static_cast<double>(p.size()) + 16.0;
+    std::array<double, 2> fit{1.0, 1.0};
+    for (int a = 0; a < base_axes; ++a)
+        fit[static_cast<std::size_t>(a)] = std::clamp(std::floor(p.box.extent(a) / (2.0 * p.max_radius())), 1.0, cap);
+    while (fit[0] * fit[1] > cap) {
+        double& larger = fit[0] >= fit[1] ? fit[0] : fit[1];
+        larger = std::max(1.0, std::floor(larger / 2.0));
+    }
+    Surface s;
+    for (int a = 0; a < base_axes; ++a) {
+        const auto k = static_cast<std::size_t>(a);
+        s.count[k] = static_cast<std::size_t>(fit[k]);
+        s.side[k] = p.box.extent(a) / fit[k];
+    }
+    s.height.assign(s.count[0] * s.count[1], 0.0);
+    const std::vector<double>& h = p.height();
     for (std::size_t i = 0; i < p.size(); ++i) {
-        double& h = s.height[s.column_of(p.x[i])];
-        h = std::max(h, p.y[i] + p.r[i]);
+        const std::size_t cy = base_axes == 2 ? s.along(1, p.y[i]) : 0;
+        double& top = s.height[cy * s.count[0] + s.along(0, p.x[i])];
+        top = std::max(top, h[i] + p.r[i]);
     }
     return s;
 }
@@ -46,17 +64,47 @@ std::vector<std::uint8_t> interior_mask(const Packing& p, double zone) {
     const std::size_t n = p.size();
     std::vector<std::uint8_t> mask(n, 0);
     if (n == 0) return mask;
+    const int up = p.dimension() - 1;
     const double band = zone * p.max_radius();
-    const double L = p.box.width;
     const Surface surface = top_surface(p);
     const double lid = p.box.has_lid() ? p.box.height : std::numeric_limits<double>::infinity();
+    const std::vector<double>& h = p.height();
+    // The columns within the band of a base coordinate along axis a: a range,
+    // wrapping around a periodic axis (all columns when the band is that wide).
+    auto columns = [&](int a, double v, std::vector<std::size_t>& out) {
+        out.clear();
+        const auto k = static_cast<std::size_t>(a);
+        const std::size_t m = surface.count[k];
+        if (a >= up) {
+            out.push_back(0);
+            return;
+        }
+        if (!p.box.wraps(a)) {
+            for (std::size_t c = surface.along(a, v - band); c <= surface.along(a, v + band); ++c) out.push_back(c);
+            return;
+        }
+        const double reach = std::ceil(band / surface.side[k]);
+        if (2.0 * reach + 1.0 >= static_cast<double>(m)) {
+            for (std::size_t c = 0; c < m; ++c) out.push_back(c);
+            return;
+        }
+        const std::size_t c0 = surface.along(a, v), r = static_cast<std::size_t>(reach);
+        for (std::size_t q = 0; q <= 2 * r; ++q) out.push_back((c0 + m - r + q) % m);
+    };
+    std::vector<std::size_t> cxs, cys;
     for (std::size_t i = 0; i < n; ++i) {
-        const double x = p.x[i], y = p.y[i];
-        if (x < band || x > L - band || y < band || y > lid - band) continue;
-        const std::size_t c0 = surface.column_of(x - band), c1 = surface.column_of(x + band);
+        double c[3];
+        p.centre(i, c);
+        bool near_wall = h[i] < band || h[i] > lid - band;
+        for (int a = 0; a < up; ++a)
+            if (!p.box.wraps(a)) near_wall = near_wall || c[a] < band || c[a] > p.box.extent(a) - band;
+        if (near_wall) continue;
+        columns(0, c[0], cxs);
+        columns(1, up == 2 ? c[1] : 0.0, cys);
         double top = std::numeric_limits<double>::infinity();
-        for (std::size_t c = c0; c <= c1; ++c) top = std::min(top, surface.height[c]);
-        if (y <= top - band) mask[i] = 1;
+        for (std::size_t cy : cys)
+            for (std::size_t cx : cxs) top = std::min(top, surface.at(cx, cy));
+        if (h[i] <= top - band) mask[i] = 1;
     }
     return mask;
 }

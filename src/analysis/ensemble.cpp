@@ -97,6 +97,8 @@ void Ensemble::compute() {
     std::vector<std::vector<double>> values(names.size());
     result_ = EnsembleResult{};
     result_.runs = m;
+    result_.dimension = options_.base.box.dimension;
+    result_.periodic = options_.base.box.periodic;
     result_.rmax = options_.base.radii.rmax();
     result_.zone = options_.analysis.zone;
     auto& histogram = result_.coordination_histogram;

@@ -1,6 +1,7 @@
 #include "pourpack/contacts.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -35,81 +36,144 @@ ContactGraph::ContactGraph(std::size_t discs, std::vector<Edge> edges, int dimen
     if (repeated != edges_.end()) throw InputError("contact " + edge_text(*repeated) + " is listed twice");
 }
 
-// A static cell grid in compressed form (counting sort of the discs by cell):
-// each disc's neighbours with smaller ids are found in its own and the eight
-// surrounding cells, so edges come out already ordered by row.
+// A static cell grid in compressed form (counting sort of the particles by
+// cell), in 2D or 3D: each particle's neighbours with smaller ids are found in
+// its own and the surrounding cells (wrapping around a periodic axis, with
+// minimum-image distances), so edges come out already ordered by row.
 ContactGraph ContactGraph::build(const Packing& p, double eps, double neck) {
     const std::size_t n = p.size();
+    const int dim = p.box.dimension;
     ContactGraph g;
     g.discs_ = n;
-    g.dimension_ = p.box.dimension;
+    g.dimension_ = dim;
     if (n == 0) return g;
     const double rmax = p.max_radius();
     const double cell_min = 2.0 * rmax + eps;
-    const double width = p.box.width;
-    if (!std::isfinite(width) || !(width > 0.0))
-        throw InputError("contacts: the box width must be finite and positive, got " + std::to_string(width));
-    double height = p.top();
-    if (!std::isfinite(height)) height = std::numeric_limits<double>::max();
-    // Cells of side >= 2 Rmax + eps, but no more cells than a few per disc: a
-    // sparse packing in a huge box gets bigger cells, not a grid that grows
-    // with the box (the edges found do not depend on the cell size).
+    // The extent of the grid along each axis: the box's sides, and up to the
+    // top of the highest particle along gravity.
+    std::array<double, 3> extent{1.0, 1.0, 1.0};
+    for (int a = 0; a < dim; ++a) {
+        const double e = a == dim - 1 ? p.top() : p.box.extent(a);
+        if (a < dim - 1 && (!std::isfinite(e) || !(e > 0.0)))
+            throw InputError(std::string("contacts: the box ") + (a == 0 ? "width" : "depth") +
+                             " must be finite and positive, got " + std::to_string(e));
+        extent[static_cast<std::size_t>(a)] = std::isfinite(e) ? e : std::numeric_limits<double>::max();
+    }
+    // Cells of side >= 2 Rmax + eps, but no more cells than a few per
+    // particle: a sparse packing in a huge box gets bigger cells, not a grid
+    // that grows with the box (the edges found do not depend on the cell size).
     const double max_cells = 4.0 * static_cast<double>(n) + 64.0;
-    double cell = std::max(cell_min, width / std::min(std::floor(width / cell_min), max_cells));
-    if (!(cell > 0.0) || !std::isfinite(cell)) cell = std::max(width, cell_min);
-    while (std::floor(width / cell) * (std::floor(height / cell) + 1.0) > max_cells) cell *= 2.0;
-    const auto columns = static_cast<std::size_t>(std::clamp(std::floor(width / cell), 1.0, max_cells));
-    cell = std::max(cell, width / static_cast<double>(columns));
-    const auto rows = static_cast<std::size_t>(std::clamp(std::floor(height / cell) + 1.0, 1.0, max_cells));
-    auto cell_of = [&](std::size_t i) {
-        const auto c = static_cast<std::size_t>(std::clamp(p.x[i] / cell, 0.0, static_cast<double>(columns - 1)));
-        const auto r = static_cast<std::size_t>(std::clamp(p.y[i] / cell, 0.0, static_cast<double>(rows - 1)));
-        return r * columns + c;
+    auto cells_along = [&](int a, double cell) {
+        const double c = std::floor(extent[static_cast<std::size_t>(a)] / cell) + (a == dim - 1 ? 1.0 : 0.0);
+        return std::clamp(c, 1.0, max_cells);
     };
-    std::vector<std::uint32_t> start(rows * columns + 1, 0);
+    double cell = cell_min;
+    if (!(cell > 0.0) || !std::isfinite(cell)) cell = std::max(extent[0], cell_min);
+    for (;;) {
+        double total = 1.0;
+        for (int a = 0; a < dim; ++a) total *= cells_along(a, cell);
+        if (total <= max_cells || !std::isfinite(cell)) break;
+        cell *= 2.0;
+    }
+    std::array<std::size_t, 3> count{1, 1, 1};
+    std::array<double, 3> side{1.0, 1.0, 1.0};  // per axis, >= cell: a wrapping axis is cut exactly
+    for (int a = 0; a < dim; ++a) {
+        const auto k = static_cast<std::size_t>(a);
+        count[k] = static_cast<std::size_t>(cells_along(a, cell));
+        side[k] = a == dim - 1 ? cell : std::max(cell, extent[k] / static_cast<double>(count[k]));
+    }
+    const std::size_t cells = count[0] * count[1] * count[2];
+    const std::vector<double>* coord[3] = {&p.x, &p.y, dim == 3 ? &p.z : &p.y};
+    auto cell_coord = [&](std::size_t i, int a) {
+        const auto k = static_cast<std::size_t>(a);
+        return static_cast<std::size_t>(
+            std::clamp((*coord[k])[i] / side[k], 0.0, static_cast<double>(count[k] - 1)));
+    };
+    auto cell_of = [&](std::size_t i) {
+        std::size_t c = 0;
+        for (int a = dim - 1; a >= 0; --a) c = c * count[static_cast<std::size_t>(a)] + cell_coord(i, a);
+        return c;
+    };
+    std::vector<std::uint32_t> start(cells + 1, 0);
     std::vector<std::uint32_t> cell_index(n);
     for (std::size_t i = 0; i < n; ++i) {
         cell_index[i] = static_cast<std::uint32_t>(cell_of(i));
         ++start[cell_index[i] + 1];
     }
-    for (std::size_t c = 0; c < rows * columns; ++c) start[c + 1] += start[c];
+    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
     std::vector<std::uint32_t> items(n);
     {
         std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
         for (std::size_t i = 0; i < n; ++i) items[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
     }
 
-    std::vector<double> rho;  // contact radii, only when discs may overlap
+    std::vector<double> rho;  // contact radii, only when particles may overlap
     if (neck > 0.0) {
         rho.resize(n);
         for (std::size_t i = 0; i < n; ++i) rho[i] = contact_radius(p.r[i], neck);
     }
     const std::vector<double>& contact_r = neck > 0.0 ? rho : p.r;
-    g.edges_.reserve(n * 3);
+    // The neighbouring cell coordinates along one axis: the cell and the two
+    // beside it, wrapped on a periodic axis (each once when there are < 3).
+    auto neighbours = [&](int a, std::size_t c, std::array<std::size_t, 3>& out) {
+        const auto k = static_cast<std::size_t>(a);
+        const std::size_t m = count[k];
+        int len = 0;
+        if (p.box.wraps(a) && m >= 3) {
+            out = {(c + m - 1) % m, c, (c + 1) % m};
+            return 3;
+        }
+        if (p.box.wraps(a)) {
+            for (std::size_t q = 0; q < m; ++q) out[static_cast<std::size_t>(len++)] = q;
+            return len;
+        }
+        for (std::size_t q = c > 0 ? c - 1 : 0; q <= std::min(m - 1, c + 1); ++q) out[static_cast<std::size_t>(len++)] = q;
+        return len;
+    };
+    g.edges_.reserve(n * (dim == 3 ? 4 : 3));
     std::vector<std::uint32_t> found;
+    std::array<std::array<std::size_t, 3>, 3> nb{};
+    std::array<int, 3> nb_count{1, 1, 1};
     for (std::size_t i = 0; i < n; ++i) {
-        const std::size_t ci = cell_index[i];
-        const std::size_t col = ci % columns, row = ci / columns;
+        for (int a = 0; a < dim; ++a)
+            nb_count[static_cast<std::size_t>(a)] = neighbours(a, cell_coord(i, a), nb[static_cast<std::size_t>(a)]);
+        if (dim == 2) {
+            nb[2][0] = 0;
+            nb_count[2] = 1;
+        }
         found.clear();
-        for (std::size_t r = row > 0 ? row - 1 : 0; r <= std::min(rows - 1, row + 1); ++r)
-            for (std::size_t c = col > 0 ? col - 1 : 0; c <= std::min(columns - 1, col + 1); ++c) {
-                const std::size_t k = r * columns + c;
-                for (std::uint32_t s = start[k]; s < start[k + 1]; ++s) {
-                    const std::uint32_t j = items[s];
-                    if (j >= i) continue;
-                    const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j];
-                    const double reach = contact_r[i] + contact_r[j] + eps;
-                    if (dx * dx + dy * dy <= reach * reach) found.push_back(j);
+        for (int iz = 0; iz < nb_count[2]; ++iz)
+            for (int iy = 0; iy < nb_count[1]; ++iy)
+                for (int ix = 0; ix < nb_count[0]; ++ix) {
+                    const std::size_t k = (nb[2][static_cast<std::size_t>(iz)] * count[1] + nb[1][static_cast<std::size_t>(iy)]) *
+                                              count[0] +
+                                          nb[0][static_cast<std::size_t>(ix)];
+                    for (std::uint32_t s = start[k]; s < start[k + 1]; ++s) {
+                        const std::uint32_t j = items[s];
+                        if (j >= i) continue;
+                        const double dx = p.box.min_image(0, p.x[i] - p.x[j]);
+                        const double dy = p.box.min_image(1, p.y[i] - p.y[j]);
+                        double d2 = dx * dx + dy * dy;
+                        if (dim == 3) {
+                            const double dz = p.z[i] - p.z[j];
+                            d2 += dz * dz;
+                        }
+                        const double reach = contact_r[i] + contact_r[j] + eps;
+                        if (d2 <= reach * reach) found.push_back(j);
+                    }
                 }
-            }
         std::sort(found.begin(), found.end());
         for (std::uint32_t j : found) g.edges_.push_back({static_cast<std::uint32_t>(i), j});
     }
+    double c[3];
     for (Wall w : p.box.walls()) {
         if (w == Wall::Lid && !p.box.has_lid()) continue;
+        if (p.box.wraps(wall_axis(w, dim))) continue;
         const std::uint32_t node = g.wall_node(w);
-        for (std::size_t i = 0; i < n; ++i)
-            if (p.box.gap(w, p.x[i], p.y[i], p.r[i]) <= eps) g.edges_.push_back({node, static_cast<std::uint32_t>(i)});
+        for (std::size_t i = 0; i < n; ++i) {
+            p.centre(i, c);
+            if (p.box.gap(w, c, p.r[i]) <= eps) g.edges_.push_back({node, static_cast<std::uint32_t>(i)});
+        }
     }
     return g;
 }

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -11,6 +13,8 @@
 
 #include "deposition/engine.hpp"
 #include "deposition/exact_engine.hpp"
+#include "deposition/sphere_engine.hpp"
+#include "deposition/sphere_stepped_engine.hpp"
 #include "deposition/stepped_engine.hpp"
 #include "pourpack/error.hpp"
 
@@ -18,22 +22,56 @@ namespace pourpack {
 
 namespace {
 
+// Shortest text that reads back as v: values are shown as the user typed them.
 std::string num(double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
+    std::array<char, 32> buf{};
+    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+    return std::string(buf.data(), res.ptr);
 }
 
 // Bytes the deposition and the files of one run keep per disc: x, y, r and
 // the grid link (28), the contact edges (about 3 per disc, 8 bytes each) and
 // the analysis arrays; generous on purpose.
 constexpr double kBytesPerDisc = 96.0;
+// Spheres: x, y, z, r and the engine's record (36 + 36), about 6 contact
+// edges (48) and the analysis arrays.
+constexpr double kBytesPerSphere = 160.0;
 
 double physical_memory_bytes() {
     const long pages = sysconf(_SC_PHYS_PAGES);
     const long page = sysconf(_SC_PAGE_SIZE);
     return pages > 0 && page > 0 ? static_cast<double>(pages) * static_cast<double>(page) : 0.0;
+}
+
+// One attempt's outcome, the same for both dimensions (z = 0 in 2D).
+struct Landing {
+    double c[3];
+    double radius;
+    bool locked;
+    std::uint32_t events;
+    std::uint32_t balances;
+};
+
+template <class Engine>
+constexpr bool kSphereEngine = requires(Engine& e, SplitMix64& g) { e.drop(1.0, 0.0, 0.0, g); };
+
+// Attempt k: its draws (the same for every method of a dimension), then where
+// the engine lets it come to rest.
+template <class Engine>
+Landing land(const Engine& engine, const DepositionOptions& o, std::uint64_t k, std::vector<TraceSegment>* path) {
+    if constexpr (kSphereEngine<Engine>) {
+        detail::SphereDraw d = detail::draw_sphere_attempt(o, k);
+        const detail::SpherePlacement p = engine.drop(d.radius, d.x0, d.y0, d.stream);
+        return {{p.x, p.y, p.z}, d.radius, p.locked, p.events, p.balances};
+    } else {
+        detail::AttemptDraw d = detail::draw_attempt(o, k);
+        detail::Placement p;
+        if constexpr (requires { engine.drop(d.radius, d.x0, d.stream, path); })
+            p = engine.drop(d.radius, d.x0, d.stream, path);
+        else
+            p = engine.drop(d.radius, d.x0, d.stream);
+        return {{p.x, p.y, 0.0}, d.radius, p.locked, p.events, 0};
+    }
 }
 
 template <class Engine>
@@ -43,8 +81,9 @@ void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats, s
         packing.reserve(o.count);
         if constexpr (requires { engine.reserve(o.count); }) engine.reserve(o.count);
     }
-    // The discs to trace, sorted: the next one is due when the packing has
-    // that many discs (an attempt that is discarded is traced again next time).
+    const int up = o.box.dimension - 1;  // the axis of gravity
+    // The particles to trace, sorted: the next one is due when the packing has
+    // that many particles (an attempt that is discarded is traced again next time).
     std::vector<std::uint64_t> wanted = o.trace;
     std::sort(wanted.begin(), wanted.end());
     wanted.erase(std::unique(wanted.begin(), wanted.end()), wanted.end());
@@ -53,30 +92,30 @@ void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats, s
     std::uint64_t consecutive = 0;
     for (std::uint64_t k = 0;; ++k) {
         if (o.count && packing.size() >= o.count) break;
-        detail::AttemptDraw draw = detail::draw_attempt(o, k);
         const bool tracing = next_trace < wanted.size() && wanted[next_trace] == packing.size();
-        detail::Placement p;
-        if constexpr (requires { engine.drop(draw.radius, draw.x0, draw.stream, &path); }) {
-            if (tracing) path.clear();
-            p = engine.drop(draw.radius, draw.x0, draw.stream, tracing ? &path : nullptr);
-        } else {
-            p = engine.drop(draw.radius, draw.x0, draw.stream);
-        }
+        if (tracing) path.clear();
+        const Landing p = land(engine, o, k, tracing ? &path : nullptr);
         ++stats.attempts;
         stats.events += p.events;
-        if (o.box.has_lid() && p.y + draw.radius > o.box.height) {
+        if (o.box.has_lid() && p.c[up] + p.radius > o.box.height) {
             ++stats.discards;
             if (++consecutive >= o.max_failures) break;
             continue;
         }
         consecutive = 0;
         if (p.locked) ++stats.locked;
+        stats.balances += p.balances;
         if (tracing) {
             traces.push_back({packing.size(), path});
             ++next_trace;
         }
-        engine.insert(p.x, p.y, draw.radius);
-        packing.push_back(p.x, p.y, draw.radius);
+        if constexpr (kSphereEngine<Engine>) {
+            engine.insert(p.c[0], p.c[1], p.c[2], p.radius);
+            packing.push_back(p.c[0], p.c[1], p.c[2], p.radius);
+        } else {
+            engine.insert(p.c[0], p.c[1], p.radius);
+            packing.push_back(p.c[0], p.c[1], p.radius);
+        }
         if (o.progress && (k & 0xFFFF) == 0) o.progress(packing.size(), stats.attempts);
     }
     if (o.progress) o.progress(packing.size(), stats.attempts);
@@ -86,13 +125,29 @@ void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats, s
 
 void check_options(const DepositionOptions& o) {
     const double L = o.box.width, H = o.box.height;
+    const bool spheres = o.box.dimension == 3;
+    const char* const particles = spheres ? "spheres" : "discs";
+    if (o.box.dimension != 2 && o.box.dimension != 3)
+        throw InputError("dimension must be 2 or 3, got " + std::to_string(o.box.dimension));
     if (!std::isfinite(L) || L <= 0.0) throw InputError("width must be a positive number, got " + num(L));
+    const double W = spheres ? o.box.depth : 1.0;
+    if (spheres && (!std::isfinite(W) || W <= 0.0)) throw InputError("depth must be a positive number, got " + num(W));
     if (std::isnan(H) || H <= 0.0) throw InputError("height must be a positive number, got " + num(H));
     if (!o.box.has_lid() && o.count == 0)
-        throw InputError("an open box (no --height) needs a disc count (--count N)");
+        throw InputError(std::string("an open box (no --height) needs a ") + (spheres ? "sphere" : "disc") +
+                         " count (--count N)");
     const double rmax = o.radii.rmax(), rmin = o.radii.rmin();
     if (2.0 * rmax > L)
         throw InputError("radius " + num(rmax) + " is larger than half the width " + num(L / 2));
+    if (spheres && 2.0 * rmax > W)
+        throw InputError("radius " + num(rmax) + " is larger than half the depth " + num(W / 2));
+    if (o.box.periodic) {
+        // Two particles must touch through one image at most (SPEC section 7).
+        if (!(L > 4.0 * rmax))
+            throw InputError("a periodic box needs a width above 4 Rmax = " + num(4.0 * rmax) + ", got " + num(L));
+        if (spheres && !(W > 4.0 * rmax))
+            throw InputError("a periodic box needs a depth above 4 Rmax = " + num(4.0 * rmax) + ", got " + num(W));
+    }
     if (o.box.has_lid() && 2.0 * rmin > H)
         throw InputError("radius " + num(rmin) + " is larger than half the height " + num(H / 2));
     if (std::isnan(o.neck) || o.neck < 0.0 || o.neck >= rmin)
@@ -103,35 +158,51 @@ void check_options(const DepositionOptions& o) {
     if (!o.trace.empty() && o.method != Method::Exact)
         throw InputError("tracing a disc's path needs the exact method, got trace of disc " +
                          std::to_string(o.trace.front() + 1) + " with the stepped one");
+    if (!o.trace.empty() && spheres)
+        throw InputError("tracing a path (--trace) is not available for spheres yet, got trace of sphere " +
+                         std::to_string(o.trace.front() + 1));
+    if (o.box.periodic && o.method != Method::Exact)
+        throw InputError("periodic boundaries need the exact method, got --method step with --periodic");
     if (std::isnan(o.dy) || o.dy < 0.0 || std::isinf(o.dy)) throw InputError("dy must be > 0, got " + num(o.dy));
     if (o.count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
-        throw InputError("count " + std::to_string(o.count) + " exceeds the limit of 2^31-1 discs");
+        throw InputError("count " + std::to_string(o.count) + " exceeds the limit of 2^31-1 " + particles);
 
-    if (o.box.has_lid() && !std::isfinite(L * H))
+    const double base = L * W;  // W = 1 in 2D
+    if (spheres && !std::isfinite(base))
+        throw InputError("the box " + num(L) + " x " + num(W) + " is too large (its base area overflows)");
+    if (o.box.has_lid() && !std::isfinite(base * H)) {
+        if (spheres)
+            throw InputError("the box " + num(L) + " x " + num(W) + " x " + num(H) +
+                             " is too large (its volume overflows)");
         throw InputError("the box " + num(L) + " x " + num(H) + " is too large (its area overflows)");
-    if (!(rmin >= 1e-100 * std::max(L, o.box.has_lid() ? H : 0.0)))
+    }
+    const double largest = std::max({L, spheres ? W : 0.0, o.box.has_lid() ? H : 0.0});
+    if (!(rmin >= 1e-100 * largest))
         throw InputError("radius " + num(rmin) + " is too small for the box " + num(L) +
+                         (spheres ? " x " + num(W) : std::string()) +
                          (o.box.has_lid() ? " x " + num(H) : std::string()) + " (at most 1e100 times smaller)");
 
     // Refuse up front a run that cannot fit in memory.
-    double discs = static_cast<double>(o.count);
+    double count = static_cast<double>(o.count);
     if (o.box.has_lid()) {
-        // The densest disc packing (0.9069) bounds how many fit under the lid.
-        const double fit = 0.9069 * L * H / (std::numbers::pi * rmin * rmin);
-        discs = o.count ? std::min(discs, fit) : fit;
+        // The densest packing (discs 0.9069, spheres 0.7405) bounds how many fit under the lid.
+        const double fit = spheres ? 0.7405 * L * W * H / (4.0 / 3.0 * std::numbers::pi * rmin * rmin * rmin)
+                                   : 0.9069 * L * H / (std::numbers::pi * rmin * rmin);
+        count = o.count ? std::min(count, fit) : fit;
     }
     // The engine's cell grid: a column-top array and, per row of cells, one
-    // list head per column (deposition/growing_grid.hpp); at most 4 columns
-    // per disc when the count is given.
+    // list head per column (deposition/growing_grid.hpp, sphere_grid.hpp); at
+    // most 4 columns per particle when the count is given.
     double columns = std::max(1.0, std::floor(L / (2.0 * rmax)));
+    if (spheres) columns *= std::max(1.0, std::floor(W / (2.0 * rmax)));
     if (o.count) columns = std::min(columns, 4.0 * static_cast<double>(o.count) + 64.0);
     const double grid_rows = o.box.has_lid() ? H / (2.0 * rmax) + 2.0 : 2.0;
-    const double need = discs * kBytesPerDisc + columns * (8.0 + 4.0 * grid_rows);
+    const double need = count * (spheres ? kBytesPerSphere : kBytesPerDisc) + columns * (8.0 + 4.0 * grid_rows);
     const double have = physical_memory_bytes();
     if (have > 0.0 && need > 0.8 * have) {
         char msg[160];
-        std::snprintf(msg, sizeof msg, "run too big for memory: up to %.0f discs need about %.1f GB, this machine has %.1f GB",
-                      discs, need / 1e9, have / 1e9);
+        std::snprintf(msg, sizeof msg, "run too big for memory: up to %.0f %s need about %.1f GB, this machine has %.1f GB",
+                      count, particles, need / 1e9, have / 1e9);
         throw InputError(msg);
     }
 }
@@ -145,7 +216,11 @@ void Deposition::compute() {
     packing_.box = options_.box;
     stats_ = DepositionStats{};
     traces_.clear();
-    if (options_.method == Method::Exact)
+    if (options_.box.dimension == 3 && options_.method == Method::Exact)
+        run<detail::SphereEngine>(options_, packing_, stats_, traces_);
+    else if (options_.box.dimension == 3)
+        run<detail::SphereSteppedEngine>(options_, packing_, stats_, traces_);
+    else if (options_.method == Method::Exact)
         run<detail::ExactEngine>(options_, packing_, stats_, traces_);
     else
         run<detail::SteppedEngine>(options_, packing_, stats_, traces_);

@@ -18,7 +18,7 @@ struct Placement {
 };
 
 /// The random draws of attempt k: radius, then start abscissa x0 uniform on
-/// [R, L - R]; tie-breaking coins come from the same stream afterwards. Both
+/// [R, L - R] ([0, L) in a periodic box); tie-breaking coins come from the same stream afterwards. Both
 /// engines use this, so attempt k gets the same disc whichever method runs.
 struct AttemptDraw {
     double radius;
@@ -36,6 +36,12 @@ inline double attempt_radius(const RadiusDistribution& radii, std::uint64_t seed
 inline AttemptDraw draw_attempt(const DepositionOptions& o, std::uint64_t k) {
     SplitMix64 g(derive_seed(o.seed, k));
     const double r = o.radii.sample(g.uniform());
+    // A periodic box has no walls to keep clear of: x0 uniform on [0, L)
+    // (SPEC section 7; the engine wraps the rare L * u rounded up to L).
+    if (o.box.periodic) {
+        const double x0 = o.box.width * g.uniform();
+        return {r, x0, g};
+    }
     const double span = o.box.width - 2.0 * r;
     const double x0 = r + span * g.uniform();
     return {r, x0, g};

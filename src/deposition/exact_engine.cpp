@@ -51,12 +51,15 @@ void ExactEngine::insert(double x, double y, double r) {
 // Rows are scanned from the column tops down; discs in row k have centres
 // below (k+1)*cell, so once the best contact is above (k+1)*cell + r + Rmax no
 // lower row can beat it: O(1) rows per fall in a dense pile.
+// Periodic: the window x +- reach (< 4 Rmax < L) meets each disc through one
+// image at most.
+template <bool Periodic>
 ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double rho, Near& near) const {
     FallHit best{-1, r};
     const double reach = r + rmax_;
-    const std::int64_t c0 = grid_.column_of(x - reach);
-    const std::int64_t c1 = grid_.column_of(x + reach);
-    std::int64_t row = grid_.top_row(c0, c1);
+    const std::int64_t c0 = Periodic ? grid_.unwrapped_column(x - reach) : grid_.column_of(x - reach);
+    const std::int64_t c1 = Periodic ? grid_.unwrapped_column(x + reach) : grid_.column_of(x + reach);
+    std::int64_t row = Periodic ? grid_.top_row_wrapped(c0, c1) : grid_.top_row(c0, c1);
     if (row < 0) return best;
     // A fall from the top has from_y = +inf, for which every from_y test
     // below passes: one code path.
@@ -64,24 +67,28 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
     const double cell = grid_.cell();
     const double below = from_y - tol_, cap = from_y + tol_;
     const Disc* const discs = discs_.data();
+    auto consider = [&](std::int32_t id, double shift) {
+        const Disc& d = discs[id];
+        const double dx = Periodic ? d.x + shift - x : d.x - x;
+        const double s = rho + d.rho;
+        // Out of reach of the fall line, or below the best landing so far
+        // (which only rises): neither in the way nor touching the landing point.
+        if ((std::abs(dx) > s + tol_) | (d.y + s + tol_ < best.y)) return;
+        near.add(id);  // may touch the landing point, even side-on
+        // Met from above: centre below the start, not side-on, and not
+        // already overlapping at the start (h <= from_y). Branch-free.
+        const double top = d.y + std::sqrt(std::max(s * s - dx * dx, 0.0));
+        const double h = std::min(top, from_y);
+        const bool hit = (std::abs(dx) < s) & (d.y < below) & (top <= cap) & (h > best.y);
+        best.y = hit ? h : best.y;
+        best.id = hit ? id : best.id;
+    };
     for (; row >= 0; --row) {
         if (rows_below_cannot_matter(best.y, row, cell, reach)) break;
-        grid_.for_each(c0, c1, row, row, [&](std::int32_t id) {
-            const Disc& d = discs[id];
-            const double dx = d.x - x;
-            const double s = rho + d.rho;
-            // Out of reach of the fall line, or below the best landing so far
-            // (which only rises): neither in the way nor touching the landing point.
-            if ((std::abs(dx) > s + tol_) | (d.y + s + tol_ < best.y)) return;
-            near.add(id);  // may touch the landing point, even side-on
-            // Met from above: centre below the start, not side-on, and not
-            // already overlapping at the start (h <= from_y). Branch-free.
-            const double top = d.y + std::sqrt(std::max(s * s - dx * dx, 0.0));
-            const double h = std::min(top, from_y);
-            const bool hit = (std::abs(dx) < s) & (d.y < below) & (top <= cap) & (h > best.y);
-            best.y = hit ? h : best.y;
-            best.id = hit ? id : best.id;
-        });
+        if constexpr (Periodic)
+            grid_.for_each_wrapped(c0, c1, row, box_.width, consider);
+        else
+            grid_.for_each(c0, c1, row, row, [&](std::int32_t id) { consider(id, 0.0); });
     }
     return best;
 }
@@ -89,17 +96,22 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
 // First event of a roll around `pivot` from p0 in direction dir. Along the arc
 // from p0 down to the pivot's height the centre's y decreases monotonically,
 // so "first" is simply "highest".
+// Periodic: everything in the frame of p0 (the pivot's image touching it, the
+// others through the image shift of their grid column); no side walls. In a
+// narrow box (L < 6 Rmax or so) the window can see one disc through two
+// images, both genuine obstacles on the arc.
+template <bool Periodic>
 ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32_t pivot, int dir,
                                        Near& near) const {
     const Disc& pd = discs_[static_cast<std::size_t>(pivot)];
-    const Vec2 c{pd.x, pd.y};
+    const Vec2 c = centre_near<Periodic>(pivot, p0.x);
     const double d = rho + pd.rho;
     if (p0.y <= c.y) return {RollEnd::Detach, pivot, p0};
     RollEnd best{RollEnd::Detach, pivot, {c.x + dir * d, c.y}};
 
     // Side wall in the direction of motion.
     const double xw = dir > 0 ? box_.width - r : r;
-    if (dir * (c.x + dir * d - xw) > 0.0) {
+    if (!Periodic && dir * (c.x + dir * d - xw) > 0.0) {
         const double dxw = xw - c.x;
         const double yw = std::min(p0.y, c.y + std::sqrt(std::max(0.0, d * d - dxw * dxw)));
         if (yw > best.at.y) best = {RollEnd::Wall, dir > 0 ? kRightWall : kLeftWall, {xw, yw}};
@@ -112,9 +124,10 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
     // Discs: search the arc's bounding box widened by the contact reach.
     const double reach = r + rmax_;
     const double xa = std::min(p0.x, c.x + dir * d), xb = std::max(p0.x, c.x + dir * d);
-    const std::int64_t c0 = grid_.column_of(xa - reach), c1 = grid_.column_of(xb + reach);
+    const std::int64_t c0 = Periodic ? grid_.unwrapped_column(xa - reach) : grid_.column_of(xa - reach);
+    const std::int64_t c1 = Periodic ? grid_.unwrapped_column(xb + reach) : grid_.column_of(xb + reach);
     // Rows above the column tops are empty: stop at the highest occupied one.
-    const std::int64_t top = grid_.top_row(c0, c1);
+    const std::int64_t top = Periodic ? grid_.top_row_wrapped(c0, c1) : grid_.top_row(c0, c1);
     if (top < 0) return best;
     const std::int64_t r0 = grid_.row_of(c.y - reach), r1 = std::min(top, grid_.row_of(p0.y + reach));
     // Only a disc within rho + Rmax of the arc's bounding box can stop it
@@ -127,9 +140,9 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
     const double y_cap = p0.y + tol_;
     double best_x = best.at.x, best_y = best.at.y;
     std::int32_t best_id = -1;
-    auto consider = [&](std::int32_t id) {
+    auto consider = [&](std::int32_t id, double shift) {
         const Disc& qd = discs[id];
-        const Vec2 q{qd.x, qd.y};
+        const Vec2 q{Periodic ? qd.x + shift : qd.x, qd.y};
         const bool outside = (q.x < bx0) | (q.x > bx1) | (q.y < by0) | (q.y > by1) | (id == pivot);
         if (outside) return;
         const double dq = rho + qd.rho;
@@ -160,7 +173,10 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
     const double cell = grid_.cell();
     for (std::int64_t row = r1; row >= r0; --row) {
         if (rows_below_cannot_matter(best_y, row, cell, reach)) break;
-        grid_.for_each(c0, c1, row, row, consider);
+        if constexpr (Periodic)
+            grid_.for_each_wrapped(c0, c1, row, box_.width, consider);
+        else
+            grid_.for_each(c0, c1, row, row, [&](std::int32_t id) { consider(id, 0.0); });
     }
     if (best_id >= 0) best = {RollEnd::Disc, best_id, {best_x, best_y}};
     return best;
@@ -168,17 +184,21 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
 
 // Contacts of a disc at p: the walls, and the discs within tolerance among
 // those the last segment looked at (or the grid, if that list overflowed).
+// Periodic: no walls, and the minimum image (at most one image of a disc can
+// touch p, since L > 4 Rmax).
+template <bool Periodic>
 ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, const Near& near) const {
     ContactSet cs;
     cs.floor = p.y - r <= tol_;
-    for (const Wall w : {Wall::Left, Wall::Right})
-        if (box_.gap(w, p.x, p.y, r) <= tol_) {
-            const auto n = inward_normal(w, 2);
-            cs.add(wall_partner(w), {n[0], n[1]});
-        }
+    if constexpr (!Periodic)
+        for (const Wall w : {Wall::Left, Wall::Right})
+            if (box_.gap(w, p.x, p.y, r) <= tol_) {
+                const auto n = inward_normal(w, 2);
+                cs.add(wall_partner(w), {n[0], n[1]});
+            }
     auto consider = [&](std::int32_t id) {
         const Disc& d = discs_[static_cast<std::size_t>(id)];
-        const Vec2 v = p - Vec2{d.x, d.y};
+        const Vec2 v = Periodic ? Vec2{box_.min_image(0, p.x - d.x), p.y - d.y} : p - Vec2{d.x, d.y};
         const double s = rho + d.rho + tol_;
         const double v2 = norm2(v);
         // In contact |v| = rho + d.rho to within tol, so v / (rho + d.rho) is the
@@ -188,13 +208,24 @@ ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, c
         const Vec2 n = v2 > 0.0 ? (1.0 / (rho + d.rho)) * v : Vec2{0.0, 1.0};
         cs.ids[cs.count] = id;
         cs.normals[cs.count] = {n.x, n.y};
-        cs.count += (v2 <= s * s) & (cs.count < kMaxContacts);
+        bool counts = (v2 <= s * s) & (cs.count < kMaxContacts);
+        if constexpr (Periodic)
+            if (counts)  // the same disc seen through two images by one roll
+                for (int k = 0; k < cs.count; ++k) counts &= cs.ids[k] != id;
+        cs.count += counts;
     };
     if (!near.overflow) {
         for (int k = 0; k < near.count; ++k) consider(near.ids[k]);
         return cs;
     }
     const double reach = r + rmax_ + tol_;
+    if constexpr (Periodic) {
+        const std::int64_t c0 = grid_.unwrapped_column(p.x - reach), c1 = grid_.unwrapped_column(p.x + reach);
+        if (grid_.top_row_wrapped(c0, c1) < 0) return cs;
+        for (std::int64_t row = grid_.row_of(p.y - reach); row <= grid_.row_of(p.y + reach); ++row)
+            grid_.for_each_wrapped(c0, c1, row, box_.width, [&](std::int32_t id, double) { consider(id); });
+        return cs;
+    }
     const std::int64_t c0 = grid_.column_of(p.x - reach), c1 = grid_.column_of(p.x + reach);
     if (grid_.top_row(c0, c1) < 0) return cs;
     grid_.for_each(c0, c1, grid_.row_of(p.y - reach), grid_.row_of(p.y + reach), consider);
@@ -254,10 +285,11 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
 // flatten: fall, roll, the contact set and the choice of motion are inlined
 // into this loop (each is called from here only), which keeps the drop's state
 // in registers across segments: 6 % fewer instructions, 7-11 % less time.
-template <bool Trace>
+template <bool Trace, bool Periodic>
 [[gnu::flatten]] Placement ExactEngine::drop_impl(double r, double x0, SplitMix64& coins,
                                                   std::vector<TraceSegment>* trace) const {
     const double rho = contact_radius(r, neck_);  // disc-disc contacts; walls and floor meet r
+    if constexpr (Periodic) x0 = wrap_x(x0);
     Vec2 p{x0, kInf};
     double from_y = kInf;
     bool falling = true;
@@ -267,20 +299,24 @@ template <bool Trace>
         std::int32_t met;
         Near near;
         if (falling) {
-            const FallHit hit = fall(p.x, from_y, r, rho, near);
+            const FallHit hit = fall<Periodic>(p.x, from_y, r, rho, near);
             if constexpr (Trace) trace->push_back({TraceSegment::Kind::Fall, p.x, from_y, p.x, hit.id < 0 ? r : hit.y});
             if (hit.id < 0) return {p.x, r, false, segment};
             p.y = hit.y;
             met = hit.id;
         } else {
-            const RollEnd end = roll(p, r, rho, pivot, dir, near);
+            const RollEnd end = roll<Periodic>(p, r, rho, pivot, dir, near);
             if constexpr (Trace) {
+                // Periodic: the arc in the frame of its start (the pivot's
+                // image nearest it), so the end may lie outside [0, L).
                 const Disc& pd = discs_[static_cast<std::size_t>(pivot)];
-                trace->push_back({TraceSegment::Kind::Roll, p.x, p.y, end.at.x, end.at.y, pivot, pd.x, pd.y,
+                const Vec2 c = centre_near<Periodic>(pivot, p.x);
+                trace->push_back({TraceSegment::Kind::Roll, p.x, p.y, end.at.x, end.at.y, pivot, c.x, c.y,
                                   rho + pd.rho, dir});
             }
             near.add(pivot);
             p = end.at;
+            if constexpr (Periodic) p.x = wrap_x(p.x);
             if (end.kind == RollEnd::Floor) return {p.x, r, false, segment};
             if (end.kind == RollEnd::Detach) {
                 falling = true;
@@ -289,7 +325,7 @@ template <bool Trace>
             }
             met = end.kind == RollEnd::Disc ? end.id : pivot;
         }
-        const ContactSet cs = contacts_at(p, r, rho, near);
+        const ContactSet cs = contacts_at<Periodic>(p, r, rho, near);
         if (supported(cs)) return {p.x, p.y, false, segment};
         const Motion m = choose_motion(p, cs, met, coins);
         switch (m.kind) {
@@ -308,7 +344,9 @@ template <bool Trace>
     return {p.x, p.y, true, kMaxSegments};
 }
 
-template Placement ExactEngine::drop_impl<false>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
-template Placement ExactEngine::drop_impl<true>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
+template Placement ExactEngine::drop_impl<false, false>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
+template Placement ExactEngine::drop_impl<true, false>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
+template Placement ExactEngine::drop_impl<false, true>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
+template Placement ExactEngine::drop_impl<true, true>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
 
 }  // namespace pourpack::detail

@@ -6,10 +6,16 @@
 //           first event along the arc: touching another disc (circle-circle
 //           intersection), a side wall, the floor, or reaching the pivot's
 //           height, where it detaches and falls again.
+// In a periodic box (SPEC section 7) x wraps with period L and there are no
+// side walls: a segment works in the unwrapped frame of the moving disc
+// (placed discs seen through the image shift of the grid column they are
+// found in, contacts through the minimum image), and the centre is wrapped
+// back into [0, L) after every roll.
 // After each contact the stability rule (geometry/support.hpp) decides whether
 // the disc rests or rolls on around the disc it just met.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -28,8 +34,12 @@ public:
 
     /// Where a disc of radius r dropped at x0 comes to rest; with `trace`,
     /// its path is appended there segment by segment.
+    /// In a periodic box x0 may be any abscissa (it is wrapped) and the
+    /// returned x is in [0, L).
     Placement drop(double r, double x0, SplitMix64& coins, std::vector<TraceSegment>* trace = nullptr) const {
-        return trace ? drop_impl<true>(r, x0, coins, trace) : drop_impl<false>(r, x0, coins, nullptr);
+        if (box_.periodic)
+            return trace ? drop_impl<true, true>(r, x0, coins, trace) : drop_impl<false, true>(r, x0, coins, nullptr);
+        return trace ? drop_impl<true, false>(r, x0, coins, trace) : drop_impl<false, false>(r, x0, coins, nullptr);
     }
     void insert(double x, double y, double r);
     void reserve(std::size_t n);
@@ -88,8 +98,8 @@ private:
     };
 
     // The drop, compiled once without tracing (the deposition's hot loop) and
-    // once with it.
-    template <bool Trace>
+    // once with it, each for walled and for periodic sides.
+    template <bool Trace, bool Periodic>
     [[gnu::flatten]] Placement drop_impl(double r, double x0, SplitMix64& coins, std::vector<TraceSegment>* trace) const;
     /// The stopping rule of the top-down row scans: a disc in row `row` has
     /// its centre below (row+1)*cell, so none there or below can reach above
@@ -98,9 +108,30 @@ private:
         return best_y >= static_cast<double>(row + 1) * cell + reach + tol_;
     }
     // r: the moving disc's radius (walls, floor); rho: its contact radius.
+    // Periodic: x wraps; `near` may then hold a disc twice (two images seen
+    // by one roll in a narrow box), which contacts_at counts once.
+    template <bool Periodic>
     FallHit fall(double x, double from_y, double r, double rho, Near& near) const;
+    template <bool Periodic>
     RollEnd roll(Vec2 p0, double r, double rho, std::int32_t pivot, int dir, Near& near) const;
+    template <bool Periodic>
     ContactSet contacts_at(Vec2 p, double r, double rho, const Near& near) const;
+    /// Centre of disc id; in a periodic box its image nearest abscissa x.
+    template <bool Periodic>
+    Vec2 centre_near(std::int32_t id, double x) const noexcept {
+        const Disc& d = discs_[static_cast<std::size_t>(id)];
+        if constexpr (Periodic) return {x + box_.min_image(0, d.x - x), d.y};
+        return {d.x, d.y};
+    }
+    /// x wrapped into [0, L).
+    double wrap_x(double x) const noexcept {
+        const double L = box_.width;
+        double w = x - L * std::floor(x / L);
+        // Rounding: x / L just below an integer can round up to it (w < 0),
+        // and w + L for a tiny negative w can round to L.
+        if (w < 0.0) w += L;
+        return w < L ? w : 0.0;
+    }
     bool supported(const ContactSet& cs) const;
     Motion choose_motion(Vec2 p, const ContactSet& cs, std::int32_t preferred, SplitMix64& coins) const;
 

@@ -39,6 +39,11 @@ public:
     std::int64_t column_of(double x) const noexcept {
         return static_cast<std::int64_t>(std::clamp(x * inv_cell_, 0.0, last_column_));
     }
+    /// Periodic boxes: the unwrapped column of any abscissa u (u < 0 or
+    /// u >= width included), floor(u / cell). Column c + k columns is column
+    /// c seen through the image shifted by k widths; the cell is width /
+    /// columns, so the images tile the line with no seam column.
+    std::int64_t unwrapped_column(double u) const noexcept { return static_cast<std::int64_t>(std::floor(u * inv_cell_)); }
     /// Row of ordinate y, clamped to [0, rows) (-1 when the grid is empty).
     std::int64_t row_of(double y) const noexcept {
         if (rows_ == 0) return -1;
@@ -48,6 +53,15 @@ public:
     std::int64_t top_row(std::int64_t c0, std::int64_t c1) const noexcept {
         std::int64_t t = -1;
         for (std::int64_t c = c0; c <= c1; ++c) t = std::max<std::int64_t>(t, column_top_[static_cast<std::size_t>(c)]);
+        return t;
+    }
+
+    /// top_row over unwrapped columns [c0, c1] (periodic boxes).
+    std::int64_t top_row_wrapped(std::int64_t c0, std::int64_t c1) const noexcept {
+        std::int64_t t = -1;
+        const std::int64_t n = std::min(c1 - c0 + 1, columns_);
+        for (std::int64_t i = 0, c = wrap(c0); i < n; ++i, c = c + 1 == columns_ ? 0 : c + 1)
+            t = std::max<std::int64_t>(t, column_top_[static_cast<std::size_t>(c)]);
         return t;
     }
 
@@ -87,7 +101,29 @@ public:
                 for (std::int32_t id = row[c]; id >= 0; id = next[id]) f(id);
     }
 
+    /// Periodic boxes: calls f(id, shift) for every disc in the unwrapped
+    /// columns [c0, c1] of row `row`, shift being the abscissa offset of the
+    /// image seen there (k * period). A range wider than the grid visits a
+    /// column once per image it covers.
+    template <class F>
+    void for_each_wrapped(std::int64_t c0, std::int64_t c1, std::int64_t row, double period, F&& f) const {
+        const std::int32_t* const next = next_.data();
+        const std::int32_t* const line = head_.data() + row * columns_;
+        std::int64_t c = wrap(c0), k = (c0 - c) / columns_;
+        double shift = static_cast<double>(k) * period;
+        for (std::int64_t u = c0; u <= c1; ++u) {
+            for (std::int32_t id = line[c]; id >= 0; id = next[id]) f(id, shift);
+            if (++c == columns_) c = 0, shift = static_cast<double>(++k) * period;
+        }
+    }
+
 private:
+    /// u mod columns, in [0, columns).
+    std::int64_t wrap(std::int64_t u) const noexcept {
+        const std::int64_t m = u % columns_;
+        return m < 0 ? m + columns_ : m;
+    }
+
     std::int64_t columns_ = 1;
     std::int64_t rows_ = 0;
     double cell_ = 1.0;

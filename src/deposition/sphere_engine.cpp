@@ -6,6 +6,8 @@
 #include <numbers>
 
 #include "pourpack/contacts.hpp"
+#include "pourpack/deposition.hpp"
+#include "pourpack/error.hpp"
 
 namespace pourpack::detail {
 
@@ -36,11 +38,13 @@ SphereEngine::SphereEngine(const Container& box, double rmax, const DepositionOp
     : box_(box),
       rmax_(rmax),
       tol_(kEps * rmax),
+      seam_(0.0),
       neck_(options.neck),
       grid_(box.width, box.depth > 0.0 ? box.depth : box.width, 2.0 * rmax,
             options.count ? 4.0 * static_cast<double>(options.count) + 64.0 : 1e15) {
     // SPEC section 6: the depth W defaults to the width L.
     if (!(box_.depth > 0.0)) box_.depth = box_.width;
+    seam_ = tol_ + 1e-14 * std::max(box_.width, box_.depth);
 }
 
 void SphereEngine::reserve(std::size_t n) {
@@ -76,38 +80,78 @@ void SphereEngine::wall_plane(std::int32_t partner, double r, int& axis, double&
 // (the motion was chosen so): its contact height is the start itself, which
 // the test top < p.z - tol excludes. Rows are scanned from the column tops
 // down and stop once no lower row can reach the best landing (2D rule).
+template <bool Periodic>
 SphereEngine::FallHit SphereEngine::fall(Vec3 p, double r, double rho, Near& near) const {
     FallHit best{-1, r};
     const double reach = rho + rmax_;
-    const std::int64_t x0 = grid_.column_x(p.x - reach), x1 = grid_.column_x(p.x + reach);
-    const std::int64_t y0 = grid_.column_y(p.y - reach), y1 = grid_.column_y(p.y + reach);
-    std::int64_t row = grid_.top_row(x0, x1, y0, y1);
+    std::int64_t x0, x1, y0, y1, row;
+    if constexpr (Periodic) {
+        const double w = reach + seam_;
+        x0 = grid_.unwrapped_x(p.x - w), x1 = grid_.unwrapped_x(p.x + w);
+        y0 = grid_.unwrapped_y(p.y - w), y1 = grid_.unwrapped_y(p.y + w);
+        row = grid_.top_row_wrapped(x0, x1, y0, y1);
+    } else {
+        x0 = grid_.column_x(p.x - reach), x1 = grid_.column_x(p.x + reach);
+        y0 = grid_.column_y(p.y - reach), y1 = grid_.column_y(p.y + reach);
+        row = grid_.top_row(x0, x1, y0, y1);
+    }
     if (row < 0) return best;
     if (p.z != kInf) row = std::min(row, grid_.row_of(p.z));
     const double below = p.z - tol_;
     const Sphere* const s = spheres_.data();
-    for (; row >= 0; --row) {
-        if (rows_below_cannot_matter(best.z, row, reach)) break;
-        grid_.for_each_prefetched(x0, x1, y0, y1, row, s, sizeof(Sphere), [&](std::int32_t id) {
+    // (sx, sy): the image shift of a periodic box (zero otherwise). Only one
+    // image can be within reach horizontally (reach <= 2 Rmax < L / 2).
+    // Each row's candidates are gathered, filtered without branches by the
+    // test that does not depend on the scan's progress (within reach
+    // horizontally), and the survivors taken in order: the same set in the
+    // same order as one pass testing everything in turn.
+    Batch<Periodic> batch;
+    struct Kept {
+        std::int32_t id;
+        double d, d2, z;
+    };
+    Kept kept[kBatch];
+    auto flush = [&] {
+        int m = 0;
+        for (int k = 0; k < batch.n; ++k) {
+            const std::int32_t id = batch.id[k];
             const Sphere& q = s[id];
-            const double dx = q.x - p.x, dy = q.y - p.y;
+            double dx = q.x - p.x, dy = q.y - p.y;
+            if constexpr (Periodic) dx = (q.x + batch.sx[k]) - p.x, dy = (q.y + batch.sy[k]) - p.y;
             const double d = rho + q.rho;
             const double d2 = dx * dx + dy * dy;
             const double dt = d + tol_;
-            if ((d2 > dt * dt) | (q.z + dt < best.z)) return;
-            near.add(id);
-            const double top = q.z + std::sqrt(std::max(d * d - d2, 0.0));
-            const bool hit = (d2 < d * d) & (top < below) & (top > best.z);
+            kept[m] = {id, d, d2, q.z};
+            m += d2 > dt * dt ? 0 : 1;
+        }
+        batch.n = 0;
+        for (int k = 0; k < m; ++k) {
+            const Kept& c = kept[k];
+            if (c.z + (c.d + tol_) < best.z) continue;
+            near.add(c.id);
+            const double top = c.z + std::sqrt(std::max(c.d * c.d - c.d2, 0.0));
+            const bool hit = (c.d2 < c.d * c.d) & (top < below) & (top > best.z);
             best.z = hit ? top : best.z;
-            best.id = hit ? id : best.id;
-        });
+            best.id = hit ? c.id : best.id;
+        }
+    };
+    for (; row >= 0; --row) {
+        if (rows_below_cannot_matter(best.z, row, reach)) break;
+        scan_row(x0, x1, y0, y1, row, batch, flush);
     }
     return best;
 }
 
+template <bool Periodic>
 bool SphereEngine::make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& arc) const {
+    // The supports touch p: in a periodic box, through their images nearest p.
+    auto centre = [&](std::int32_t id) {
+        const Sphere& q = spheres_[static_cast<std::size_t>(id)];
+        if constexpr (Periodic) return Vec3{image_near(q.x, p.x, 0), image_near(q.y, p.y, 1), q.z};
+        return Vec3{q.x, q.y, q.z};
+    };
     const Sphere& sa = spheres_[static_cast<std::size_t>(m.a)];
-    const Vec3 ca{sa.x, sa.y, sa.z};
+    const Vec3 ca = centre(m.a);
     const double da = rho + sa.rho;
     if (m.kind == Motion::Meridian) {
         // The great circle through p on |P - c_a| = D_a whose tangent at p is
@@ -137,7 +181,7 @@ bool SphereEngine::make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& 
     const bool wall = m.b < 0;
     if (!wall) {
         const Sphere& sb = spheres_[static_cast<std::size_t>(m.b)];
-        cb = {sb.x, sb.y, sb.z};
+        cb = centre(m.b);
         db = rho + sb.rho;
         const Vec3 dv = cb - ca;
         const double d2 = norm2(dv);
@@ -151,7 +195,8 @@ bool SphereEngine::make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& 
         arc.rad = std::sqrt(rad2);
         cc = (da * da + db * db - d2) / (2.0 * da * db);
     } else {
-        // The plane x = r, x = L - r, y = r or y = W - r.
+        // The plane x = r, x = L - r, y = r or y = W - r (never periodic).
+        if constexpr (Periodic) return false;
         int axis;
         double plane;
         wall_plane(m.b, r, axis, plane);
@@ -200,6 +245,7 @@ bool SphereEngine::make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& 
 // first event is the highest: rows are scanned top-down with the 2D stopping
 // rule, and a sphere whose highest touching point is below the best event so
 // far can neither stop the arc nor touch its end point.
+template <bool Periodic>
 SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double r, double rho, Near& near) const {
     ArcEnd best{ArcEnd::Release, -1, arc.t_end, false};
     const Vec3 C = arc.C, e1 = arc.e1, e2 = arc.e2;
@@ -225,20 +271,31 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
             if (d0 < 0.0 && d1 > 0.0) lo[k] = c[k] - ext;
         }
     }
-    // Side walls and the floor (gaps linear in cos s, sin s), when the box
-    // reaches them.
-    if (m.b != kLeft && lo[0] - r <= tol_) take(C.x - r, rad * e1.x, rad * e2.x, ArcEnd::Wall, kLeft);
-    if (m.b != kRight && box_.width - r - hi[0] <= tol_)
-        take(box_.width - r - C.x, -rad * e1.x, -rad * e2.x, ArcEnd::Wall, kRight);
-    if (m.b != kFront && lo[1] - r <= tol_) take(C.y - r, rad * e1.y, rad * e2.y, ArcEnd::Wall, kFront);
-    if (m.b != kBack && box_.depth - r - hi[1] <= tol_)
-        take(box_.depth - r - C.y, -rad * e1.y, -rad * e2.y, ArcEnd::Wall, kBack);
+    // Side walls (none in a periodic box) and the floor (gaps linear in
+    // cos s, sin s), when the box reaches them.
+    if constexpr (!Periodic) {
+        if (m.b != kLeft && lo[0] - r <= tol_) take(C.x - r, rad * e1.x, rad * e2.x, ArcEnd::Wall, kLeft);
+        if (m.b != kRight && box_.width - r - hi[0] <= tol_)
+            take(box_.width - r - C.x, -rad * e1.x, -rad * e2.x, ArcEnd::Wall, kRight);
+        if (m.b != kFront && lo[1] - r <= tol_) take(C.y - r, rad * e1.y, rad * e2.y, ArcEnd::Wall, kFront);
+        if (m.b != kBack && box_.depth - r - hi[1] <= tol_)
+            take(box_.depth - r - C.y, -rad * e1.y, -rad * e2.y, ArcEnd::Wall, kBack);
+    }
     if (std::min(p0.z, p1.z) - r <= tol_) take(C.z - r, rad * e1.z, rad * e2.z, ArcEnd::Floor, -1);
 
     const double reach = rho + rmax_;
-    const std::int64_t x0 = grid_.column_x(lo[0] - reach), x1 = grid_.column_x(hi[0] + reach);
-    const std::int64_t y0 = grid_.column_y(lo[1] - reach), y1 = grid_.column_y(hi[1] + reach);
-    const std::int64_t top = grid_.top_row(x0, x1, y0, y1);
+    std::int64_t x0, x1, y0, y1, top;
+    if constexpr (Periodic) {
+        // The arc's box is in unwrapped coordinates near [0, L) x [0, W).
+        const double w = reach + seam_;
+        x0 = grid_.unwrapped_x(lo[0] - w), x1 = grid_.unwrapped_x(hi[0] + w);
+        y0 = grid_.unwrapped_y(lo[1] - w), y1 = grid_.unwrapped_y(hi[1] + w);
+        top = grid_.top_row_wrapped(x0, x1, y0, y1);
+    } else {
+        x0 = grid_.column_x(lo[0] - reach), x1 = grid_.column_x(hi[0] + reach);
+        y0 = grid_.column_y(lo[1] - reach), y1 = grid_.column_y(hi[1] + reach);
+        top = grid_.top_row(x0, x1, y0, y1);
+    }
     if (top < 0) return best;
     const std::int64_t r1 = std::min(top, grid_.row_of(p0.z + reach));
     const std::int64_t r0 = grid_.row_of(p1.z - reach);
@@ -251,35 +308,60 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
     double z_best = best.t < arc.t_end ? arc.at(best.t).z : p1.z;
     const Sphere* const s = spheres_.data();
     // The supports themselves need no exclusion: their gap is identically
-    // zero along the arc (K = A = B = 0), never an entry.
-    auto consider = [&](std::int32_t id) {
-        const Sphere& q = s[id];
-        const bool outside = (std::abs(q.x - mx) > hx) | (std::abs(q.y - my) > hy) | (std::abs(q.z - mz) > hz);
-        if (outside) return;
-        const double dq = rho + q.rho;
-        if (q.z + dq + tol_ < z_best) return;
-        const Vec3 w{C.x - q.x, C.y - q.y, C.z - q.z};
-        const double inv = 1.0 / dq;
-        const double K = 0.5 * (norm2(w) + rad2 - dq * dq) * inv;
-        const double A = rad * dot(e1, w) * inv;
-        const double B = rad * dot(e2, w) * inv;
-        // Its ball must reach the circle (within tol) to matter at all.
-        const double R = std::sqrt(A * A + B * B);
-        if (K - R > tol_) return;
-        near.add(id);
-        const double t = arc_entry(K, A, B, best.t, tol_);
-        if (t < best.t) {
-            best = {ArcEnd::Sphere, id, t, K + A <= tol_};
-            z_best = arc.at(t).z;
+    // zero along the arc (K = A = B = 0), never an entry (a periodic box
+    // sees them through the same image shift as make_arc). A periodic box
+    // may see a sphere through two images along one arc: each is a candidate.
+    // As in fall: per row, gather, filter without branches by the box (most
+    // candidates fail it; its loads then overlap instead of waiting behind
+    // mispredicted branches), then test the survivors in order, exactly as
+    // before: the same set, the same order, the same arithmetic. (Filtering
+    // by K - R as well, for all of them, was slower: a division and a root.)
+    Batch<Periodic> batch;
+    std::int32_t kept[kBatch];
+    double kept_x[kBatch], kept_y[kBatch];
+    auto flush = [&] {
+        int m = 0;
+        for (int k = 0; k < batch.n; ++k) {
+            const Sphere& q = s[batch.id[k]];
+            double qx = q.x, qy = q.y;
+            if constexpr (Periodic) qx += batch.sx[k], qy += batch.sy[k];
+            const bool outside = (std::abs(qx - mx) > hx) | (std::abs(qy - my) > hy) | (std::abs(q.z - mz) > hz);
+            kept[m] = batch.id[k];
+            kept_x[m] = qx;
+            kept_y[m] = qy;
+            m += outside ? 0 : 1;
+        }
+        batch.n = 0;
+        for (int k = 0; k < m; ++k) {
+            const std::int32_t id = kept[k];
+            const Sphere& q = s[id];
+            const double qx = kept_x[k], qy = kept_y[k];
+            const double dq = rho + q.rho;
+            if (q.z + dq + tol_ < z_best) continue;
+            const Vec3 w{C.x - qx, C.y - qy, C.z - q.z};
+            const double inv = 1.0 / dq;
+            const double K = 0.5 * (norm2(w) + rad2 - dq * dq) * inv;
+            const double A = rad * dot(e1, w) * inv;
+            const double B = rad * dot(e2, w) * inv;
+            // Its ball must reach the circle (within tol) to matter at all.
+            const double R = std::sqrt(A * A + B * B);
+            if (K - R > tol_) continue;
+            near.add(id);
+            const double t = arc_entry(K, A, B, best.t, tol_);
+            if (t < best.t) {
+                best = {ArcEnd::Sphere, id, t, K + A <= tol_};
+                z_best = arc.at(t).z;
+            }
         }
     };
     for (std::int64_t row = r1; row >= r0; --row) {
         if (rows_below_cannot_matter(z_best, row, reach)) break;
-        grid_.for_each_prefetched(x0, x1, y0, y1, row, s, sizeof(Sphere), consider);
+        scan_row(x0, x1, y0, y1, row, batch, flush);
     }
     return best;
 }
 
+template <bool Periodic>
 void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, Contacts& cs) const {
     cs.count = 0;
     cs.floor = p.z - r <= tol_;
@@ -290,16 +372,25 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
             ++cs.count;
         }
     };
-    add_wall(kLeft, p.x - r);
-    add_wall(kRight, box_.width - r - p.x);
-    add_wall(kFront, p.y - r);
-    add_wall(kBack, box_.depth - r - p.y);
+    if constexpr (!Periodic) {
+        add_wall(kLeft, p.x - r);
+        add_wall(kRight, box_.width - r - p.x);
+        add_wall(kFront, p.y - r);
+        add_wall(kBack, box_.depth - r - p.y);
+    }
     auto consider = [&](std::int32_t id) {
         const Sphere& q = spheres_[static_cast<std::size_t>(id)];
-        const Vec3 v{p.x - q.x, p.y - q.y, p.z - q.z};
+        Vec3 v{p.x - q.x, p.y - q.y, p.z - q.z};
+        if constexpr (Periodic) v.x = p.x - image_near(q.x, p.x, 0), v.y = p.y - image_near(q.y, p.y, 1);
         const double lim = rho + q.rho + tol_;
         const double v2 = norm2(v);
         if (v2 > lim * lim || cs.count >= kMaxContacts) return;
+        if constexpr (Periodic) {
+            // A sphere met through two images by one scan is one contact
+            // (one image at most touches: L, W > 4 Rmax).
+            for (int k = 0; k < cs.count; ++k)
+                if (cs.ids[k] == id) return;
+        }
         cs.ids[cs.count] = id;
         cs.normals[cs.count] = v2 > 0.0 ? (1.0 / std::sqrt(v2)) * v : Vec3{0.0, 0.0, 1.0};
         ++cs.count;
@@ -309,11 +400,21 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
         return;
     }
     const double reach = rho + rmax_ + tol_;
-    const std::int64_t x0 = grid_.column_x(p.x - reach), x1 = grid_.column_x(p.x + reach);
-    const std::int64_t y0 = grid_.column_y(p.y - reach), y1 = grid_.column_y(p.y + reach);
-    if (grid_.top_row(x0, x1, y0, y1) < 0) return;
     const std::int64_t r0 = grid_.row_of(p.z - reach), r1 = grid_.row_of(p.z + reach);
-    for (std::int64_t row = r0; row <= r1; ++row) grid_.for_each(x0, x1, y0, y1, row, consider);
+    if constexpr (Periodic) {
+        const double w = reach + seam_;
+        const std::int64_t x0 = grid_.unwrapped_x(p.x - w), x1 = grid_.unwrapped_x(p.x + w);
+        const std::int64_t y0 = grid_.unwrapped_y(p.y - w), y1 = grid_.unwrapped_y(p.y + w);
+        if (grid_.top_row_wrapped(x0, x1, y0, y1) < 0) return;
+        for (std::int64_t row = r0; row <= r1; ++row)
+            grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth,
+                                   [&](std::int32_t id, double, double) { consider(id); });
+    } else {
+        const std::int64_t x0 = grid_.column_x(p.x - reach), x1 = grid_.column_x(p.x + reach);
+        const std::int64_t y0 = grid_.column_y(p.y - reach), y1 = grid_.column_y(p.y + reach);
+        if (grid_.top_row(x0, x1, y0, y1) < 0) return;
+        for (std::int64_t row = r0; row <= r1; ++row) grid_.for_each(x0, x1, y0, y1, row, consider);
+    }
 }
 
 SphereEngine::Motion SphereEngine::decide(const Contacts& cs, SplitMix64& coins, std::uint32_t& balances) const {
@@ -364,7 +465,31 @@ SphereEngine::Motion SphereEngine::decide(const Contacts& cs, SplitMix64& coins,
     for (; k + 1 < f.count && u > f.width[k]; ++k) u -= f.width[k];
     const double angle = f.width[k] < kSnap ? f.start[k] + 0.5 * f.width[k] : f.start[k] + std::min(u, f.width[k]);
     ++balances;
-    return roll_off(cs, horizontal(angle));
+    const Vec3 w = horizontal(angle);
+    const Motion off = roll_off(cs, w);
+    if (off.kind != Motion::Locked) return off;
+    // No contact set tangent to w guides the roll-off. The contacts that
+    // carry the weight at the balance (positive multipliers) keep touching as
+    // it starts (a force does not jump): two spheres, the top of their common
+    // circle, roll along it on the side of w. This is the balance on a support
+    // just above its equator (a small force) and a sphere nearly dead-centre
+    // under the moving one, all normals in one vertical plane: the free arc
+    // lies around the plane's normal, widened by tol / |h| of the nearly
+    // vertical contact, and w drawn in it misses the tangency of the other by
+    // more than kTangent (|w . n| up to tol + width). Only a roll-off that
+    // would lock takes this path: every other motion is unchanged.
+    int held[3], nheld = 0;
+    for (int j = 0; j < g.size; ++j)
+        if (g.lambda[j] > kEps) held[nheld++] = g.active[j];
+    if (nheld == 2 && cs.ids[held[0]] >= 0 && cs.ids[held[1]] >= 0) {
+        Motion m2;
+        m2.kind = Motion::Circle;
+        m2.a = cs.ids[held[0]];
+        m2.b = cs.ids[held[1]];
+        m2.dir = w;
+        return m2;
+    }
+    return off;
 }
 
 // The motion that rolls off an exact balance along the horizontal direction
@@ -411,6 +536,12 @@ SphereEngine::Motion SphereEngine::roll_off(const Contacts& cs, Vec3 w) const {
 }
 
 SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& coins) const {
+    return box_.periodic ? drop_in<true>(r, x0, y0, coins) : drop_in<false>(r, x0, y0, coins);
+}
+
+template <bool Periodic>
+SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64& coins) const {
+    if constexpr (Periodic) x0 = wrap_into(x0, box_.width), y0 = wrap_into(y0, box_.depth);
     const double rho = contact_radius(r, neck_);
     SpherePlacement out{x0, y0, r, false, 0, 0};
     Vec3 p{x0, y0, kInf};
@@ -427,13 +558,13 @@ SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& c
         out.events = segment;
         Near near;
         if (m.kind == Motion::Fall) {
-            const FallHit hit = fall(p, r, rho, near);
+            const FallHit hit = fall<Periodic>(p, r, rho, near);
             p.z = hit.z;
             if (hit.id < 0) return finish(false);
         } else {
             Arc arc;
-            if (!make_arc(m, p, r, rho, arc)) return finish(true);
-            const ArcEnd end = roll(arc, m, r, rho, near);
+            if (!make_arc<Periodic>(m, p, r, rho, arc)) return finish(true);
+            const ArcEnd end = roll<Periodic>(arc, m, r, rho, near);
             if (end.t == 0.0 && end.touching && end.kind != ArcEnd::Floor) {
                 // A touching contact the arc enters at once (at second
                 // order): roll along the circle of the support and it.
@@ -444,6 +575,7 @@ SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& c
                 return finish(true);
             }
             p = arc.at(end.t);
+            if constexpr (Periodic) p.x = wrap_into(p.x, box_.width), p.y = wrap_into(p.y, box_.depth);
             if (end.kind == ArcEnd::Floor) {
                 p.z = r;
                 return finish(false);
@@ -451,7 +583,7 @@ SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& c
             // The supports are in `near`: they touch every point of the arc,
             // so the scan that found its end met them.
         }
-        contacts_at(p, r, rho, near, cs);
+        contacts_at<Periodic>(p, r, rho, near, cs);
         if (cs.floor) return finish(false);
         m = decide(cs, coins, out.balances);
         if (m.kind == Motion::Rest) return finish(false);
@@ -461,36 +593,22 @@ SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& c
 }
 
 SpherePour pour_spheres(const DepositionOptions& o) {
+    // The driver's own loop (deposition.cpp), so that tests and benchmarks
+    // pour exactly what `generate --dim 3` pours.
+    Deposition d(o);
+    d.compute();
+    const Packing& p = d.packing();
+    const DepositionStats& s = d.stats();
     SpherePour out;
-    SphereEngine engine(o.box, o.radii.rmax(), o);
-    if (o.count) {
-        engine.reserve(o.count);
-        out.x.reserve(o.count);
-        out.y.reserve(o.count);
-        out.z.reserve(o.count);
-        out.r.reserve(o.count);
-    }
-    std::uint64_t consecutive = 0;
-    for (std::uint64_t k = 0;; ++k) {
-        if (o.count && out.x.size() >= o.count) break;
-        SphereDraw d = draw_sphere_attempt(o, k);
-        const SpherePlacement p = engine.drop(d.radius, d.x0, d.y0, d.stream);
-        ++out.attempts;
-        out.events += p.events;
-        if (o.box.has_lid() && p.z + d.radius > o.box.height) {
-            ++out.discards;
-            if (++consecutive >= o.max_failures) break;
-            continue;
-        }
-        consecutive = 0;
-        out.locked += p.locked ? 1 : 0;
-        out.balances += p.balances;
-        engine.insert(p.x, p.y, p.z, d.radius);
-        out.x.push_back(p.x);
-        out.y.push_back(p.y);
-        out.z.push_back(p.z);
-        out.r.push_back(d.radius);
-    }
+    out.x = p.x;
+    out.y = p.y;
+    out.z = p.z;
+    out.r = p.r;
+    out.attempts = s.attempts;
+    out.discards = s.discards;
+    out.locked = s.locked;
+    out.balances = s.balances;
+    out.events = s.events;
     return out;
 }
 

@@ -21,8 +21,19 @@
 //
 // Tolerance: one number, kEps = 1e-10. Lengths (touching, events) use
 // kEps * Rmax, directions and multipliers (the cone tests) use kEps.
+//
+// Periodic side boundaries (SPEC section 7, box.periodic): x and y wrap with
+// periods L and W, there are no side walls, and every test sees a partner
+// through an image: the fall and the roll scans visit the grid's columns
+// unwrapped (each with its image shift), the supports of an arc and the
+// contacts at a point are taken through the image nearest the moving centre
+// (they touch it, and L, W > 4 Rmax leave one touching image at most). The
+// moving centre is wrapped back into [0, L) x [0, W) after every roll. The
+// scans are templates on `periodic` so that the walled box keeps its code
+// and its results bit for bit.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <vector>
@@ -46,8 +57,9 @@ struct SpherePlacement {
 };
 
 /// The random draws of attempt k in 3D, as draw_attempt in 2D: radius, then
-/// x0 uniform on [R, L - R], then y0 uniform on [R, W - R]; tie-breaking
-/// draws come from the same stream afterwards.
+/// x0 uniform on [R, L - R], then y0 uniform on [R, W - R] (periodic box:
+/// on [0, L) and [0, W), W defaulting to L); tie-breaking draws come from the
+/// same stream afterwards.
 struct SphereDraw {
     double radius;
     double x0;
@@ -58,6 +70,11 @@ struct SphereDraw {
 inline SphereDraw draw_sphere_attempt(const DepositionOptions& o, std::uint64_t k) {
     SplitMix64 g(derive_seed(o.seed, k));
     const double r = o.radii.sample(g.uniform());
+    if (o.box.periodic) {
+        const double x0 = o.box.width * g.uniform();
+        const double y0 = (o.box.depth > 0.0 ? o.box.depth : o.box.width) * g.uniform();
+        return {r, x0, y0, g};
+    }
     const double x0 = r + (o.box.width - 2.0 * r) * g.uniform();
     const double y0 = r + (o.box.depth - 2.0 * r) * g.uniform();
     return {r, x0, y0, g};
@@ -95,8 +112,9 @@ public:
     SphereEngine(const Container& box, double rmax, const DepositionOptions& options);
 
     /// Where a sphere of radius r dropped at (x0, y0) from above everything
-    /// comes to rest. Does not change the engine's state; `coins` gives the
-    /// directions of roll-offs from exact balances.
+    /// comes to rest (periodic box: x0, y0 in [0, L) x [0, W), and so is the
+    /// centre returned). Does not change the engine's state; `coins` gives
+    /// the directions of roll-offs from exact balances.
     SpherePlacement drop(double r, double x0, double y0, SplitMix64& coins) const;
     /// Adds a sphere at rest (after an accepted drop).
     void insert(double x, double y, double z, double r);
@@ -131,6 +149,39 @@ private:
             else overflow = true;
         }
     };
+    /// Candidates gathered from the grid before they are tested (and, in a
+    /// periodic box, the image shift each was seen through).
+    static constexpr int kBatch = 64;
+    template <bool Periodic>
+    struct Batch {
+        int n = 0;
+        std::int32_t id[kBatch];
+        double sx[Periodic ? kBatch : 1], sy[Periodic ? kBatch : 1];
+        void push(std::int32_t i, [[maybe_unused]] double x, [[maybe_unused]] double y) noexcept {
+            if constexpr (Periodic) sx[n] = x, sy[n] = y;
+            id[n++] = i;
+        }
+    };
+    /// Gathers the spheres of one row of cells over [x0, x1] x [y0, y1] into
+    /// `batch` (through their images in a periodic box), calling flush()
+    /// whenever it is full and once at the end: the scan both the fall and
+    /// the rolls make.
+    template <bool Periodic, class Flush>
+    void scan_row(double x0, double x1, double y0, double y1, std::int64_t row, Batch<Periodic>& batch,
+                  Flush& flush) const {
+        if constexpr (Periodic)
+            grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth,
+                                   [&](std::int32_t id, double sx, double sy) {
+                                       batch.push(id, sx, sy);
+                                       if (batch.n == kBatch) flush();
+                                   });
+        else
+            grid_.for_each_prefetched(x0, x1, y0, y1, row, spheres_.data(), sizeof(Sphere), [&](std::int32_t id) {
+                batch.push(id, 0.0, 0.0);
+                if (batch.n == kBatch) flush();
+            });
+        flush();
+    }
     struct Motion {
         enum Kind { Fall, Meridian, Circle, Rest, Locked } kind = Fall;
         std::int32_t a = -1;  // the support (sphere)
@@ -161,10 +212,27 @@ private:
         double z;
     };
 
+    template <bool Periodic>
+    SpherePlacement drop_in(double r, double x0, double y0, SplitMix64& coins) const;
+    template <bool Periodic>
     FallHit fall(Vec3 p, double r, double rho, Near& near) const;
+    template <bool Periodic>
     bool make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& arc) const;
+    template <bool Periodic>
     ArcEnd roll(const Arc& arc, const Motion& m, double r, double rho, Near& near) const;
+    template <bool Periodic>
     void contacts_at(Vec3 p, double r, double rho, const Near& near, Contacts& cs) const;
+    /// Periodic: the image of coordinate q (axis 0: x, 1: y) nearest to p,
+    /// q + k * period with the same k * period as the grid's image shifts.
+    double image_near(double q, double p, int axis) const noexcept {
+        const double period = axis == 0 ? box_.width : box_.depth;
+        return q + period * std::round((p - q) / period);
+    }
+    /// Periodic: v wrapped into [0, period).
+    static double wrap_into(double v, double period) noexcept {
+        const double w = v - period * std::floor(v / period);
+        return w >= 0.0 && w < period ? w : 0.0;  // -tiny + period rounds to period
+    }
     Motion decide(const Contacts& cs, SplitMix64& coins, std::uint32_t& balances) const;
     Motion roll_off(const Contacts& cs, Vec3 w) const;
     /// Plane of a side wall for a sphere of radius r: axis and coordinate.
@@ -176,16 +244,15 @@ private:
     Container box_;
     double rmax_;
     double tol_;  // absolute geometric tolerance: kEps * Rmax
+    double seam_;  // periodic: widening of a scan's unwrapped range (tol plus rounding of u / cell width)
     double neck_;
     SphereGrid grid_;
     HugeVector<Sphere> spheres_;
 };
 
-/// A whole deposition with the sphere engine, as the 2D driver runs one
-/// (SPEC sections 1 and 6): attempt k draws radius and start from
-/// draw_sphere_attempt, a sphere poking above the lid is discarded, filling
-/// stops after max_failures consecutive discards or at count. A helper for
-/// tests and benchmarks until the driver gets its --dim 3 path.
+/// A whole deposition of spheres by the driver (Deposition, SPEC sections 1,
+/// 6 and 7; its checks throw InputError) as flat arrays with its counters: a
+/// helper for tests and benchmarks.
 struct SpherePour {
     std::vector<double> x, y, z, r;
     std::uint64_t attempts = 0, discards = 0, locked = 0, balances = 0, events = 0;

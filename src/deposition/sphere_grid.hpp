@@ -61,6 +61,13 @@ public:
     std::int64_t column_y(double y) const noexcept {
         return static_cast<std::int64_t>(std::clamp(y * inv_y_, 0.0, last_y_));
     }
+    /// Periodic boxes: the unwrapped column of any abscissa u (u < 0 or
+    /// u >= width included), floor(u / cell width). Column c + k nx is
+    /// column c seen through the image shifted by k widths; the cell width
+    /// is width / nx exactly, so the images tile the line without a seam.
+    std::int64_t unwrapped_x(double u) const noexcept { return static_cast<std::int64_t>(std::floor(u * inv_x_)); }
+    std::int64_t unwrapped_y(double u) const noexcept { return static_cast<std::int64_t>(std::floor(u * inv_y_)); }
+
     /// Row of height z, clamped to [0, rows) (-1 when the grid is empty).
     /// NaN-safe: a NaN height gives row 0.
     std::int64_t row_of(double z) const noexcept {
@@ -75,6 +82,19 @@ public:
         for (std::int64_t cy = y0; cy <= y1; ++cy) {
             const std::int32_t* col = column_top_.data() + cy * nx_;
             for (std::int64_t cx = x0; cx <= x1; ++cx) t = std::max<std::int64_t>(t, col[cx]);
+        }
+        return t;
+    }
+
+    /// top_row over unwrapped columns [x0, x1] x [y0, y1] (periodic boxes).
+    std::int64_t top_row_wrapped(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1) const noexcept {
+        std::int64_t t = -1;
+        const std::int64_t wx = std::min(x1 - x0 + 1, nx_), wy = std::min(y1 - y0 + 1, ny_);
+        const std::int64_t cx0 = wrap(x0, nx_), cy0 = wrap(y0, ny_);
+        for (std::int64_t j = 0, cy = cy0; j < wy; ++j, cy = cy + 1 == ny_ ? 0 : cy + 1) {
+            const std::int32_t* col = column_top_.data() + cy * nx_;
+            for (std::int64_t i = 0, cx = cx0; i < wx; ++i, cx = cx + 1 == nx_ ? 0 : cx + 1)
+                t = std::max<std::int64_t>(t, col[cx]);
         }
         return t;
     }
@@ -141,7 +161,35 @@ public:
             for (std::int32_t id = first[k]; id >= 0; id = next[id]) f(id);
     }
 
+    /// Periodic boxes: calls f(id, sx, sy) for every sphere in the unwrapped
+    /// columns [x0, x1] x [y0, y1] of row `row`, with (sx, sy) the shift of
+    /// the image seen there (k * period_x, l * period_y). A range wider than
+    /// the grid visits a column once per image it covers.
+    template <class F>
+    void for_each_wrapped(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
+                          double period_x, double period_y, F&& f) const {
+        const std::int32_t* const next = next_.data();
+        const std::int32_t* const plane = head_.data() + row * columns_;
+        for (std::int64_t uy = y0; uy <= y1; ++uy) {
+            const std::int64_t cy = wrap(uy, ny_);
+            const double sy = static_cast<double>((uy - cy) / ny_) * period_y;
+            const std::int32_t* line = plane + cy * nx_;
+            std::int64_t cx = wrap(x0, nx_), kx = (x0 - cx) / nx_;
+            double sx = static_cast<double>(kx) * period_x;
+            for (std::int64_t ux = x0; ux <= x1; ++ux) {
+                for (std::int32_t id = line[cx]; id >= 0; id = next[id]) f(id, sx, sy);
+                if (++cx == nx_) cx = 0, sx = static_cast<double>(++kx) * period_x;
+            }
+        }
+    }
+
 private:
+    /// u mod n in [0, n).
+    static std::int64_t wrap(std::int64_t u, std::int64_t n) noexcept {
+        const std::int64_t m = u % n;
+        return m < 0 ? m + n : m;
+    }
+
     std::int64_t nx_ = 1, ny_ = 1, columns_ = 1;
     std::int64_t rows_ = 0;
     double inv_x_ = 1.0, inv_y_ = 1.0;

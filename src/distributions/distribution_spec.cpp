@@ -24,21 +24,11 @@ std::string shown(std::string_view text) {
     return out;
 }
 
-std::vector<std::string_view> split(std::string_view s, char sep) {
-    std::vector<std::string_view> parts;
-    std::size_t start = 0;
-    for (;;) {
-        const std::size_t k = s.find(sep, start);
-        parts.push_back(s.substr(start, k == std::string_view::npos ? std::string_view::npos : k - start));
-        if (k == std::string_view::npos) return parts;
-        start = k + 1;
-    }
-}
 
 /// "A:B" as two numbers (or "A" as one, when min_n is 1).
 std::vector<double> parse_tuple(std::string_view text, std::string_view option, std::size_t min_n,
                                 std::size_t max_n) {
-    const std::vector<std::string_view> parts = split(text, ':');
+    const std::vector<std::string_view> parts = split_list(text, ':');
     if (parts.size() < min_n || parts.size() > max_n)
         throw InputError(std::string(option) + ": " + shown(text) + " has " + std::to_string(parts.size()) +
                          " values, expected " + std::to_string(min_n) +
@@ -75,15 +65,27 @@ double parse_option_number(std::string_view text, std::string_view option) {
     return v;
 }
 
+std::vector<std::string_view> split_list(std::string_view s, char sep) {
+    std::vector<std::string_view> parts;
+    std::size_t start = 0;
+    for (;;) {
+        const std::size_t k = s.find(sep, start);
+        parts.push_back(s.substr(start, k == std::string_view::npos ? std::string_view::npos : k - start));
+        if (k == std::string_view::npos) return parts;
+        start = k + 1;
+    }
+}
+
 FractionBasis parse_fraction_basis(std::string_view text) {
     if (text == "number") return FractionBasis::Number;
     if (text == "area") return FractionBasis::Area;
-    throw InputError("--by: " + shown(text) + " is not 'number' or 'area'");
+    if (text == "volume") return FractionBasis::Volume;
+    throw InputError("--by: " + shown(text) + " is not 'number', 'area' or 'volume'");
 }
 
 MixtureSpec parse_mixture_spec(std::string_view text) {
     MixtureSpec m;
-    for (const std::string_view entry : split(text, ',')) {
+    for (const std::string_view entry : split_list(text, ',')) {
         if (entry.find(':') == std::string_view::npos)
             throw InputError("--mixture: entry " + shown(entry) + " of " + shown(text) +
                              " is not RADIUS:FRACTION");

@@ -191,6 +191,34 @@ double area_bin_fraction(double a, double b, double r) {
     return (ia - 1.0 / r) / (ia - 1.0 / b);
 }
 
+// Inside a volume-weighted bin [a, b] the number density is ~ 1/R^3, so the
+// number CDF runs as (1 - (a/R)^2) / (1 - (a/b)^2) (written with ratios <= 1,
+// which cannot overflow).
+double volume_bin_inverse(double a, double b, double t) {
+    const double q = a / b;
+    return a / std::sqrt(1.0 - t * (1.0 - q * q));
+}
+
+double volume_bin_fraction(double a, double b, double r) {
+    const double q = a / b, s = a / r;
+    return (1.0 - s * s) / (1.0 - q * q);
+}
+
+// The number share of a bin [a, b] holding a share w of the curve, before
+// normalisation: w itself, or w times the mean of R^-2 (area) or R^-3
+// (volume) over the bin (so that mass ~ R^2 or R^3 is spread evenly in R).
+double bin_number_share(FractionBasis basis, double w, double a, double b) {
+    switch (basis) {
+        case FractionBasis::Number:
+            return w;
+        case FractionBasis::Area:
+            return w / (a * b);
+        case FractionBasis::Volume:
+            return w * ((a + b) / (2.0 * a * a * b * b));
+    }
+    return w;
+}
+
 }  // namespace
 
 // ---- Construction -------------------------------------------------------------
@@ -246,8 +274,9 @@ RadiusDistribution RadiusDistribution::mixture(std::vector<double> radii, std::v
             d.rmax_ = r;
             any_positive = true;
         }
-        // Area of a disc ~ r^2: an area share f means a number share ~ f / r^2.
-        total += basis == FractionBasis::Area ? f / (r * r) : f;
+        // Area of a disc ~ r^2, volume of a sphere ~ r^3: an area share f
+        // means a number share ~ f / r^2, a volume share ~ f / r^3.
+        total += basis == FractionBasis::Area ? f / (r * r) : basis == FractionBasis::Volume ? f / (r * r * r) : f;
         d.radii_.push_back(r);
         d.cum_.push_back(total);
         d.input_fractions_.push_back(f);
@@ -256,8 +285,10 @@ RadiusDistribution RadiusDistribution::mixture(std::vector<double> radii, std::v
     // Fractions near the largest double, or area shares of radii so small (or
     // large) that R^2 leaves the range of a double, do not normalise.
     if (!(total > 0.0) || !std::isfinite(total))
-        throw InputError(basis == FractionBasis::Area
-                             ? "mixture: the number shares (area fraction / R^2) overflow or underflow for radii " +
+        throw InputError(basis != FractionBasis::Number
+                             ? std::string("mixture: the number shares (") +
+                                   (basis == FractionBasis::Area ? "area fraction / R^2" : "volume fraction / R^3") +
+                                   ") overflow or underflow for radii " +
                                    fmt(d.radii_.front()) + ".." + fmt(d.radii_.back())
                              : "mixture: the fractions add up to more than the largest number");
     for (double& c : d.cum_) c /= total;
@@ -339,7 +370,6 @@ RadiusDistribution RadiusDistribution::tabulated(std::vector<double> radii, std:
     RadiusDistribution d;
     d.kind_ = Kind::Tabulated;
     d.basis_ = basis;
-    d.area_bins_ = basis == FractionBasis::Area;
     d.input_fractions_ = cumulative;
     d.radii_.assign(radii.begin() + static_cast<std::ptrdiff_t>(lo),
                     radii.begin() + static_cast<std::ptrdiff_t>(hi) + 1);
@@ -352,12 +382,14 @@ RadiusDistribution RadiusDistribution::tabulated(std::vector<double> radii, std:
     double total = 0.0;
     for (std::size_t k = 1; k < d.radii_.size(); ++k) {
         const double w = cumulative[lo + k] - cumulative[lo + k - 1];
-        total += d.area_bins_ ? w / (d.radii_[k - 1] * d.radii_[k]) : w;
+        total += bin_number_share(basis, w, d.radii_[k - 1], d.radii_[k]);
         d.cum_[k] = total;
     }
     if (!(total > 0.0) || !std::isfinite(total))
-        throw InputError(d.area_bins_ ? "tabulated curve: the number shares (area fraction / R^2) overflow or "
-                                        "underflow for radii " + fmt(d.rmin_) + ".." + fmt(d.rmax_)
+        throw InputError(basis != FractionBasis::Number
+                             ? std::string("tabulated curve: the number shares (") +
+                                   (basis == FractionBasis::Area ? "area fraction / R^2" : "volume fraction / R^3") +
+                                   ") overflow or underflow for radii " + fmt(d.rmin_) + ".." + fmt(d.rmax_)
                                       : "tabulated curve: its total does not fit a double");
     for (double& c : d.cum_) c = std::min(c / total, 1.0);
     d.cum_.back() = 1.0;
@@ -401,7 +433,9 @@ double RadiusDistribution::sample(double u) const {
             const double a = radii_[k];
             const double b = radii_[k + 1];
             const double t = (u - cum_[k]) / (cum_[k + 1] - cum_[k]);
-            const double r = area_bins_ ? area_bin_inverse(a, b, t) : a + t * (b - a);
+            const double r = basis_ == FractionBasis::Area     ? area_bin_inverse(a, b, t)
+                             : basis_ == FractionBasis::Volume ? volume_bin_inverse(a, b, t)
+                                                               : a + t * (b - a);
             // Clamping to the bin keeps sample() monotone across bin edges.
             return std::isnan(r) ? a : std::clamp(r, a, b);
         }
@@ -432,7 +466,9 @@ double RadiusDistribution::cdf(double r) const {
                 static_cast<std::size_t>(std::upper_bound(radii_.begin(), radii_.end(), r) - radii_.begin()) - 1;
             const double a = radii_[k];
             const double b = radii_[k + 1];
-            const double t = area_bins_ ? area_bin_fraction(a, b, r) : (r - a) / (b - a);
+            const double t = basis_ == FractionBasis::Area     ? area_bin_fraction(a, b, r)
+                             : basis_ == FractionBasis::Volume ? volume_bin_fraction(a, b, r)
+                                                               : (r - a) / (b - a);
             return std::clamp(cum_[k] + std::clamp(t, 0.0, 1.0) * (cum_[k + 1] - cum_[k]), 0.0, 1.0);
         }
     }
@@ -475,8 +511,16 @@ double RadiusDistribution::moment(int k) const {
                 if (!(w > 0.0)) continue;  // an empty bin adds nothing, even if its moment overflows
                 const double spread = (b - a) / a;  // ln(b / a) = log1p(spread), or log b - log a past overflow
                 const double log_ratio = std::isfinite(spread) ? std::log1p(spread) : std::log(b) - std::log(a);
-                const double bin = area_bins_ ? (k == 1 ? a * (b / (b - a)) * log_ratio : a * b)
-                                              : (k == 1 ? 0.5 * a + 0.5 * b : (a * a + a * b + b * b) / 3.0);
+                double bin;
+                if (basis_ == FractionBasis::Area) {
+                    bin = k == 1 ? a * (b / (b - a)) * log_ratio : a * b;
+                } else if (basis_ == FractionBasis::Volume) {
+                    // Density ~ R^-3: E[R] = 2 a b / (a + b), E[R^2] = 2 a^2 ln(b/a) / (1 - (a/b)^2).
+                    const double q = a / b;
+                    bin = k == 1 ? 2.0 * a * (b / (a + b)) : 2.0 * a * a * log_ratio / (1.0 - q * q);
+                } else {
+                    bin = k == 1 ? 0.5 * a + 0.5 * b : (a * a + a * b + b * b) / 3.0;
+                }
                 s += w * bin;
             }
             return s;
@@ -492,7 +536,9 @@ double RadiusDistribution::mean_square() const { return moment(2); }
 // ---- Description -------------------------------------------------------------------
 
 std::string RadiusDistribution::describe() const {
-    const auto basis_name = [this] { return basis_ == FractionBasis::Area ? "area" : "number"; };
+    const auto basis_name = [this] {
+        return basis_ == FractionBasis::Area ? "area" : basis_ == FractionBasis::Volume ? "volume" : "number";
+    };
     switch (kind_) {
         case Kind::Mono:
             return "mono:" + fmt(rmin_);

@@ -16,7 +16,7 @@ namespace pourpack::io {
 void write_connectivity_txt(const std::string& path, const Packing& packing, const ContactGraph& graph,
                             bool radius_column) {
     const std::size_t n = graph.discs();
-    const std::size_t nodes = n + 4;
+    const std::size_t nodes = graph.nodes();  // n + 4 (discs) or n + 6 (spheres)
     if (packing.size() != n)
         throw std::invalid_argument("write_connectivity_txt: the packing has " + std::to_string(packing.size()) +
                                     " discs but the contact graph " + std::to_string(n));

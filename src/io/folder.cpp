@@ -81,6 +81,11 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
     s.box.width = number_at(par, "width", name);
     if (s.box.dimension == 3) s.box.depth = number_at(par, "depth", name);
     s.box.height = par.contains("height") && par.at("height").is_null() ? kInf : number_at(par, "height", name);
+    if (par.contains("periodic")) {
+        if (!par.at("periodic").is_boolean())
+            throw InputError(name + ": 'periodic' is not true or false: " + par.at("periodic").dump());
+        s.box.periodic = par.at("periodic").get<bool>();
+    }
     check_box(s.box, name);
     s.eps = optional_number(par, "eps", 0.0, name);
     if (s.eps < 0.0) throw InputError(name + ": eps must be >= 0, got " + num(s.eps));
@@ -127,8 +132,7 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
     if (options.height) out.packing.box.height = *options.height;
     if (options.depth) out.packing.box.depth = *options.depth;
     check_box(out.packing.box, "'" + dir_name + "'");
-    if (out.packing.box.dimension != 2)
-        throw InputError("'" + dir_name + "': 3D packings are not supported yet");
+    const int dimension = out.packing.box.dimension;  // the readers set the particles' own
 
     const fs::path csv = dir / "particles.csv", npy = dir / "particles.npy";
     if (fs::exists(csv, ec)) {
@@ -140,6 +144,13 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
     } else {
         throw InputError("'" + dir_name + "' has neither particles.csv nor particles.npy");
     }
+    if (out.packing.box.dimension != dimension) {
+        if (out.summary.present || options.depth || out.packing.box.dimension == 2)
+            throw InputError(out.particles_file + " holds " + (out.packing.box.dimension == 3 ? "spheres (3D)" : "discs (2D)") +
+                             " but " + (out.summary.present ? "summary.json says" : "the options say") + " dimension " +
+                             std::to_string(dimension));
+        throw InputError(out.particles_file + " holds spheres (3D): give the box's depth with --depth");
+    }
     const Packing& p = out.packing;
     const Container& box = p.box;
     if (out.summary.has_n && out.summary.n != p.size())
@@ -149,17 +160,29 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
         (p.max_radius() > out.summary.rmax * (1 + 1e-12) || p.min_radius() < out.summary.rmin * (1 - 1e-12)))
         throw InputError(out.particles_file + ": radii " + num(p.min_radius()) + ".." + num(p.max_radius()) +
                          " outside summary.json's rmin..rmax " + num(out.summary.rmin) + ".." + num(out.summary.rmax));
+    const int up = box.dimension - 1;
     for (std::size_t i = 0; i < p.size(); ++i) {
         // The readers refuse non-finite values and radii <= 0; a particle
         // that does not even reach into the box means the box is wrong.
-        const double x = p.x[i], y = p.y[i], r = p.r[i];
-        if (!std::isfinite(x + r) || !std::isfinite(y + r) || !std::isfinite(x - r) || !std::isfinite(y - r))
-            throw InputError(out.particles_file + ": particle " + std::to_string(i + 1) + " at (" + num(x) + ", " +
-                             num(y) + ") of radius " + num(r) + " reaches beyond the largest number");
-        if (x + r < 0.0 || x - r > box.width || y + r < 0.0 || (box.has_lid() && y - r > box.height))
-            throw InputError(out.particles_file + ": particle " + std::to_string(i + 1) + " at (" + num(x) + ", " +
-                             num(y) + ") of radius " + num(r) + " lies wholly outside the box " + num(box.width) +
-                             " x " + (box.has_lid() ? num(box.height) : std::string("open top")));
+        double c[3];
+        p.centre(i, c);
+        const double r = p.r[i];
+        std::string at = "(";
+        at += num(c[0]);
+        for (int a = 1; a <= up; ++a) at += ", " + num(c[a]);
+        at += ")";
+        for (int a = 0; a <= up; ++a)
+            if (!std::isfinite(c[a] + r) || !std::isfinite(c[a] - r))
+                throw InputError(out.particles_file + ": particle " + std::to_string(i + 1) + " at " + at +
+                                 " of radius " + num(r) + " reaches beyond the largest number");
+        bool outside = false;
+        for (int a = 0; a <= up; ++a)
+            outside = outside || c[a] + r < 0.0 || ((a < up || box.has_lid()) && c[a] - r > box.extent(a));
+        if (outside)
+            throw InputError(out.particles_file + ": particle " + std::to_string(i + 1) + " at " + at + " of radius " +
+                             num(r) + " lies wholly outside the box " + num(box.width) +
+                             (box.dimension == 3 ? " x " + num(box.depth) : std::string()) + " x " +
+                             (box.has_lid() ? num(box.height) : std::string("open top")));
     }
 
     out.eps = options.eps ? *options.eps
@@ -173,10 +196,10 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
 
     const fs::path mtx = dir / "contacts.mtx", cnpy = dir / "contacts.npy";
     if (!options.contacts_from_geometry && fs::exists(mtx, ec)) {
-        out.graph = io::read_contacts_mtx(mtx.string());
+        out.graph = io::read_contacts_mtx(mtx.string(), box.dimension);
         out.contacts_file = mtx.string();
     } else if (!options.contacts_from_geometry && fs::exists(cnpy, ec)) {
-        out.graph = io::read_contacts_npy(cnpy.string(), p.size());
+        out.graph = io::read_contacts_npy(cnpy.string(), p.size(), box.dimension);
         out.contacts_file = cnpy.string();
     }
     if (!out.contacts_file.empty()) {

@@ -369,13 +369,16 @@ std::string npy_header(const std::string& descr, std::uint64_t rows, std::uint64
 
 // ---------------------------------------------------------------- particles
 
+// Rows (id, x, y, r) in 2D, (id, x, y, z, r) in 3D.
 void write_particles_npy(const std::string& path, const Packing& packing) {
     const std::size_t n = packing.size();
-    if (packing.x.size() != n || packing.y.size() != n)
-        throw std::invalid_argument("write_particles_npy: x, y and r differ in size");
-    constexpr std::size_t row_bytes = 4 * sizeof(double);
+    const bool spheres = packing.dimension() == 3;
+    if (packing.x.size() != n || packing.y.size() != n || (spheres && packing.z.size() != n))
+        throw std::invalid_argument("write_particles_npy: the coordinates and r differ in size");
+    const std::size_t cols = spheres ? 5 : 4;
+    const std::size_t row_bytes = cols * sizeof(double);
     detail::AtomicFile file(path);
-    file.append(npy_header("<f8", n, 4));
+    file.append(npy_header("<f8", n, cols));
     // Whole rows straight into the writer's buffer, a buffer-full at a time.
     const std::size_t chunk_rows = file.buffer_size() / row_bytes;
     for (std::size_t i = 0; i < n;) {
@@ -385,7 +388,8 @@ void write_particles_npy(const std::string& path, const Packing& packing) {
             store_double(out, static_cast<double>(i + 1));  // exact below 2^53
             store_double(out + 8, packing.x[i]);
             store_double(out + 16, packing.y[i]);
-            store_double(out + 24, packing.r[i]);
+            if (spheres) store_double(out + 24, packing.z[i]);
+            store_double(out + row_bytes - 8, packing.r[i]);
         }
         file.advance(count * row_bytes);
     }
@@ -395,33 +399,44 @@ void write_particles_npy(const std::string& path, const Packing& packing) {
 void read_particles_npy(const std::string& path, Packing& packing) {
     InputFile in(path);
     const Header h = read_header(in);
-    const std::uint64_t rows = check_header(path, h, {"<f8"}, "'<f8' (little-endian float64)", 4);
-    std::vector<double> x, y, r;
+    // (n, 4): discs; (n, 5): spheres.
+    const std::uint64_t cols = h.shape.size() == 2 && h.shape[1] == 5 ? 5 : 4;
+    const std::uint64_t rows = check_header(path, h, {"<f8"}, "'<f8' (little-endian float64)", cols);
+    const bool spheres = cols == 5;
+    const std::size_t row_bytes = static_cast<std::size_t>(cols) * 8;
+    std::vector<double> x, y, z, r;
     // Reserve only what the file can hold (a lying header must not allocate).
-    const std::uint64_t fits = in.regular() ? (in.size() - h.data_offset) / 32 : 0;
+    const std::uint64_t fits = in.regular() ? (in.size() - h.data_offset) / row_bytes : 0;
     const auto hint = static_cast<std::size_t>(std::min(rows, fits));
     x.reserve(hint);
     y.reserve(hint);
+    if (spheres) z.reserve(hint);
     r.reserve(hint);
-    static constexpr const char* names[4] = {"id", "x", "y", "r"};
-    read_rows(in, h, rows, 32, [&](std::uint64_t first, const unsigned char* data, std::size_t count) {
-        for (std::size_t k = 0; k < count; ++k, data += 32) {
+    static constexpr const char* names2[4] = {"id", "x", "y", "r"};
+    static constexpr const char* names3[5] = {"id", "x", "y", "z", "r"};
+    const char* const* names = spheres ? names3 : names2;
+    const int c_r = static_cast<int>(cols) - 1;
+    read_rows(in, h, rows, row_bytes, [&](std::uint64_t first, const unsigned char* data, std::size_t count) {
+        for (std::size_t k = 0; k < count; ++k, data += row_bytes) {
             const std::uint64_t row = first + k + 1;
-            double v[4];
-            for (int c = 0; c < 4; ++c) v[c] = load_double(data + 8 * c);
+            double v[5] = {};
+            for (int c = 0; c <= c_r; ++c) v[c] = load_double(data + 8 * c);
             const auto where = [&] { return path + " row " + std::to_string(row) + ": "; };
             if (v[0] != static_cast<double>(row))
                 throw InputError(where() + "id " + number(v[0]) + " out of order, expected " + std::to_string(row));
-            for (int c = 1; c < 4; ++c)
+            for (int c = 1; c <= c_r; ++c)
                 if (!std::isfinite(v[c])) throw InputError(where() + names[c] + " " + number(v[c]) + " is not finite");
-            if (!(v[3] > 0.0)) throw InputError(where() + "radius " + number(v[3]) + " is not positive");
+            if (!(v[c_r] > 0.0)) throw InputError(where() + "radius " + number(v[c_r]) + " is not positive");
             x.push_back(v[1]);
             y.push_back(v[2]);
-            r.push_back(v[3]);
+            if (spheres) z.push_back(v[3]);
+            r.push_back(v[c_r]);
         }
     });
+    packing.box.dimension = spheres ? 3 : 2;
     packing.x = std::move(x);
     packing.y = std::move(y);
+    packing.z = std::move(z);
     packing.r = std::move(r);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -30,20 +31,26 @@ std::vector<double> geometric_scales(double rmin, double rmax) {
     return s;
 }
 
-void mass_profile(std::span<const double> x, std::span<const double> y, std::span<const double> radii,
-                  std::vector<double>& out) {
+void mass_profile(const Points& p, std::span<const double> radii, std::vector<double>& out) {
     out.assign(radii.size(), 0.0);
-    const std::size_t m = x.size();
+    const std::size_t m = p.size();
     if (m == 0) return;
-    double cx = 0.0, cy = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-        cx += x[i];
-        cy += y[i];
+    const int D = p.dimension;
+    std::array<double, 3> centre{0.0, 0.0, 0.0};
+    for (int a = 0; a < D; ++a) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < m; ++i) sum += p.c[static_cast<std::size_t>(a)][i];
+        centre[static_cast<std::size_t>(a)] = sum / static_cast<double>(m);
     }
-    cx /= static_cast<double>(m);
-    cy /= static_cast<double>(m);
     std::vector<double> d2(m);
-    for (std::size_t i = 0; i < m; ++i) d2[i] = (x[i] - cx) * (x[i] - cx) + (y[i] - cy) * (y[i] - cy);
+    for (std::size_t i = 0; i < m; ++i) {
+        double s2 = 0.0;
+        for (int a = 0; a < D; ++a) {
+            const double d = p.c[static_cast<std::size_t>(a)][i] - centre[static_cast<std::size_t>(a)];
+            s2 += d * d;
+        }
+        d2[i] = s2;
+    }
     std::sort(d2.begin(), d2.end());
     for (std::size_t j = 0; j < radii.size(); ++j) {
         const double r2 = radii[j] * radii[j];
@@ -51,25 +58,35 @@ void mass_profile(std::span<const double> x, std::span<const double> y, std::spa
     }
 }
 
-void sandbox_profile(std::span<const double> x, std::span<const double> y, const double window[4],
-                     std::span<const double> radii, std::span<const std::size_t> centres, std::vector<double>& sum,
-                     std::vector<double>& count) {
+void sandbox_profile(const Points& p, const Window& window, std::span<const double> radii,
+                     std::span<const std::size_t> centres, std::vector<double>& sum, std::vector<double>& count) {
     sum.resize(radii.size(), 0.0);
     count.resize(radii.size(), 0.0);
-    const std::size_t m = x.size();
+    const std::size_t m = p.size();
     if (m == 0 || radii.empty()) return;
+    const int D = p.dimension;
     std::vector<double> r2(radii.size());
     for (std::size_t j = 0; j < radii.size(); ++j) r2[j] = radii[j] * radii[j];
     std::vector<double> hist(radii.size());
     for (const std::size_t k : centres) {
-        const double cx = x[k], cy = y[k];
-        const double reach = std::min(std::min(cx - window[0], window[2] - cx), std::min(cy - window[1], window[3] - cy));
+        double reach = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < D; ++a) {
+            const auto ua = static_cast<std::size_t>(a);
+            if (p.period[ua] > 0.0) continue;  // no wall along a wrapping axis
+            const double ca = p.c[ua][k];
+            reach = std::min(reach, std::min(ca - window.lo[ua], window.hi[ua] - ca));
+        }
         const auto usable = static_cast<std::size_t>(std::upper_bound(radii.begin(), radii.end(), reach) - radii.begin());
         if (usable == 0) continue;
         const double far = r2[usable - 1];
         std::fill(hist.begin(), hist.begin() + static_cast<std::ptrdiff_t>(usable), 0.0);
         for (std::size_t i = 0; i < m; ++i) {
-            const double d2 = (x[i] - cx) * (x[i] - cx) + (y[i] - cy) * (y[i] - cy);
+            double d2 = 0.0;
+            for (int a = 0; a < D; ++a) {
+                const auto ua = static_cast<std::size_t>(a);
+                const double d = p.delta(a, p.c[ua][k], p.c[ua][i]);
+                d2 += d * d;
+            }
             if (d2 > far) continue;
             // First radius with r^2 >= d2: the point counts from there on.
             ++hist[static_cast<std::size_t>(std::lower_bound(r2.begin(), r2.begin() + static_cast<std::ptrdiff_t>(usable), d2) - r2.begin())];
@@ -93,20 +110,28 @@ std::vector<std::size_t> sample_indices(std::size_t m, std::size_t count, std::u
     return idx;
 }
 
-void box_profile(std::span<const double> x, std::span<const double> y, double origin_x, double origin_y,
-                 std::span<const double> sides, std::vector<double>& out) {
+void box_profile(const Points& p, const std::array<double, 3>& origin, std::span<const double> sides,
+                 std::vector<double>& out) {
     out.assign(sides.size(), 0.0);
-    const std::size_t m = x.size();
+    const std::size_t m = p.size();
     if (m == 0) return;
+    const int D = p.dimension;
+    // Box indices packed in one word: 32 bits per axis in 2D, 21 in 3D.
+    const unsigned bits = D == 3 ? 21u : 32u;
+    const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
     std::vector<std::uint64_t> keys(m);
     for (std::size_t j = 0; j < sides.size(); ++j) {
         const double e = sides[j];
         for (std::size_t i = 0; i < m; ++i) {
             // Points left of or below the origin go to box 0 (they cannot be
             // far: the origin is the minimum minus half a spacing).
-            const auto bx = static_cast<std::uint64_t>(std::max(0.0, std::floor((x[i] - origin_x) / e)));
-            const auto by = static_cast<std::uint64_t>(std::max(0.0, std::floor((y[i] - origin_y) / e)));
-            keys[i] = (bx << 32) | (by & 0xFFFFFFFFULL);
+            std::uint64_t key = 0;
+            for (int a = 0; a < D; ++a) {
+                const auto ua = static_cast<std::size_t>(a);
+                const auto b = static_cast<std::uint64_t>(std::max(0.0, std::floor((p.c[ua][i] - origin[ua]) / e)));
+                key = (key << bits) | (b & mask);
+            }
+            keys[i] = key;
         }
         std::sort(keys.begin(), keys.end());
         out[j] = static_cast<double>(std::unique(keys.begin(), keys.end()) - keys.begin());
@@ -134,6 +159,12 @@ void check_sizes(std::span<const double> x, std::span<const double> y) {
                          std::to_string(y.size()) + " ordinates");
 }
 
+percolation_detail::Points plane(std::span<const double> x, std::span<const double> y) {
+    percolation_detail::Points p;
+    p.c = {x, y, {}};
+    return p;
+}
+
 PowerLawFit one_fit(std::vector<double> scales, std::vector<double> values, double sign) {
     PowerLawFit f;
     const LineFit line = percolation_detail::fit_log_log(scales, values);
@@ -151,7 +182,7 @@ PowerLawFit mass_radius_dimension(std::span<const double> x, std::span<const dou
     check_sizes(x, y);
     std::vector<double> scales = percolation_detail::geometric_scales(rmin, rmax);
     std::vector<double> values;
-    percolation_detail::mass_profile(x, y, scales, values);
+    percolation_detail::mass_profile(plane(x, y), scales, values);
     return one_fit(std::move(scales), std::move(values), 1.0);
 }
 
@@ -160,9 +191,11 @@ PowerLawFit sandbox_dimension(std::span<const double> x, std::span<const double>
     check_sizes(x, y);
     std::vector<double> scales = percolation_detail::geometric_scales(rmin, rmax);
     std::vector<double> sum, count;
-    const double w[4] = {window.x0, window.y0, window.x1, window.y1};
+    percolation_detail::Window w;
+    w.lo = {window.x0, window.y0, 0.0};
+    w.hi = {window.x1, window.y1, 0.0};
     const std::vector<std::size_t> picked = percolation_detail::sample_indices(x.size(), centres, seed);
-    percolation_detail::sandbox_profile(x, y, w, scales, picked, sum, count);
+    percolation_detail::sandbox_profile(plane(x, y), w, scales, picked, sum, count);
     for (std::size_t j = 0; j < scales.size(); ++j) sum[j] = count[j] > 0.0 ? sum[j] / count[j] : 0.0;
     return one_fit(std::move(scales), std::move(sum), 1.0);
 }
@@ -172,7 +205,7 @@ PowerLawFit box_counting_dimension(std::span<const double> x, std::span<const do
     check_sizes(x, y);
     std::vector<double> scales = percolation_detail::geometric_scales(emin, emax);
     std::vector<double> values;
-    percolation_detail::box_profile(x, y, origin_x, origin_y, scales, values);
+    percolation_detail::box_profile(plane(x, y), {origin_x, origin_y, 0.0}, scales, values);
     return one_fit(std::move(scales), std::move(values), -1.0);
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <system_error>
 
+#include "percolation/sweep_network.hpp"
 #include "percolation/union_find.hpp"
 #include "pourpack/container.hpp"
 #include "pourpack/error.hpp"
@@ -138,32 +139,99 @@ ContactGraph induced_subgraph(const ContactGraph& graph, const std::vector<bool>
     return ContactGraph(m, std::move(edges), graph.dimension());
 }
 
-Conduction conduction(const ContactGraph& graph, const std::vector<bool>& conducting) {
+NetworkGeometry NetworkGeometry::of(const Packing& packing) noexcept {
+    NetworkGeometry g;
+    g.dimension = packing.dimension();
+    g.x = packing.x;
+    g.y = packing.y;
+    if (g.dimension == 3) g.z = packing.z;
+    for (int axis = 0; axis < 2; ++axis)
+        if (packing.box.wraps(axis)) g.period[static_cast<std::size_t>(axis)] = packing.box.extent(axis);
+    return g;
+}
+
+NetworkGeometry NetworkGeometry::plane(std::span<const double> x, std::span<const double> y) noexcept {
+    NetworkGeometry g;
+    g.x = x;
+    g.y = y;
+    return g;
+}
+
+Packing induced_packing(const Packing& packing, const std::vector<bool>& keep) {
+    const std::size_t n = packing.size();
+    if (keep.size() != n)
+        throw InputError("subgraph: a mask of " + std::to_string(keep.size()) + " particles for a packing of " +
+                         std::to_string(n));
+    Packing out;
+    out.box = packing.box;
+    const bool three = packing.dimension() == 3;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!keep[i]) continue;
+        if (three)
+            out.push_back(packing.x[i], packing.y[i], packing.z[i], packing.r[i]);
+        else
+            out.push_back(packing.x[i], packing.y[i], packing.r[i]);
+    }
+    return out;
+}
+
+Conduction conduction(const ContactGraph& graph, const std::vector<bool>& conducting,
+                      const NetworkGeometry& geometry) {
     std::vector<std::uint32_t> ids;
     const ContactGraph sub = induced_subgraph(graph, conducting, &ids);
+    // The conducting discs' positions, when the wrapping is to be found.
+    std::array<std::vector<double>, 3> kept;
+    NetworkGeometry geo;
+    geo.dimension = graph.dimension();
+    if (geometry.has_positions()) {
+        if (geometry.dimension != graph.dimension())
+            throw InputError("conduction: " + std::to_string(geometry.dimension) + "D positions for a " +
+                             std::to_string(graph.dimension()) + "D contact network");
+        for (int axis = 0; axis < geometry.dimension; ++axis) {
+            const std::span<const double> c = geometry.coord(axis);
+            if (c.size() != graph.discs())
+                throw InputError("conduction: " + std::to_string(c.size()) + " positions for a graph of " +
+                                 std::to_string(graph.discs()) + " discs");
+            for (std::uint32_t i : ids) kept[static_cast<std::size_t>(axis)].push_back(c[i]);
+        }
+        geo.x = kept[0];
+        geo.y = kept[1];
+        geo.z = kept[2];
+        geo.period = geometry.period;
+    }
     Conduction c;
     c.discs = graph.discs();
     c.conducting = sub.discs();
     c.fraction = c.discs > 0 ? static_cast<double>(c.conducting) / static_cast<double>(c.discs) : 0.0;
     const std::size_t m = sub.discs();
-    UnionFind uf(m);
-    for (std::uint32_t i = 0; i < m; ++i) uf.make(i, 0);
-    for (const Edge& e : sub.edges()) {
-        const std::uint32_t a = uf.find(e.col);  // col is a disc: no wall-wall pairs
-        if (e.row >= m) {
-            uf.add_walls(a, wall_bit(sub.wall_of_node(e.row)));
+    const SweepNetwork net = make_sweep_network(sub, geo);
+    UnionFind uf(m, net.wrapping);
+    for (std::uint32_t i = 0; i < m; ++i) uf.make(i, net.walls[i]);
+    for (std::size_t k = 0; k < net.bonds.size(); ++k) {
+        const auto& b = net.bonds[k];
+        if (b[1] >= m) continue;  // wall bits are in make()
+        if (net.wrapping) {
+            Shift sa, sb;
+            const std::uint32_t ra = uf.find(b[0], sa), rb = uf.find(b[1], sb);
+            uf.join(ra, sa, rb, sb, net.bond_shift[k]);
         } else {
-            const std::uint32_t b = uf.find(e.row);
-            if (a != b) uf.unite_roots(a, b);
+            const std::uint32_t ra = uf.find(b[0]), rb = uf.find(b[1]);
+            if (ra != rb) uf.unite_roots(ra, rb);
         }
     }
-    constexpr std::array<std::uint8_t, 2> bits{kVerticalBits, kHorizontalBits};
+    std::array<std::uint8_t, kSpanDirections> bits{};
+    std::array<bool, kSpanDirections> exists{};
+    for (std::size_t d = 0; d < kSpanDirections; ++d) {
+        const auto dir = static_cast<SpanDirection>(d);
+        exists[d] = direction_exists(dir, graph.dimension());
+        bits[d] = span_bits(dir, geo);
+    }
     for (std::uint32_t i = 0; i < m; ++i) {
         if (uf.find(i) != i) continue;
         ++c.clusters;
         c.largest_cluster = std::max<std::size_t>(c.largest_cluster, uf.size(i));
-        for (std::size_t d = 0; d < 2; ++d) {
-            if ((uf.walls(i) & bits[d]) != bits[d]) continue;
+        for (std::size_t d = 0; d < kSpanDirections; ++d) {
+            if (!exists[d] || (uf.walls(i) & bits[d]) != bits[d]) continue;
             c.spans[d] = true;
             c.spanning_cluster[d] = std::max<std::size_t>(c.spanning_cluster[d], uf.size(i));
         }
@@ -180,7 +248,8 @@ std::vector<bool> top_zone(const Packing& packing, double zone, double rmax) {
     if (!(rmax > 0.0) || !std::isfinite(rmax))
         throw InputError("--top-zone: Rmax " + std::to_string(rmax) + " is not a positive number");
     const double level = packing.top() - zone * rmax;
-    for (std::size_t i = 0; i < n; ++i) mark[i] = packing.y[i] + packing.r[i] >= level;
+    const std::vector<double>& h = packing.height();
+    for (std::size_t i = 0; i < n; ++i) mark[i] = h[i] + packing.r[i] >= level;
     return mark;
 }
 

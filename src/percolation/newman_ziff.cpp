@@ -7,12 +7,15 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 #include "percolation/fractal.hpp"
 #include "percolation/random_order.hpp"
 #include "pourpack/statistics.hpp"
+#include "percolation/sweep_network.hpp"
 #include "percolation/union_find.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/percolation/newman_ziff.hpp"
@@ -25,70 +28,37 @@ using namespace percolation_detail;
 const char* mode_name(PercolationMode m) noexcept { return m == PercolationMode::Site ? "site" : "bond"; }
 
 const char* direction_name(SpanDirection d) noexcept {
-    return d == SpanDirection::Vertical ? "vertical" : "horizontal";
+    switch (d) {
+        case SpanDirection::Vertical: return "vertical";
+        case SpanDirection::Horizontal: return "horizontal";
+        case SpanDirection::Depth: return "depth";
+    }
+    return "?";
+}
+
+std::optional<SpanDirection> parse_direction(std::string_view name, int dimension) noexcept {
+    std::optional<SpanDirection> d;
+    if (name == "vertical") d = SpanDirection::Vertical;
+    else if (name == "horizontal" || name == "x") d = SpanDirection::Horizontal;
+    else if (name == "depth") d = SpanDirection::Depth;
+    else if (name == "y") d = dimension == 3 ? SpanDirection::Depth : SpanDirection::Vertical;
+    else if (name == "z" && dimension == 3) d = SpanDirection::Vertical;
+    if (d && !direction_exists(*d, dimension)) return std::nullopt;
+    return d;
 }
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr std::array<std::uint8_t, 2> kSpanBits{kVerticalBits, kHorizontalBits};
 constexpr std::uint64_t kSandboxStream = 0x5A4DB0C5EED5A4DBULL;
 
 std::size_t dir_index(SpanDirection d) noexcept { return static_cast<std::size_t>(d); }
 
-/// The graph in the form the sweep wants: disc-disc adjacency (CSR), each
-/// disc's wall contacts as bits (wall_bit), and the list of bonds. A bond
-/// (a, b) with b >= n is a contact of disc a with the wall of node b.
-struct Network {
-    std::size_t n = 0;
-    std::vector<std::uint32_t> start;  // n + 1
-    std::vector<std::uint32_t> adjacent;
-    std::vector<std::uint8_t> walls;
-    std::vector<std::array<std::uint32_t, 2>> bonds;
-    std::size_t disc_edges = 0;
-    /// The bit of the wall at node n + k.
-    std::array<std::uint8_t, 6> wall_bits{};
-};
-
-Network make_network(const ContactGraph& g) {
-    Network net;
-    const std::size_t n = g.discs();
-    const auto walls = static_cast<std::size_t>(wall_count(g.dimension()));
-    if (n >= std::numeric_limits<std::uint32_t>::max() - walls)
-        throw std::invalid_argument("percolation: too many discs");
-    net.n = n;
-    net.walls.assign(n, 0);
-    net.start.assign(n + 1, 0);
-    for (std::size_t k = 0; k < walls; ++k) net.wall_bits[k] = wall_bit(wall_at(static_cast<int>(k), g.dimension()));
-    // The graph's constructor has checked every edge: row > col inside the
-    // graph, no wall-wall pair, no pair twice.
-    for (const Edge& ed : g.edges()) {
-        if (ed.row >= n) {
-            net.walls[ed.col] |= net.wall_bits[ed.row - n];
-            net.bonds.push_back({ed.col, ed.row});
-            continue;
-        }
-        ++net.start[ed.row + 1];
-        ++net.start[ed.col + 1];
-        net.bonds.push_back({ed.row, ed.col});
-        ++net.disc_edges;
-    }
-    for (std::size_t i = 0; i < n; ++i) net.start[i + 1] += net.start[i];
-    net.adjacent.resize(net.start[n]);
-    std::vector<std::uint32_t> fill(net.start.begin(), net.start.end() - 1);
-    for (const auto& b : net.bonds) {
-        if (b[1] >= n) continue;
-        net.adjacent[fill[b[0]]++] = b[1];
-        net.adjacent[fill[b[1]]++] = b[0];
-    }
-    return net;
-}
-
 /// One random order, swept step by step.
 class Sweep {
 public:
-    Sweep(const Network& net, PercolationMode mode, std::uint64_t seed)
-        : net_(net), site_(mode == PercolationMode::Site), uf_(net.n) {
+    Sweep(const SweepNetwork& net, PercolationMode mode, std::uint64_t seed)
+        : net_(net), site_(mode == PercolationMode::Site), uf_(net.n, net.wrapping) {
         SplitMix64 rng(seed);
         order_.resize(site_ ? net.n : net.bonds.size());
         for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = static_cast<std::uint32_t>(i);
@@ -118,18 +88,33 @@ public:
             ++present_count_;
             ++sum_sq_;
             root = i;
-            for (std::uint32_t s = net_.start[i]; s < net_.start[i + 1]; ++s) {
-                const std::uint32_t j = net_.adjacent[s];
-                if (!present_[j]) continue;
-                const std::uint32_t rj = uf_.find(j);
-                if (rj != root) root = merge(root, rj);
+            if (net_.wrapping) {
+                for (std::uint32_t s = net_.start[i]; s < net_.start[i + 1]; ++s) {
+                    const std::uint32_t j = net_.adjacent[s];
+                    if (!present_[j]) continue;
+                    Shift si, sj;
+                    const std::uint32_t ri = uf_.find(i, si), rj = uf_.find(j, sj);
+                    root = join(ri, si, rj, sj, net_.adjacent_shift[s]);
+                }
+            } else {
+                for (std::uint32_t s = net_.start[i]; s < net_.start[i + 1]; ++s) {
+                    const std::uint32_t j = net_.adjacent[s];
+                    if (!present_[j]) continue;
+                    const std::uint32_t rj = uf_.find(j);
+                    if (rj != root) root = merge(root, rj);
+                }
             }
         } else {
             const auto& b = net_.bonds[item];
-            root = uf_.find(b[0]);
             if (b[1] >= net_.n) {
+                root = uf_.find(b[0]);
                 uf_.add_walls(root, net_.wall_bits[b[1] - net_.n]);
+            } else if (net_.wrapping) {
+                Shift sa, sb;
+                const std::uint32_t ra = uf_.find(b[0], sa), rb = uf_.find(b[1], sb);
+                root = join(ra, sa, rb, sb, net_.bond_shift[item]);
             } else {
+                root = uf_.find(b[0]);
                 const std::uint32_t rb = uf_.find(b[1]);
                 if (rb != root) root = merge(root, rb);
             }
@@ -183,7 +168,14 @@ private:
         return uf_.unite_roots(ra, rb);
     }
 
-    const Network& net_;
+    /// merge() with the image shifts of a periodic box; ra == rb allowed (a
+    /// contact inside one cluster, which may close a loop around the box).
+    std::uint32_t join(std::uint32_t ra, Shift sa, std::uint32_t rb, Shift sb, Shift k) noexcept {
+        if (ra != rb) sum_sq_ += 2 * std::uint64_t{uf_.size(ra)} * uf_.size(rb);
+        return uf_.join(ra, sa, rb, sb, k);
+    }
+
+    const SweepNetwork& net_;
     bool site_;
     UnionFind uf_;
     std::vector<std::uint32_t> order_;
@@ -243,9 +235,15 @@ void check_options(const PercolationOptions& o) {
     if (o.runs == 0) throw InputError("percolation: runs must be at least 1");
     if (o.points < 2) throw InputError("percolation: points " + std::to_string(o.points) + " is below 2");
     if (o.directions.empty()) throw InputError("percolation: no direction asked");
-    if (o.directions.size() == 2 && o.directions[0] == o.directions[1])
-        throw InputError(std::string("percolation: direction ") + direction_name(o.directions[0]) + " given twice");
-    if (o.directions.size() > 2) throw InputError("percolation: more than two directions");
+    for (std::size_t i = 0; i < o.directions.size(); ++i) {
+        if (static_cast<std::size_t>(o.directions[i]) >= kSpanDirections)
+            throw InputError("percolation: direction " + std::to_string(static_cast<int>(o.directions[i])) +
+                             " is not one");
+        for (std::size_t j = 0; j < i; ++j)
+            if (o.directions[j] == o.directions[i])
+                throw InputError(std::string("percolation: direction ") + direction_name(o.directions[i]) +
+                                 " given twice");
+    }
     check_probability(o.cluster_sizes_at, "cluster_sizes_at");
     check_probability(o.fractal_at, "fractal_at");
     if (!(o.fit_min > 0.0) || !std::isfinite(o.fit_min))
@@ -281,33 +279,53 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
     if (have_positions && (x.size() != graph.discs() || y.size() != graph.discs()))
         throw InputError("percolation: positions of " + std::to_string(x.size()) + " and " +
                          std::to_string(y.size()) + " discs for a graph of " + std::to_string(graph.discs()));
-    const Network net = make_network(graph);
+    NetworkGeometry geometry = NetworkGeometry::plane(x, y);
+    geometry.dimension = have_positions ? 2 : graph.dimension();
+    compute(graph, geometry);
+}
+
+void Percolation::compute(const ContactGraph& graph, const NetworkGeometry& geometry) {
+    for (SpanDirection d : options_.directions)
+        if (!direction_exists(d, graph.dimension()))
+            throw InputError(std::string("percolation: direction ") + direction_name(d) + " needs a 3D network, and this one is " +
+                             std::to_string(graph.dimension()) + "D");
+    const SweepNetwork net = make_sweep_network(graph, geometry);
+    const bool have_positions = geometry.has_positions();
+    const int dim = graph.dimension();
     const bool site = options_.mode == PercolationMode::Site;
     const std::size_t N = site ? net.n : net.bonds.size();
     const std::size_t M = options_.runs;
     discs_ = net.n;
     elements_ = N;
 
-    std::array<bool, 2> asked{measured(SpanDirection::Vertical), measured(SpanDirection::Horizontal)};
-    for (std::size_t d = 0; d < 2; ++d) {
+    constexpr std::size_t D = kSpanDirections;
+    std::array<bool, D> asked{};
+    std::array<std::uint8_t, D> span{};
+    for (std::size_t d = 0; d < D; ++d) {
+        const auto dir = static_cast<SpanDirection>(d);
+        asked[d] = measured(dir);
+        span[d] = span_bits(dir, geometry);
+        wrapping_[d] = asked[d] && dir != SpanDirection::Vertical && net.wrapping &&
+                       geometry.wraps(direction_axis(dir, dim));
         thresholds_[d] = ThresholdEstimate{};
         run_thresholds_[d].assign(asked[d] ? M : 0, kNaN);
     }
 
     // Pass 1: the microcanonical sums and the first spanning of every run.
     std::vector<double> largest_sum(N + 1, 0.0), finite_sum(N + 1, 0.0);
-    std::array<std::vector<std::uint64_t>, 2> first_count;  // runs first spanning at k
-    for (std::size_t d = 0; d < 2; ++d)
+    std::array<std::vector<std::uint64_t>, D> first_count;  // runs first spanning at k
+    for (std::size_t d = 0; d < D; ++d)
         if (asked[d]) first_count[d].assign(N + 1, 0);
     for (std::size_t run = 0; run < M; ++run) {
         Sweep sweep(net, options_.mode, derive_seed(options_.seed, run));
         largest_sum[0] += sweep.largest();
         finite_sum[0] += sweep.mean_finite();
-        std::array<bool, 2> spanned{!asked[0], !asked[1]};
+        std::array<bool, D> spanned{};
+        for (std::size_t d = 0; d < D; ++d) spanned[d] = !asked[d];
         for (std::size_t k = 1; k <= N; ++k) {
             const std::uint8_t walls = sweep.step();
-            for (std::size_t d = 0; d < 2; ++d) {
-                if (spanned[d] || (walls & kSpanBits[d]) != kSpanBits[d]) continue;
+            for (std::size_t d = 0; d < D; ++d) {
+                if (spanned[d] || (walls & span[d]) != span[d]) continue;
                 spanned[d] = true;
                 ++first_count[d][k];
                 run_thresholds_[d][run] = static_cast<double>(k) / static_cast<double>(N);
@@ -317,7 +335,7 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
         }
     }
 
-    for (std::size_t d = 0; d < 2; ++d) {
+    for (std::size_t d = 0; d < D; ++d) {
         if (!asked[d]) continue;
         std::vector<double> v;
         for (double t : run_thresholds_[d])
@@ -348,7 +366,7 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
         micro_.largest[k] = largest_sum[k] * inv_runs * inv_discs;
         micro_.mean_finite[k] = finite_sum[k] * inv_runs;
     }
-    for (std::size_t d = 0; d < 2; ++d) {
+    for (std::size_t d = 0; d < D; ++d) {
         if (!asked[d]) continue;
         micro_.spanning[d].resize(N + 1);
         std::uint64_t cumulative = 0;
@@ -364,7 +382,7 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
     curve_.p.resize(P);
     curve_.largest.assign(P, 0.0);
     curve_.mean_finite.assign(P, 0.0);
-    for (std::size_t d = 0; d < 2; ++d)
+    for (std::size_t d = 0; d < D; ++d)
         if (asked[d]) curve_.spanning[d].assign(P, 0.0);
     std::vector<double> w;
     for (std::size_t i = 0; i < P; ++i) {
@@ -375,7 +393,7 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
         for (std::size_t k = lo; k <= hi; ++k) {
             curve_.largest[i] += w[k] * micro_.largest[k];
             curve_.mean_finite[i] += w[k] * micro_.mean_finite[k];
-            for (std::size_t d = 0; d < 2; ++d)
+            for (std::size_t d = 0; d < D; ++d)
                 if (asked[d]) curve_.spanning[d][i] += w[k] * micro_.spanning[d][k];
         }
     }
@@ -397,21 +415,30 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
     // Fit range from the geometry: spacing = mean contact length; the window
     // is the positions' bounding box grown by half a spacing.
     double spacing = kNaN, extent = 0.0;
-    double window[4] = {0.0, 0.0, 0.0, 0.0};
+    Window window;
+    Points all;  // every disc, for the minimum image of the contact lengths
+    all.dimension = dim;
+    for (int a = 0; a < dim && have_positions; ++a) {
+        all.c[static_cast<std::size_t>(a)] = geometry.coord(a);
+        if (a < 2 && geometry.wraps(a)) all.period[static_cast<std::size_t>(a)] = geometry.period[static_cast<std::size_t>(a)];
+    }
     if (have_positions && net.disc_edges > 0) {
         double sum = 0.0;
         for (const auto& b : net.bonds) {
             if (b[1] >= net.n) continue;
-            sum += std::hypot(x[b[0]] - x[b[1]], y[b[0]] - y[b[1]]);
+            const double dx = all.delta(0, all.c[0][b[1]], all.c[0][b[0]]);
+            const double dy = all.delta(1, all.c[1][b[1]], all.c[1][b[0]]);
+            sum += dim == 3 ? std::hypot(dx, dy, all.delta(2, all.c[2][b[1]], all.c[2][b[0]])) : std::hypot(dx, dy);
         }
         spacing = sum / static_cast<double>(net.disc_edges);
-        const auto [xmin, xmax] = std::minmax_element(x.begin(), x.end());
-        const auto [ymin, ymax] = std::minmax_element(y.begin(), y.end());
-        window[0] = *xmin - 0.5 * spacing;
-        window[1] = *ymin - 0.5 * spacing;
-        window[2] = *xmax + 0.5 * spacing;
-        window[3] = *ymax + 0.5 * spacing;
-        extent = std::min(window[2] - window[0], window[3] - window[1]);
+        extent = std::numeric_limits<double>::infinity();
+        for (int a = 0; a < dim; ++a) {
+            const auto ua = static_cast<std::size_t>(a);
+            const auto [lo, hi] = std::minmax_element(all.c[ua].begin(), all.c[ua].end());
+            window.lo[ua] = *lo - 0.5 * spacing;
+            window.hi[ua] = *hi + 0.5 * spacing;
+            extent = std::min(extent, window.hi[ua] - window.lo[ua]);
+        }
     }
     const std::vector<double> scales =
         std::isfinite(spacing) && spacing > 0.0
@@ -445,7 +472,9 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
 
     std::vector<std::uint64_t> counts(want_sizes ? net.n + 1 : 0, 0);
     double largest_at_sizes = 0.0, clusters_at_sizes = 0.0;
-    std::vector<double> profile, run_sum, run_count, cx, cy;
+    std::vector<double> profile, run_sum, run_count;
+    std::array<std::vector<double>, 3> cc;  // the cluster's coordinates
+    Points cluster = all;
     double mass_total = 0.0;
     std::size_t fractal_runs = 0;
     for (std::size_t run = 0; run < M; ++run) {
@@ -458,11 +487,11 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
             if (want_fractal && k == k_fractal) {
                 const std::vector<std::uint32_t> members = sweep.largest_members();
                 if (!members.empty()) {
-                    cx.resize(members.size());
-                    cy.resize(members.size());
-                    for (std::size_t i = 0; i < members.size(); ++i) {
-                        cx[i] = x[members[i]];
-                        cy[i] = y[members[i]];
+                    for (int a = 0; a < dim; ++a) {
+                        const auto ua = static_cast<std::size_t>(a);
+                        cc[ua].resize(members.size());
+                        for (std::size_t i = 0; i < members.size(); ++i) cc[ua][i] = all.c[ua][members[i]];
+                        cluster.c[ua] = cc[ua];
                     }
                     ++fractal_runs;
                     mass_total += static_cast<double>(members.size());
@@ -471,7 +500,7 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
                     // Centres from a stream of their own, apart from the order's.
                     const std::vector<std::size_t> picked = sample_indices(
                         members.size(), options_.sandbox_centres, derive_seed(options_.seed ^ kSandboxStream, run));
-                    sandbox_profile(cx, cy, window, scales, picked, run_sum, run_count);
+                    sandbox_profile(cluster, window, scales, picked, run_sum, run_count);
                     for (std::size_t j = 0; j < S; ++j) {
                         sandbox.sum[j] += run_sum[j];
                         sandbox.count[j] += run_count[j];
@@ -479,9 +508,9 @@ void Percolation::compute(const ContactGraph& graph, std::span<const double> x, 
                     }
                     const LineFit fs = fit_log_log(scales, run_sum);
                     if (std::isfinite(fs.slope)) sandbox.slopes.push_back(fs.slope);
-                    mass_profile(cx, cy, scales, profile);
+                    mass_profile(cluster, scales, profile);
                     add_run(centre, profile, 1.0);
-                    box_profile(cx, cy, window[0], window[1], scales, profile);
+                    box_profile(cluster, window.lo, scales, profile);
                     add_run(boxes, profile, -1.0);
                 }
             }

@@ -39,7 +39,10 @@ struct Histogram {
     double mean = 0.0;
 };
 
-Histogram histogram_panel(const std::map<std::uint32_t, std::size_t>& h, bool error_bars) {
+const char* particles(int dimension) { return dimension == 3 ? "spheres" : "discs"; }
+const char* particle(int dimension) { return dimension == 3 ? "sphere" : "disc"; }
+
+Histogram histogram_panel(const std::map<std::uint32_t, std::size_t>& h, bool error_bars, int dimension) {
     Histogram out;
     double sum = 0.0;
     for (const auto& [f, c] : h) {
@@ -48,8 +51,9 @@ Histogram histogram_panel(const std::map<std::uint32_t, std::size_t>& h, bool er
     }
     if (!(out.total > 0.0)) throw InputError("coordination plot: the histogram is empty");
     PlotPanel& p = out.panel;
-    p.x_label = "contacts per disc (disc-disc)";
-    p.y_label = "fraction of discs";
+    const std::string one = particle(dimension);
+    p.x_label = "contacts per " + one + " (" + one + "-" + one + ")";
+    p.y_label = std::string("fraction of ") + particles(dimension);
     p.integer_x = true;
     for (const auto& [f, c] : h) {
         const double q = static_cast<double>(c) / out.total;
@@ -61,9 +65,9 @@ Histogram histogram_panel(const std::map<std::uint32_t, std::size_t>& h, bool er
     return out;
 }
 
-Figure coordination_plot(Histogram h) {
+Figure coordination_plot(Histogram h, int dimension) {
     Figure fig;
-    fig.title = "Coordination number of the interior discs";
+    fig.title = std::string("Coordination number of the interior ") + particles(dimension);
     fig.panels.push_back(std::move(h.panel));
     return fig;
 }
@@ -80,6 +84,8 @@ struct ProfileData {
     std::vector<double> lo, hi;
     ProfileQuantity packing_fraction, coordination;
     double rmax = kNaN, zone = kNaN;
+    int dimension = 2;
+    bool periodic = false;
 };
 
 Figure profile_plot(const ProfileData& d) {
@@ -88,7 +94,10 @@ Figure profile_plot(const ProfileData& d) {
     fig.share_x = true;
     fig.title = d.ensemble ? "Profiles against the distance from the walls (ensemble mean, 95 % CI)"
                            : "Profiles against the distance from the walls";
-    const std::string x_label = "distance of the centre from the nearest wall (floor, left, right)" +
+    const char* walls = d.periodic ? "(the floor; periodic sides)"
+                        : d.dimension == 3 ? "(floor, left, right, front, back)"
+                                           : "(floor, left, right)";
+    const std::string x_label = std::string("distance of the centre from the nearest wall ") + walls +
                                 (std::isnan(d.rmax) ? std::string() : fmt(";  Rmax = %g", d.rmax));
     struct Panel {
         const char* title;
@@ -98,7 +107,7 @@ Figure profile_plot(const ProfileData& d) {
     };
     const Panel panels[] = {
         {"packing fraction", "packing fraction", d.packing_fraction, false},
-        {"mean coordination", "mean contacts per disc", d.coordination, true},
+        {"mean coordination", d.dimension == 3 ? "mean contacts per sphere" : "mean contacts per disc", d.coordination, true},
     };
     for (const Panel& panel : panels) {
         const ProfileQuantity& q = panel.q;
@@ -135,25 +144,28 @@ PlotKind parse_plot_kind(std::string_view name) {
 }
 
 Figure coordination_figure(const AnalysisResult& a) {
-    Histogram h = histogram_panel(a.coordination.histogram, false);
-    h.panel.title = fmt("%.0f discs", h.total) + fmt(", mean %.3f", h.mean) + fmt(", std %.3f", a.coordination.std);
-    h.panel.bars_label = "interior discs";
-    return coordination_plot(std::move(h));
+    Histogram h = histogram_panel(a.coordination.histogram, false, a.dimension);
+    h.panel.title = fmt("%.0f ", h.total) + particles(a.dimension) + fmt(", mean %.3f", h.mean) +
+                    fmt(", std %.3f", a.coordination.std);
+    h.panel.bars_label = std::string("interior ") + particles(a.dimension);
+    return coordination_plot(std::move(h), a.dimension);
 }
 
 Figure coordination_figure(const EnsembleResult& e) {
-    Histogram h = histogram_panel(e.coordination_histogram, true);
-    h.panel.title = fmt("%.0f discs", h.total) +
+    Histogram h = histogram_panel(e.coordination_histogram, true, e.dimension);
+    h.panel.title = fmt("%.0f ", h.total) + particles(e.dimension) +
                     (e.runs > 0 ? fmt(" pooled over %.0f runs", static_cast<double>(e.runs)) : std::string()) +
                     fmt(", mean %.3f", h.mean);
     const double ci = metric(e, "f_mean", &Estimate::ci95);
     if (!std::isnan(ci)) h.panel.title += fmt(" +- %.3f", ci);
     h.panel.bars_label = "pooled fraction (95 % error bars)";
-    return coordination_plot(std::move(h));
+    return coordination_plot(std::move(h), e.dimension);
 }
 
 Figure profile_figure(const AnalysisResult& a) {
     ProfileData d;
+    d.dimension = a.dimension;
+    d.periodic = a.periodic;
     d.rmax = a.rmax;
     d.zone = a.zone;
     d.packing_fraction.interior = a.packing_fraction_interior;
@@ -172,6 +184,8 @@ Figure profile_figure(const AnalysisResult& a) {
 Figure profile_figure(const EnsembleResult& e) {
     ProfileData d;
     d.ensemble = true;
+    d.dimension = e.dimension;
+    d.periodic = e.periodic;
     d.rmax = e.rmax;
     d.zone = e.zone;
     d.packing_fraction.interior = metric(e, "packing_fraction_interior", &Estimate::mean);

@@ -12,6 +12,7 @@
 
 #include "pourpack/contacts.hpp"
 #include "pourpack/percolation/direction.hpp"
+#include "pourpack/percolation/network.hpp"
 
 namespace pourpack {
 
@@ -42,13 +43,17 @@ struct Conduction {
     std::size_t discs = 0;       ///< all discs
     std::size_t conducting = 0;  ///< discs that conduct
     double fraction = 0.0;       ///< conducting / discs
-    /// Indexed by SpanDirection: whether a cluster of conducting discs spans,
-    /// and the size (discs) of the largest spanning cluster (0 if none).
-    std::array<bool, 2> spans{false, false};
-    std::array<std::size_t, 2> spanning_cluster{0, 0};
+    /// Indexed by SpanDirection: whether a cluster of conducting discs spans
+    /// (joins the two walls, or wraps around a periodic axis), and the size
+    /// (discs) of the largest spanning cluster (0 if none).
+    std::array<bool, kSpanDirections> spans{};
+    std::array<std::size_t, kSpanDirections> spanning_cluster{};
     std::size_t largest_cluster = 0;  ///< largest conducting cluster, spanning or not
     std::size_t clusters = 0;         ///< number of conducting clusters
 };
-Conduction conduction(const ContactGraph& graph, const std::vector<bool>& conducting);
+/// `geometry`, of the whole graph's discs, is needed only to detect wrapping
+/// around periodic axes (without it a periodic side axis never spans).
+Conduction conduction(const ContactGraph& graph, const std::vector<bool>& conducting,
+                      const NetworkGeometry& geometry = {});
 
 }  // namespace pourpack

@@ -4,12 +4,16 @@
 // fractal dimension of the largest cluster.
 //
 // The network is a ContactGraph: n discs (nodes 0..n-1) and the walls (the
-// nodes past them, wall.hpp: floor, left, right, lid in 2D). Walls are
-// terminals, never occupied or removed, and never conduct: a cluster
-// *touches* a wall when one of its discs has a contact with it, and a cluster
-// spans vertically when it touches both the floor and the lid (horizontally:
-// both side walls). So any graph works, lattices included; positions are
-// needed only for the fractal dimension.
+// nodes past them, wall.hpp: floor, left, right, lid in 2D; floor, left,
+// right, front, back, lid in 3D). Walls are terminals, never occupied or
+// removed, and never conduct: a cluster *touches* a wall when one of its
+// discs has a contact with it, and a cluster spans vertically when it
+// touches both the floor and the lid (horizontally: the left and right
+// walls; in depth, 3D: the front and back walls). So any graph works,
+// lattices included. Positions (NetworkGeometry) are needed for the fractal
+// dimension and in a periodic box, where a side axis has no walls and a
+// cluster spans it when it wraps around the box (found from the
+// minimum-image displacements along its contacts, union_find.hpp).
 #pragma once
 
 #include <array>
@@ -22,6 +26,7 @@
 #include "pourpack/contacts.hpp"
 #include "pourpack/percolation/direction.hpp"
 #include "pourpack/percolation/fractal.hpp"
+#include "pourpack/percolation/network.hpp"
 
 namespace pourpack {
 
@@ -37,7 +42,8 @@ struct PercolationOptions {
     std::size_t runs = 100;
     /// Master seed; run k uses the stream derive_seed(seed, k).
     std::uint64_t seed = 1;
-    /// Directions measured, without repeats; the first is the primary one
+    /// Directions measured, without repeats (depth only for a 3D network);
+    /// the first is the primary one
     /// (threshold()). The cluster statistics are taken by default at the mean
     /// threshold of the first of them that spans.
     std::vector<SpanDirection> directions{SpanDirection::Vertical};
@@ -81,7 +87,7 @@ struct PercolationCurve {
     std::vector<double> p;
     /// Spanning probability R(p), indexed by SpanDirection; empty for a
     /// direction not asked.
-    std::array<std::vector<double>, 2> spanning;
+    std::array<std::vector<double>, kSpanDirections> spanning;
     /// P_inf(p): mean size of the largest cluster over the number of discs.
     std::vector<double> largest;
     /// S(p): mean size of the finite clusters, sum' s^2 / sum' s over every
@@ -105,7 +111,8 @@ struct ClusterSizeDistribution {
 
 /// Newman-Ziff percolation over many random orders. Usage:
 ///   Percolation perc(options);
-///   perc.compute(graph, x, y);   // x, y optional (size n each)
+///   perc.compute(graph, x, y);   // x, y optional (size n each), 2D
+///   perc.compute(graph, NetworkGeometry::of(packing));  // 2D or 3D, periodic
 ///   perc.threshold().mean ...
 class Percolation {
 public:
@@ -114,6 +121,10 @@ public:
     /// Throws InputError on bad options (naming the value) or positions of
     /// the wrong size (the graph's edges were checked when it was built).
     void compute(const ContactGraph& graph, std::span<const double> x = {}, std::span<const double> y = {});
+    /// Any dimension: the positions (optional, of the graph's dimension) and
+    /// the periodic axes, along which spanning means wrapping around. Throws
+    /// InputError as above, and for the depth direction on a 2D network.
+    void compute(const ContactGraph& graph, const NetworkGeometry& geometry);
 
     const PercolationOptions& options() const noexcept { return options_; }
     std::size_t discs() const noexcept { return discs_; }
@@ -133,6 +144,10 @@ public:
     const PercolationCurve& microcanonical() const noexcept { return micro_; }
 
     const ClusterSizeDistribution& cluster_sizes() const noexcept { return sizes_; }
+    /// Whether spanning along direction d was taken as wrapping around the
+    /// box (a periodic side axis) in the last compute().
+    bool wraps(SpanDirection d) const noexcept { return wrapping_[static_cast<std::size_t>(d)]; }
+
     /// Defined when positions were given, the network has disc-disc
     /// contacts, and the p is known (threshold defined or fractal_at given).
     const FractalDimension& fractal() const noexcept { return fractal_; }
@@ -141,8 +156,9 @@ private:
     PercolationOptions options_;
     std::size_t discs_ = 0;
     std::size_t elements_ = 0;
-    std::array<ThresholdEstimate, 2> thresholds_;
-    std::array<std::vector<double>, 2> run_thresholds_;
+    std::array<ThresholdEstimate, kSpanDirections> thresholds_;
+    std::array<std::vector<double>, kSpanDirections> run_thresholds_;
+    std::array<bool, kSpanDirections> wrapping_{};
     PercolationCurve curve_;
     PercolationCurve micro_;
     ClusterSizeDistribution sizes_;

@@ -1,0 +1,155 @@
+// The perspective picture of spheres.hpp: floor and far edges of the box,
+// the shaded spheres far to near, the near edges over them, the legend.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "cairo_canvas.hpp"
+#include "encode.hpp"
+#include "legend.hpp"
+#include "sphere_camera.hpp"
+#include "sphere_paint.hpp"
+#include "sphere_scene.hpp"
+#include "sphere_style.hpp"
+
+namespace pourpack::render::detail {
+
+namespace {
+
+constexpr Colour kFloor = 0xE9E9E6;
+constexpr double kNearEdgeAlpha = 0.5;  // the edges in front of the pile, so it shows through
+constexpr double kRimAlpha = 0.3;       // the top rim of an open box
+
+struct Frame {
+    std::array<Vec3, 8> corner;  // bit 0: x = L, bit 1: y = W, bit 2: z = top
+    int nearest = 0;             // the bottom corner nearest the camera
+};
+
+Frame box_frame(const Packing& p, const PerspectiveLayout& l) {
+    Frame f;
+    for (int k = 0; k < 8; ++k)
+        f.corner[static_cast<std::size_t>(k)] = {(k & 1) ? p.box.width : 0.0, (k & 2) ? p.box.depth : 0.0,
+                                                 (k & 4) ? l.box_height : 0.0};
+    double best = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        const double d = pourpack::detail::norm2(f.corner[static_cast<std::size_t>(k)] - l.camera.eye);
+        if (k == 0 || d < best) {
+            best = d;
+            f.nearest = k;
+        }
+    }
+    return f;
+}
+
+void edge(cairo_t* cr, const SphereCamera& c, Vec3 a, Vec3 b) {
+    double x0, y0, x1, y1;
+    c.project(a, x0, y0);
+    c.project(b, x1, y1);
+    cairo_move_to(cr, x0, y0);
+    cairo_line_to(cr, x1, y1);
+}
+
+// The 12 edges as corner pairs: 4 on the floor, 4 vertical, 4 on the top.
+constexpr std::array<std::pair<int, int>, 12> kEdges{{{0, 1}, {1, 3}, {3, 2}, {2, 0}, {0, 4}, {1, 5},
+                                                      {2, 6}, {3, 7}, {4, 5}, {5, 7}, {7, 6}, {6, 4}}};
+
+/// Strokes the box's edges that are behind the pile (near = false) or in
+/// front of it (near = true): in front are the edges at the nearest bottom
+/// corner and the top rectangle (the lid, or for an open box the rim at the
+/// pile's top, fainter); the near ones but the floor's are translucent, so
+/// the pile shows through.
+void draw_frame(cairo_t* cr, const Packing& p, const PerspectiveLayout& l, bool near) {
+    const Frame f = box_frame(p, l);
+    const SphereCamera& c = l.camera;
+    if (!near) {  // the floor, lightly filled
+        cairo_new_path(cr);
+        for (int k : {0, 1, 3, 2}) {
+            double x, y;
+            c.project(f.corner[static_cast<std::size_t>(k)], x, y);
+            if (k == 0) cairo_move_to(cr, x, y);
+            else cairo_line_to(cr, x, y);
+        }
+        cairo_close_path(cr);
+        set_colour(cr, kFloor);
+        cairo_fill(cr);
+    }
+    cairo_set_line_width(cr, 1.5 * l.ui);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    enum Group { Far, NearFloor, NearSide, Top };
+    auto group = [&](std::size_t e) {
+        const auto [a, b] = kEdges[e];
+        if (e >= 8) return Top;
+        if (a != f.nearest && b != f.nearest) return Far;
+        return e < 4 ? NearFloor : NearSide;
+    };
+    const double top_alpha = p.box.has_lid() ? kNearEdgeAlpha : kRimAlpha;
+    for (const Group g : {Far, NearFloor, NearSide, Top}) {
+        if ((g == Far) == near) continue;
+        cairo_new_path(cr);
+        for (std::size_t e = 0; e < kEdges.size(); ++e)
+            if (group(e) == g)
+                edge(cr, c, f.corner[static_cast<std::size_t>(kEdges[e].first)],
+                     f.corner[static_cast<std::size_t>(kEdges[e].second)]);
+        set_colour(cr, kWallColour, g == NearSide ? kNearEdgeAlpha : g == Top ? top_alpha : 1.0);
+        cairo_stroke(cr);
+    }
+}
+
+/// The spheres as projected circles, far to near.
+std::vector<SphereSprite> sprites(const Packing& p, const std::vector<Colour>& colours, const SphereCamera& c) {
+    const std::size_t n = p.size();
+    std::vector<std::pair<double, std::uint32_t>> order(n);
+    for (std::size_t i = 0; i < n; ++i)
+        order[i] = {pourpack::detail::norm2(Vec3{p.x[i], p.y[i], p.z[i]} - c.eye), static_cast<std::uint32_t>(i)};
+    // Non-overlapping spheres of one size are drawn correctly by the distance
+    // of their centres from the eye; mixed sizes nearly always.
+    std::sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    std::vector<SphereSprite> out(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        const std::size_t i = order[k].second;
+        const Vec3 q{p.x[i], p.y[i], p.z[i]};
+        SphereSprite& s = out[k];
+        c.project(q, s.cx, s.cy);
+        s.r = c.focal * p.r[i] / c.depth(q);
+        s.colour = colours[i];
+    }
+    return out;
+}
+
+}  // namespace
+
+std::string render_perspective(const Packing& p, const DiscStyle& style, const RenderOptions& o,
+                               const SphereView& view, ImageFormat format) {
+    const bool legend = sphere_legend(o, view.by_height);
+    const PerspectiveLayout l = perspective_layout(p, o, view.elevation, legend);
+    std::vector<SphereSprite> spheres = sprites(p, style.colours, l.camera);
+    // The outline of the smallest sphere at the box centre's distance, as the
+    // 2D picture sizes it; none on spheres of a pixel or two.
+    const double centre_depth = l.camera.depth({p.box.width / 2.0, p.box.depth / 2.0, l.box_height / 2.0});
+    const double rmin_px = l.camera.focal * p.min_radius() / centre_depth;
+    const double outline = rmin_px < 1.5 ? 0.0 : std::min(l.ui, std::max(0.4, 0.06 * rmin_px));
+    cull_hidden(spheres, l.width, l.height - l.legend_height, outline);
+
+    EncodedSurface surface(format, l.width, l.height);
+    {
+        ContextPtr cr(cairo_create(surface.surface()));
+        CairoCanvas canvas(cr.get());
+        canvas.fill_rect(0.0, 0.0, l.width, l.height, kBackground);
+        draw_frame(cr.get(), p, l, false);
+        if (format == ImageFormat::Png)
+            raster_spheres(surface.surface(), spheres, outline, DeviceMap{});
+        else
+            vector_spheres(cr.get(), spheres, outline);
+        draw_frame(cr.get(), p, l, true);
+        if (legend)
+            draw_legend(canvas, style.legend, l.margin, l.height - l.legend_height, l.width - 2.0 * l.margin,
+                        l.legend_height - 0.5 * l.margin, l.ui);
+        check_cairo(cairo_status(cr.get()), "drawing the spheres");
+    }
+    return surface.finish();
+}
+
+}  // namespace pourpack::render::detail
