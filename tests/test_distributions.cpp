@@ -678,6 +678,12 @@ TEST(RadiusDistribution, MomentsStayFiniteAtTheLimitsOfDouble) {
     // E[Z] = (phi(0) - phi(1)) / (Phi(1) - Phi(0)) = 0.4598622...
     EXPECT_NEAR(normal.mean() / 1e308, 0.45986222, 1e-7);
 
+    // Subnormal mean and sd (found by the fuzzer with a fixed seed): the mean
+    // stays inside the support.
+    const auto tiny = RadiusDistribution::normal(0.0, 5.9e-323, 9e-324, 7.0);
+    EXPECT_GE(tiny.mean(), tiny.rmin());
+    EXPECT_LE(tiny.mean(), tiny.rmax());
+
     const auto wide = RadiusDistribution::lognormal(1.1e-259, 1.1e13, 1.0, 2.1e104);
     EXPECT_TRUE(std::isfinite(wide.mean()));
     EXPECT_GE(wide.mean(), 1.0);

@@ -137,18 +137,20 @@ double log_gauss_integral(double lo, double hi, double x_peak, LogF log_f, G g) 
 // E[R^k], k = 1 or 2, for R = mu + sd Z, Z standard normal truncated to [a, b].
 // Integrated numerically in R itself (R > 0 throughout), so there is none of
 // the cancellation the closed forms suffer for narrow or far-out ranges.
-// R is integrated as a share of rmax (in (0, 1]): the sums cannot overflow
-// even when sd or the range come near the largest double.
-double truncated_normal_moment(double mu, double sd, double a, double b, double rmax, int k) {
+// R is integrated in units of max(|mu|, sd): the sums neither overflow (sd or
+// the range near the largest double) nor lose their digits to subnormals (mu
+// and sd near the smallest).
+double truncated_normal_moment(double mu, double sd, double a, double b, int k) {
     const double x_peak = std::clamp(0.0, a, b);
     const auto log_phi = [](double x) { return -0.5 * x * x; };
     const auto one = [](double) { return 1.0; };
-    const double m = mu / rmax, s = sd / rmax;
+    const double unit = std::max(std::abs(mu), sd);
+    const double m = mu / unit, s = sd / unit;
     const auto rk = [&](double x) {
         const double r = m + s * x;
         return k == 1 ? r : r * r;
     };
-    return std::exp(k * std::log(rmax) + log_gauss_integral(a, b, x_peak, log_phi, rk) -
+    return std::exp(k * std::log(unit) + log_gauss_integral(a, b, x_peak, log_phi, rk) -
                     log_gauss_integral(a, b, x_peak, log_phi, one));
 }
 
@@ -495,7 +497,7 @@ double RadiusDistribution::moment(int k) const {
             return s;
         }
         case Kind::Normal:
-            return truncated_normal_moment(p1_, p2_, (rmin_ - p1_) / p2_, (rmax_ - p1_) / p2_, rmax_, k);
+            return truncated_normal_moment(p1_, p2_, (rmin_ - p1_) / p2_, (rmax_ - p1_) / p2_, k);
         case Kind::LogNormal:
             return truncated_lognormal_moment(p1_, p2_, log_of_ratio(rmin_, p1_) / p2_, log_of_ratio(rmax_, p1_) / p2_, k);
         case Kind::Tabulated: {
@@ -529,7 +531,9 @@ double RadiusDistribution::moment(int k) const {
     return power(rmin_);
 }
 
-double RadiusDistribution::mean() const { return moment(1); }
+// The mean lies in [rmin, rmax] exactly; the clamp keeps it there against
+// the rounding of the numerical moments at the limits of double.
+double RadiusDistribution::mean() const { return std::clamp(moment(1), rmin_, rmax_); }
 
 double RadiusDistribution::mean_square() const { return moment(2); }
 
