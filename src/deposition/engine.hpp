@@ -47,6 +47,21 @@ inline AttemptDraw draw_attempt(const DepositionOptions& o, std::uint64_t k) {
     return {r, x0, g};
 }
 
+/// The particles a segment of a drop looked at that could touch its end
+/// point: every particle touching the end point is among them, so the contact
+/// set there needs no second grid search. Overflow (more than N) falls back
+/// to the grid. Used by both exact engines.
+template <int N>
+struct NearList {
+    int count = 0;
+    bool overflow = false;
+    std::int32_t ids[N];
+    void add(std::int32_t id) noexcept {
+        if (count < N) ids[count++] = id;
+        else overflow = true;
+    }
+};
+
 /// Engines implement:
 ///   Engine(const Container& box, double rmax, const DepositionOptions&);
 ///   Placement drop(double r, double x0, SplitMix64& coins);

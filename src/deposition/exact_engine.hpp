@@ -70,18 +70,8 @@ private:
             ++count;
         }
     };
-    /// The discs a segment looked at that could touch its end point: every
-    /// disc touching the end point is among them, so the contact set there
-    /// needs no second grid search. Overflow falls back to the grid.
-    struct Near {
-        int count = 0;
-        bool overflow = false;
-        std::int32_t ids[kMaxNear];
-        void add(std::int32_t id) noexcept {
-            if (count < kMaxNear) ids[count++] = id;
-            else overflow = true;
-        }
-    };
+    /// The discs a segment looked at that could touch its end point (engine.hpp).
+    using Near = NearList<kMaxNear>;
     struct FallHit {
         std::int32_t id;  // -1 = floor
         double y;

@@ -139,16 +139,8 @@ private:
         std::int32_t ids[kMaxContacts + 1];
         Vec3 normals[kMaxContacts + 1];
     };
-    /// The spheres a segment looked at that could touch its end point.
-    struct Near {
-        int count = 0;
-        bool overflow = false;
-        std::int32_t ids[kMaxNear];
-        void add(std::int32_t id) noexcept {
-            if (count < kMaxNear) ids[count++] = id;
-            else overflow = true;
-        }
-    };
+    /// The spheres a segment looked at that could touch its end point (engine.hpp).
+    using Near = NearList<kMaxNear>;
     /// Candidates gathered from the grid before they are tested (and, in a
     /// periodic box, the image shift each was seen through).
     static constexpr int kBatch = 64;
