@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <type_traits>
 
 #include "deposition/engine.hpp"
 #include "deposition/exact_engine.hpp"
@@ -57,9 +58,40 @@ constexpr bool kSphereEngine = requires(Engine& e, SplitMix64& g) { e.drop(1.0, 
 
 // Attempt k: its draws (the same for every method of a dimension), then where
 // the engine lets it come to rest.
+// Spheres: the draws of attempts k + 1 and k + 2 are made ahead and their
+// first scans' cells prefetched (SphereEngine::prefetch) while attempt k
+// drops: a drop starts at a random place, its first cache misses would
+// otherwise queue one after another. The draws are the same whenever made.
 template <class Engine>
-Landing land(const Engine& engine, const DepositionOptions& o, std::uint64_t k, std::vector<TraceSegment>* path) {
-    if constexpr (kSphereEngine<Engine>) {
+struct DrawsAhead {
+    void prefetch(const Engine&, const DepositionOptions&, std::uint64_t) {}
+};
+template <>
+struct DrawsAhead<detail::SphereEngine> {
+    std::vector<detail::SphereDraw> ring;  // attempts [0, made) drawn, the last 3 kept
+    std::uint64_t made = 0;
+    // Attempt k's draw, after the ones ahead of it were prefetched.
+    detail::SphereDraw& prefetch(const detail::SphereEngine& engine, const DepositionOptions& o, std::uint64_t k) {
+        for (; made < k + 3; ++made) {
+            if (ring.size() < 3) ring.push_back(detail::draw_sphere_attempt(o, made));
+            else ring[made % 3] = detail::draw_sphere_attempt(o, made);
+        }
+        const detail::SphereDraw& a = ring[(k + 2) % 3];
+        const detail::SphereDraw& b = ring[(k + 1) % 3];
+        engine.prefetch(a.radius, a.x0, a.y0, 0);
+        engine.prefetch(b.radius, b.x0, b.y0, 1);
+        return ring[k % 3];
+    }
+};
+
+template <class Engine>
+Landing land(const Engine& engine, const DepositionOptions& o, std::uint64_t k, std::vector<TraceSegment>* path,
+             DrawsAhead<Engine>& ahead) {
+    if constexpr (std::is_same_v<Engine, detail::SphereEngine>) {
+        detail::SphereDraw& d = ahead.prefetch(engine, o, k);
+        const detail::SpherePlacement p = engine.drop(d.radius, d.x0, d.y0, d.stream);
+        return {{p.x, p.y, p.z}, d.radius, p.locked, p.events, p.balances};
+    } else if constexpr (kSphereEngine<Engine>) {
         detail::SphereDraw d = detail::draw_sphere_attempt(o, k);
         const detail::SpherePlacement p = engine.drop(d.radius, d.x0, d.y0, d.stream);
         return {{p.x, p.y, p.z}, d.radius, p.locked, p.events, p.balances};
@@ -90,11 +122,12 @@ void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats, s
     std::size_t next_trace = 0;
     std::vector<TraceSegment> path;
     std::uint64_t consecutive = 0;
+    DrawsAhead<Engine> ahead;
     for (std::uint64_t k = 0;; ++k) {
         if (o.count && packing.size() >= o.count) break;
         const bool tracing = next_trace < wanted.size() && wanted[next_trace] == packing.size();
         if (tracing) path.clear();
-        const Landing p = land(engine, o, k, tracing ? &path : nullptr);
+        const Landing p = land(engine, o, k, tracing ? &path : nullptr, ahead);
         ++stats.attempts;
         stats.events += p.events;
         if (o.box.has_lid() && p.c[up] + p.radius > o.box.height) {

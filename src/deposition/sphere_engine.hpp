@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "deposition/engine.hpp"
+#include "pourpack/contacts.hpp"
 #include "deposition/sphere_grid.hpp"
 #include "geometry/sphere_support.hpp"
 #include "geometry/vec3.hpp"
@@ -116,6 +117,15 @@ public:
     /// centre returned). Does not change the engine's state; `coins` gives
     /// the directions of roll-offs from exact balances.
     SpherePlacement drop(double r, double x0, double y0, SplitMix64& coins) const;
+    /// Prefetch hints for a drop to come at (x0, y0) (deposition.cpp calls
+    /// stage 0 two drops ahead and stage 1 one drop ahead, so that the cache
+    /// misses of its first scans overlap the drops before it). Reads only:
+    /// no effect on any result.
+    void prefetch(double r, double x0, double y0, int stage) const noexcept {
+        const double w = contact_radius(r, neck_) + rmax_ + rmax_;
+        grid_.prefetch_top(grid_.column_x(x0 - w), grid_.column_x(x0 + w), grid_.column_y(y0 - w),
+                           grid_.column_y(y0 + w), stage, spheres_.data(), sizeof(Sphere));
+    }
     /// Adds a sphere at rest (after an accepted drop).
     void insert(double x, double y, double z, double r);
     void reserve(std::size_t n);

@@ -161,6 +161,35 @@ public:
             for (std::int32_t id = first[k]; id >= 0; id = next[id]) f(id);
     }
 
+    /// Prefetch hints for a scan to come over columns [x0, x1] x [y0, y1]
+    /// and their top two occupied rows: stage 0 pulls in the cells' list
+    /// heads, stage 1 (run later, the heads in cache by then) the first
+    /// record of each list (`records`, `stride` bytes apart) and its link.
+    /// Reads and prefetches only: no effect on any result.
+    void prefetch_top(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, int stage,
+                      const void* records, std::size_t stride) const noexcept {
+        const std::int64_t top = top_row(x0, x1, y0, y1);
+        if (top < 0) return;
+        const char* const base = static_cast<const char*>(records);
+        const std::int32_t* const next = next_.data();
+        for (std::int64_t row = top; row >= std::max<std::int64_t>(0, top - 1); --row) {
+            const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
+            for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_) {
+                if (stage == 0) {
+                    __builtin_prefetch(line + x0);
+                    __builtin_prefetch(line + x1);
+                    continue;
+                }
+                for (std::int64_t cx = x0; cx <= x1; ++cx) {
+                    const std::int32_t id = line[cx];
+                    if (id < 0) continue;
+                    __builtin_prefetch(base + static_cast<std::size_t>(id) * stride);
+                    __builtin_prefetch(next + id);
+                }
+            }
+        }
+    }
+
     /// Periodic boxes: calls f(id, sx, sy) for every sphere in the unwrapped
     /// columns [x0, x1] x [y0, y1] of row `row`, with (sx, sy) the shift of
     /// the image seen there (k * period_x, l * period_y). A range wider than
