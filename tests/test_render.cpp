@@ -296,6 +296,36 @@ TEST(RenderPng, ContactsRunFromTheCentreToTheWall) {
     EXPECT_EQ(hex(with.at(l.px(25.0), l.py(20.0) + 4.0)), hex(kBackground));  // disc 0 has none
 }
 
+TEST(RenderPng, APeriodicBoxTilesAcrossItsSeamWithoutSideWalls) {
+    // Disc 0 crosses the seam x = 0 (centre 4, radius 10): its copy at 104
+    // fills the strip 94..100 on the right; disc 1 touches it across the
+    // seam (centre 90: the gap 100 - 90 + 4 = 14 < 20), so its contact runs
+    // to the right edge and again from the left edge.
+    Packing p;
+    p.box = {100.0, 60.0};
+    p.box.periodic = true;
+    p.push_back(4.0, 30.0, 10.0);
+    p.push_back(90.0, 30.0, 10.0);
+    const ContactGraph g(2, {{1, 0}});
+    RenderOptions o;
+    o.coloring = Coloring::Radius;
+    o.scale = 4.0;
+    const ImageLayout l = image_layout(p, o);
+    const std::vector<Colour> colours = disc_colours(p, g, Coloring::Radius);
+    const Png png(render_image(p, g, o, ImageFormat::Png));
+    ASSERT_TRUE(png.ok());
+    EXPECT_EQ(hex(png.at(l.px(97.0), l.py(35.0))), hex(colours[0]));  // the copy, inside the box
+    EXPECT_EQ(hex(png.at(l.px(100.0) + 0.5 * l.margin, l.py(35.0))), hex(kBackground));  // masked margin
+    EXPECT_EQ(hex(png.at(l.px(0.0) - 1.5 * l.ui, l.py(45.0))), hex(kBackground));  // no left wall
+    EXPECT_EQ(hex(png.at(l.px(50.0), l.py(0.0) + 1.5 * l.ui)), hex(kWallColour));  // the floor stays
+    // The contact: drawn near both edges on the line y = 30, not across the middle.
+    o.contacts = true;
+    const Png with(render_image(p, g, o, ImageFormat::Png));
+    EXPECT_NE(hex(with.at(l.px(99.0), l.py(30.0))), hex(png.at(l.px(99.0), l.py(30.0))));
+    EXPECT_NE(hex(with.at(l.px(1.0), l.py(30.0))), hex(png.at(l.px(1.0), l.py(30.0))));
+    EXPECT_EQ(hex(with.at(l.px(50.0), l.py(30.0))), hex(kBackground));
+}
+
 // ------------------------------------------------------------------ SVG, PDF
 
 TEST(RenderSvg, OneCircleElementPerDiscPlusTheWalls) {

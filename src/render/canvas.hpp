@@ -53,7 +53,10 @@ public:
 };
 
 /// The centre-to-centre segments of the contact layer, in pixels, passed one
-/// at a time to `emit(x0, y0, x1, y1)`: shared by both backends.
+/// at a time to `emit(x0, y0, x1, y1)`: shared by both backends. A pair
+/// across the seam of a periodic box is two segments, each from a centre to
+/// the other's image nearest it (they run out of the box; the scene masks
+/// the margins).
 template <class Emit>
 void for_each_contact_segment(const ContactLayer& c, Emit&& emit) {
     const std::size_t n = c.graph.discs();
@@ -66,6 +69,12 @@ void for_each_contact_segment(const ContactLayer& c, Emit&& emit) {
         if (e.row < n) {
             x1 = p.x[e.row];
             y1 = p.y[e.row];
+            const double dx = p.box.min_image(0, x1 - x);
+            if (dx != x1 - x) {
+                emit(l.px(x), l.py(y), l.px(x + dx), l.py(y1));
+                emit(l.px(x1), l.py(y1), l.px(x1 - dx), l.py(y));
+                continue;
+            }
         } else {
             switch (c.graph.wall_of_node(e.row)) {
                 case Wall::Floor: y1 = 0.0; break;
