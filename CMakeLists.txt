@@ -27,6 +27,7 @@ find_package(Threads REQUIRED)
 find_package(Boost REQUIRED)  # header-only: Boost.Math (Student t)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)  # .mat export (libmatio-dev)
 
 add_library(pourpack
   src/packing.cpp
@@ -55,11 +56,24 @@ add_library(pourpack
   src/io/npy.cpp
   src/io/trace_csv.cpp
   src/io/folder.cpp
+  src/io/output_folder.cpp
+  src/io/packing_writer.cpp
+  src/options/generate_options.cpp
+  src/io/foreign_particles.cpp
+  src/io/extxyz_reader.cpp
+  src/io/lammps_dump_reader.cpp
+  src/analysis/defects.cpp
+  src/io/export_common.cpp
+  src/io/export_mat.cpp
+  src/io/export_xyz.cpp
+  src/io/export_lammps.cpp
+  src/io/export_vtp.cpp
 )
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pourpack PUBLIC Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(pourpack PRIVATE PkgConfig::MATIO)
 target_link_libraries(pourpack PRIVATE Boost::headers)  # Boost.Math, header-only
 # Percolation (Newman-Ziff, clusters): its own folder and source list.
 include(src/percolation/sources.cmake)
@@ -74,21 +88,36 @@ target_link_libraries(pourpack_render PUBLIC pourpack PkgConfig::CAIRO)
 add_executable(pourpack_cli
   apps/pourpack/main.cpp
   apps/pourpack/options.cpp
-  apps/pourpack/output_folder.cpp
   apps/pourpack/cmd_generate.cpp
   apps/pourpack/cmd_validate.cpp
   apps/pourpack/cmd_analyze.cpp
   apps/pourpack/cmd_ensemble.cpp
   apps/pourpack/cmd_paper.cpp
   apps/pourpack/analysis_json.cpp
-  apps/pourpack/packing_folder.cpp
+  apps/pourpack/packing_input.cpp
   apps/pourpack/cmd_render.cpp
   apps/pourpack/cmd_plot.cpp
   apps/pourpack/cmd_percolate.cpp
+  apps/pourpack/cmd_export.cpp
 )
 set_target_properties(pourpack_cli PROPERTIES OUTPUT_NAME pourpack)
 target_include_directories(pourpack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/pourpack)
 target_link_libraries(pourpack_cli PRIVATE pourpack pourpack_render nlohmann_json::nlohmann_json CLI11::CLI11)
+# CLI11 (header-only) and nlohmann-json are parsed once for all the
+# program's files: most of each file's compile time.
+target_precompile_headers(pourpack_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
+
+# The Python module `pourpack` (pybind11, numpy): python/, docs/python.md.
+# Debian's interpreter by default: the first python3 on PATH may lack numpy.
+if(EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python 3 interpreter of the module and its tests")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development QUIET)
+find_package(pybind11 CONFIG QUIET)
+option(POURPACK_PYTHON "Build the Python module pourpack (needs pybind11 and Python 3)" ${pybind11_FOUND})
+if(POURPACK_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(POURPACK_TESTS)
   enable_testing()

@@ -268,7 +268,9 @@ void expect_refused(const std::string& args, const std::vector<std::string>& nee
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << args << ": " << r.err;
     for (const std::string& n : needles) EXPECT_NE(r.err.find(n), std::string::npos) << args << ": " << r.err;
     EXPECT_EQ(listing(dir), before) << args << ": nothing may be written into the folder";
-    if (!out.empty()) EXPECT_FALSE(fs::exists(out)) << args;
+    if (!out.empty()) {
+        EXPECT_FALSE(fs::exists(out)) << args;
+    }
 }
 
 }  // namespace

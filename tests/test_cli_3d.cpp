@@ -118,7 +118,7 @@ TEST(Cli3D, BadSphereInputExitsTwoNamingTheValue) {
                                                 {"--width 100 --mixture 1:1 --by volume", "volume"},
                                                 {"--dim 3 --width 3.9 --radius 1 --periodic", "3.9"},
                                                 {"--dim 3 --width 10 --depth 4 --radius 1 --periodic", "4"},
-                                                {"--dim 3 --width 10 --radius 1 --trace 3", "3"},
+                                                {"--dim 3 --width 10 --radius 1 --method step --trace 3", "exact"},
                                                 {"--dim 3 --width 10 --radius 1 --method step --periodic", "--periodic"},
                                                 {"--dim 3 --width 10 --radius 1 --method step --neck 0.1", "0.1"},
                                             },

@@ -79,14 +79,18 @@ TEST(Ensemble, CliFilesAreByteIdenticalForOneAndTwoThreads) {
     std::string outputs[2];
     for (int t = 1; t <= 2; ++t) {
         const auto dir = base / (t == 1 ? "t1" : "t2");
-        const std::string cmd = std::string(POURPACK_CLI) + " ensemble --runs 6 --threads " + std::to_string(t) +
-                                " --width 150 --height 150 --radius 2:5 --seed 4 --keep --quiet --out " + dir.string();
+        // Appended piece by piece: g++ 12 -O1 warns falsely (-Warray-bounds)
+        // on a chain of operator+ on temporaries.
+        std::string cmd = POURPACK_CLI;
+        cmd += " ensemble --runs 6 --threads " + std::to_string(t);
+        cmd += " --width 150 --height 150 --radius 2:5 --seed 4 --keep --quiet --out " + dir.string();
         const int raw = std::system(cmd.c_str());
         ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << cmd;
         outputs[t - 1] = slurp(dir / "runs.csv") + slurp(dir / "ensemble.json");
         EXPECT_TRUE(std::filesystem::exists(dir / "run-0006" / "contacts.mtx"));
         // A kept run is a packing folder like any other.
-        const std::string v = std::string(POURPACK_CLI) + " validate --quiet " + (dir / "run-0003").string();
+        std::string v = POURPACK_CLI;
+        v += " validate --quiet " + (dir / "run-0003").string();
         EXPECT_EQ(std::system(v.c_str()), 0);
     }
     EXPECT_EQ(outputs[0], outputs[1]);

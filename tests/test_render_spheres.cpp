@@ -1,7 +1,9 @@
 // Pictures of 3D packings (render/spheres.hpp): the perspective view (not
 // blank, shaded, nearer spheres over farther ones, fast on many spheres) and
 // slices (the cut circles' area and count, colours by height), the --slice
-// and --color parsers, and the errors.
+// and --color parsers, and the errors; the contact network and the recorded
+// paths on both (decoded pixels red where a segment or a path passes, not
+// without them; slices draw only the contacts of cut spheres).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,6 +25,7 @@
 #include "pourpack/render.hpp"
 #include "render/sphere_camera.hpp"
 #include "render/sphere_paint.hpp"
+#include "render/sphere_scene.hpp"
 #include "test_support.hpp"
 
 using namespace pourpack;
@@ -417,4 +420,185 @@ TEST(SphereErrors, BadInputsAreNamed) {
     RenderOptions coord;
     coord.coloring = Coloring::Coordination;
     expect_input_error([&] { render_spheres(p, &other, coord, SphereView{}, ImageFormat::Png); }, "contact graph");
+}
+
+// ------------------------------------------------------------ contacts and paths
+
+namespace {
+
+/// How red the reddest of the pixel at (x, y) and its 8 neighbours is: red
+/// minus the mean of green and blue. The network on plain spheres and the
+/// paths are red (about 150 and 170), the spheres, the box and the
+/// background are grey or bluish (0 or below): a line through (x, y)
+/// covers one of the pixels well, even antialiased and translucent.
+double redness(const Png& img, double x, double y) {
+    double best = -255.0;
+    for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+            const double px = x + dx, py = y + dy;
+            if (px < 0 || py < 0 || px >= img.width() || py >= img.height()) continue;
+            const Colour c = img.at(px, py);
+            const double r = (c >> 16) & 0xFF, g = (c >> 8) & 0xFF, b = c & 0xFF;
+            best = std::max(best, r - 0.5 * (g + b));
+        }
+    return best;
+}
+
+/// Two touching spheres of radius 2 on the floor of a 20 x 20 x 20 box, A at
+/// (8, 10, 2) and B at (12, 10, 2), and C on top of A at (8, 10, 6).
+Packing three_spheres() {
+    Packing p = empty_box(20.0, 20.0, 20.0);
+    p.push_back(8.0, 10.0, 2.0, 2.0);
+    p.push_back(12.0, 10.0, 2.0, 2.0);
+    p.push_back(8.0, 10.0, 6.0, 2.0);
+    return p;
+}
+
+RenderOptions plain() {
+    RenderOptions o;
+    o.legend = false;
+    return o;
+}
+
+}  // namespace
+
+TEST(SphereContacts, PerspectiveDrawsSegmentsCentreToCentreAndToTheFloor) {
+    const Packing p = three_spheres();
+    const ContactGraph g = ContactGraph::build(p, 1e-9);
+    ASSERT_EQ(g.edges().size(), 4u) << "A-B, A-C and the floor under A and B";
+    RenderOptions with = plain();
+    with.contacts = true;
+    const Png a(render_spheres(p, &g, plain(), SphereView{}, ImageFormat::Png));
+    const Png b(render_spheres(p, &g, with, SphereView{}, ImageFormat::Png));
+    ASSERT_TRUE(a.ok() && b.ok());
+    ASSERT_EQ(a.width(), b.width());
+    const auto l = rd::perspective_layout(p, plain(), SphereView{}.elevation, false);
+    auto pixel = [&](rd::Vec3 q) {
+        double x, y;
+        l.camera.project(q, x, y);
+        return std::pair{x, y};
+    };
+    // On the A-B and A-C segments and on B's floor contact (a quarter of the
+    // way from B down): the network's colour, which the picture without it
+    // does not have there.
+    for (const rd::Vec3 q : {rd::Vec3{9.0, 10.0, 2.0}, rd::Vec3{8.0, 10.0, 4.6}, rd::Vec3{12.0, 10.0, 1.5}}) {
+        const auto [x, y] = pixel(q);
+        EXPECT_GT(redness(b, x, y), 40.0) << q.x << ", " << q.y << ", " << q.z;
+        EXPECT_LT(redness(a, x, y), 10.0) << q.x << ", " << q.y << ", " << q.z;
+    }
+    // Off the network, on a sphere: faded towards the background.
+    const auto [x, y] = pixel({12.0, 10.0 - 1.0, 3.2});
+    EXPECT_LT(colour_distance(b.at(x, y), kBackground), colour_distance(a.at(x, y), kBackground) * 0.6)
+        << std::hex << a.at(x, y) << " -> " << b.at(x, y);
+    // Empty space above the pile stays empty.
+    const auto [ex, ey] = pixel({10.0, 10.0, 12.0});
+    EXPECT_EQ(b.at(ex, ey), kBackground);
+}
+
+TEST(SphereContacts, SliceDrawsTheContactsOfTheCutSpheresOnly) {
+    const Packing p = three_spheres();
+    const ContactGraph g = ContactGraph::build(p, 1e-9);
+    RenderOptions with = plain();
+    with.contacts = true;
+    {
+        // y = 10 cuts all three through their centres: A-B, A-C, both floor contacts.
+        const SphereView v = parse_slice("y=10");
+        const ImageLayout l = rd::slice_scene(p, with, v).layout;
+        const Png img(render_spheres(p, &g, with, v, ImageFormat::Png));
+        const Png none(render_spheres(p, &g, plain(), v, ImageFormat::Png));
+        ASSERT_TRUE(img.ok() && none.ok());
+        for (const auto& [u, w] : {std::pair{9.0, 2.0}, std::pair{11.0, 2.0}, std::pair{8.0, 4.5},
+                                   std::pair{8.0, 1.0}, std::pair{12.0, 0.5}}) {
+            EXPECT_GT(redness(img, l.px(u), l.py(w)), 40.0) << u << ", " << w;
+            EXPECT_LT(redness(none, l.px(u), l.py(w)), 10.0) << u << ", " << w;
+        }
+    }
+    {
+        // x = 11 cuts only B (|12 - 11| < 2): none of its contacts has a
+        // second cut sphere, only its floor contact is drawn.
+        const SphereView v = parse_slice("x=11");
+        const ImageLayout l = rd::slice_scene(p, with, v).layout;
+        const Png img(render_spheres(p, &g, with, v, ImageFormat::Png));
+        ASSERT_TRUE(img.ok());
+        EXPECT_GT(redness(img, l.px(10.0), l.py(1.0)), 40.0) << "B on the floor";
+        EXPECT_LT(redness(img, l.px(10.0), l.py(2.0 + 1.9)), 10.0) << "nothing to C";
+    }
+    {
+        // z = 3.9 cuts A and B near their tops (and C near its bottom): the
+        // A-B contact joins the two small circles across the gap; the floor
+        // is parallel to the plane, its contacts are not drawn.
+        const SphereView v = parse_slice("z=3.9");
+        const ImageLayout l = rd::slice_scene(p, with, v).layout;
+        const Png img(render_spheres(p, &g, with, v, ImageFormat::Png));
+        ASSERT_TRUE(img.ok());
+        EXPECT_GT(redness(img, l.px(10.0), l.py(10.0)), 40.0);
+    }
+}
+
+TEST(SphereTraces, PerspectiveDrawsThePathOverThePileAndRingsTheSphere) {
+    const Packing p = three_spheres();
+    // C's path: a fall at (8.3, 10) onto A... drawn as recorded: a fall from
+    // above everything to (8, 10, 9), then a meridian of radius 3 around
+    // (8, 10, 6) from the top down to (11, 10, 6), then a fall to (11, 10, 2)
+    // (a made-up path: the drawing follows the record).
+    DiscTrace t;
+    t.disc = 2;
+    t.dimension = 3;
+    TraceSegment f;
+    f.x0 = f.x1 = 8.0, f.y0 = f.y1 = 10.0, f.z0 = kInf, f.z1 = 9.0;
+    TraceSegment r;
+    r.kind = TraceSegment::Kind::Roll;
+    r.x0 = 8.0, r.y0 = 10.0, r.z0 = 9.0, r.x1 = 11.0, r.y1 = 10.0, r.z1 = 6.0;
+    r.pivot = 0;
+    r.cx = 8.0, r.cy = 10.0, r.cz = 6.0, r.radius = 3.0;
+    r.e1 = {0.0, 0.0, 1.0};
+    r.e2 = {1.0, 0.0, 0.0};
+    r.angle = std::numbers::pi / 2.0;
+    TraceSegment f2;
+    f2.x0 = f2.x1 = 11.0, f2.y0 = f2.y1 = 10.0, f2.z0 = 6.0, f2.z1 = 2.5;
+    t.segments = {f, r, f2};
+    RenderOptions traced = plain();
+    traced.traces = {t};
+    const Png a(render_spheres(p, nullptr, plain(), SphereView{}, ImageFormat::Png));
+    const Png b(render_spheres(p, nullptr, traced, SphereView{}, ImageFormat::Png));
+    ASSERT_TRUE(a.ok() && b.ok());
+    const auto l = rd::perspective_layout(p, plain(), SphereView{}.elevation, false);
+    const double s = std::sqrt(0.5);
+    for (const rd::Vec3 q : {rd::Vec3{8.0, 10.0, 15.0}, rd::Vec3{8.0 + 3.0 * s, 10.0, 6.0 + 3.0 * s},
+                             rd::Vec3{11.0, 10.0, 4.0}}) {
+        double x, y;
+        l.camera.project(q, x, y);
+        EXPECT_GT(redness(b, x, y), 40.0) << q.x << ", " << q.y << ", " << q.z;
+        EXPECT_LT(redness(a, x, y), 10.0) << q.x << ", " << q.y << ", " << q.z;
+    }
+    // The traced sphere (C, where it rests) is ringed.
+    double cx, cy;
+    const rd::Vec3 c{8.0, 10.0, 6.0};
+    l.camera.project(c, cx, cy);
+    const double rad = l.camera.focal * 2.0 / l.camera.depth(c);
+    EXPECT_GT(redness(b, cx - rad, cy), 40.0);
+    EXPECT_LT(redness(a, cx - rad, cy), 10.0);
+    // Bad paths are named.
+    RenderOptions flat = traced;
+    flat.traces[0].dimension = 2;
+    expect_input_error([&] { render_spheres(p, nullptr, flat, SphereView{}, ImageFormat::Png); }, "disc");
+    RenderOptions past = traced;
+    past.traces[0].disc = 3;
+    expect_input_error([&] { render_spheres(p, nullptr, past, SphereView{}, ImageFormat::Png); }, "sphere 4");
+    RenderOptions contacts = plain();
+    contacts.contacts = true;
+    expect_input_error([&] { render_spheres(p, nullptr, contacts, SphereView{}, ImageFormat::Png); }, "--contacts");
+
+    // A vertical slice shows the path from the side, a horizontal one from above.
+    const SphereView side = parse_slice("y=10");
+    const ImageLayout sl = rd::slice_scene(p, traced, side).layout;
+    const Png slice(render_spheres(p, nullptr, traced, side, ImageFormat::Png));
+    ASSERT_TRUE(slice.ok());
+    EXPECT_GT(redness(slice, sl.px(8.0), sl.py(15.0)), 40.0) << "the fall";
+    EXPECT_GT(redness(slice, sl.px(8.0 + 3.0 * s), sl.py(6.0 + 3.0 * s)), 40.0) << "the roll";
+    const SphereView top = parse_slice("z=3");
+    const ImageLayout tl = rd::slice_scene(p, traced, top).layout;
+    const Png above(render_spheres(p, nullptr, traced, top, ImageFormat::Png));
+    ASSERT_TRUE(above.ok());
+    EXPECT_GT(redness(above, tl.px(9.5), tl.py(10.0)), 40.0) << "the roll seen from above";
 }

@@ -22,6 +22,27 @@ nlohmann::json to_json(const CoordinationSummary& s) {
             {"min", s.min},     {"max", s.max},    {"histogram", histogram_json(s.histogram)}};
 }
 
+nlohmann::json to_json(const DefectReport& d, const LoadedFolder& in) {
+    auto id = [&](std::size_t i) -> std::uint64_t { return i < in.ids.size() ? in.ids[i] : i + 1; };
+    nlohmann::json j;
+    j["source"] = {{"file", in.particles_file}, {"format", in.format}, {"box_from", in.box_source}};
+    j["tolerance"] = d.tolerance;
+    j["overlapping_pairs"] = d.overlapping_pairs;
+    j["worst_overlap"] = d.worst_overlap;
+    j["worst_pair"] = d.overlapping_pairs ? nlohmann::json::array({id(d.worst_pair[0]), id(d.worst_pair[1])})
+                                          : nlohmann::json(nullptr);
+    j["coincident_pairs"] = d.coincident_pairs;
+    j["first_coincident_pair"] = d.coincident_pairs
+                                     ? nlohmann::json::array({id(d.first_coincident[0]), id(d.first_coincident[1])})
+                                     : nlohmann::json(nullptr);
+    j["outside"] = d.outside;
+    j["worst_outside"] = d.worst_outside;
+    j["worst_outside_particle"] = d.outside ? nlohmann::json(id(d.worst_outside_particle)) : nlohmann::json(nullptr);
+    j["worst_outside_wall"] = d.outside ? nlohmann::json(d.worst_outside_wall) : nlohmann::json(nullptr);
+    j["placement_order"] = false;
+    return j;
+}
+
 nlohmann::json to_json(const Estimate& e) {
     return {{"mean", e.mean}, {"std", e.std}, {"ci95", e.ci95}, {"count", e.count}};
 }

@@ -11,12 +11,13 @@
 namespace pourpack::cli {
 
 void add_analyze_options(CLI::App& cmd, AnalyzeArgs& a) {
-    cmd.add_option("dir", a.dir, "a packing folder (particles.csv, contacts.mtx, summary.json)")->required();
+    cmd.add_option("dir", a.dir,
+                   "a packing folder (particles.csv, contacts.mtx, summary.json), or a particle file (.csv, .npy, "
+                   ".xyz, LAMMPS .dump)")
+        ->required();
     cmd.add_option("--zone", a.zone, "boundary zone in units of Rmax (default: summary.json's, else 4)");
     cmd.add_option("--profile-bin", a.profile_bin, "profile bin width in units of Rmax (default 0.5)");
-    cmd.add_option("--width", a.width, "box width, for a packing without summary.json");
-    cmd.add_option("--height", a.height, "box height, for a packing without summary.json (default: open top)");
-    cmd.add_option("--eps", a.eps, "contact gap when contacts.mtx is missing (default 1e-6 * Rmin)");
+    add_packing_input_options(cmd, a.input);
     cmd.add_flag("--json", a.json, "print analysis.json to stdout instead of the table");
 }
 
@@ -28,17 +29,21 @@ int run_analyze(const AnalyzeArgs& a) {
     }
     options.profile_bin = parse_number(a.profile_bin, "--profile-bin");
     if (options.profile_bin <= 0) throw InputError("--profile-bin must be > 0, got " + a.profile_bin);
-    FolderLoadOptions load;
-    if (!a.width.empty()) load.width = parse_number(a.width, "--width");
-    if (!a.height.empty()) load.height = parse_number(a.height, "--height");
-    if (!a.eps.empty()) load.eps = parse_number(a.eps, "--eps");
-    const LoadedFolder loaded = load_folder(a.dir, load);
-    if (loaded.packing.size() == 0) throw InputError("'" + a.dir + "' holds no discs");
+    // What a packing from elsewhere has wrong comes first: on stdout before
+    // the table, on stderr when stdout is the JSON.
+    const LoadedInput in = load_input(a.dir, a.input, a.json ? stderr : stdout);
+    const LoadedFolder& loaded = in.loaded;
+    if (loaded.packing.size() == 0) throw InputError("'" + a.dir + "' holds no particles");
     if (a.zone.empty()) options.zone = loaded.summary.present ? loaded.summary.zone : 4.0;
     PackingAnalysis analysis(options);
     analysis.compute(loaded.packing, loaded.graph);
-    const nlohmann::json j = to_json(analysis.result());
-    io::write_text_file((std::filesystem::path(a.dir) / "analysis.json").string(), j.dump(2) + "\n");
+    nlohmann::json j = to_json(analysis.result());
+    if (in.defects) j["defects"] = to_json(*in.defects, loaded);
+    // A folder gets DIR/analysis.json; a bare file FILE.analysis.json beside it.
+    const std::filesystem::path target = std::filesystem::is_directory(a.dir)
+                                             ? std::filesystem::path(a.dir) / "analysis.json"
+                                             : std::filesystem::path(a.dir + ".analysis.json");
+    io::write_text_file(target.string(), j.dump(2) + "\n");
     if (a.json)
         std::printf("%s\n", j.dump(2).c_str());
     else

@@ -5,10 +5,10 @@
 #include "analysis_json.hpp"
 #include "commands.hpp"
 #include "output_folder.hpp"
-#include "packing_folder.hpp"
 #include "pourpack/ensemble.hpp"
-#include "pourpack/error.hpp"
+#include "pourpack/generate_options.hpp"
 #include "pourpack/io.hpp"
+#include "pourpack/packing_writer.hpp"
 
 namespace pourpack::cli {
 
@@ -20,14 +20,7 @@ void add_ensemble_options(CLI::App& cmd, EnsembleArgs& a) {
 }
 
 int run_ensemble(const EnsembleArgs& a) {
-    if (a.runs < 1) throw InputError("--runs must be >= 1, got " + std::to_string(a.runs));
-    const unsigned threads = checked_threads(a.threads);
-    EnsembleOptions options;
-    options.base = make_deposition_options(a.generate);
-    options.eps = contact_eps(a.generate, options.base.radii);
-    options.analysis.zone = zone(a.generate);
-    options.runs = static_cast<std::size_t>(a.runs);
-    options.threads = threads;
+    EnsembleOptions options = make_ensemble_options(a.generate, a.runs, a.threads);
     OutputFolder folder(a.generate.out);
     const std::filesystem::path out(a.generate.out);
     if (a.keep)
@@ -36,12 +29,10 @@ int run_ensemble(const EnsembleArgs& a) {
             char name[32];
             std::snprintf(name, sizeof name, "run-%04zu", run + 1);
             OutputFolder run_folder((out / name).string());
-            const bool dense = write_dense(a.generate, g);
-            std::vector<std::string> files = write_packing_files(run_folder, d.packing(), g, dense, a.generate.format);
-            nlohmann::json s = make_summary(a.generate, d.options(), d, g, options.eps, options.analysis.zone, dense);
-            files.emplace_back("summary.json");
-            s["files"] = files;
-            io::write_text_file(run_folder.file("summary.json"), s.dump(2) + "\n");
+            const PackingFiles run_files = packing_files(a.generate, g);
+            const PackingRun record = packing_run(d, a.generate.radii, options.eps, options.analysis.zone);
+            write_packing_folder(run_folder, d.packing(), g, packing_summary(d.packing(), g, record, run_files.dense),
+                                 run_files);
             run_folder.keep();
         };
     Progress progress(!a.generate.quiet);

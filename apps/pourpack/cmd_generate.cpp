@@ -3,12 +3,13 @@
 #include <chrono>
 #include <cstdio>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.hpp"
 #include "output_folder.hpp"
-#include "packing_folder.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
-#include "pourpack/io.hpp"
+#include "pourpack/packing_writer.hpp"
 
 namespace pourpack::cli {
 
@@ -64,27 +65,18 @@ int run_generate(const GenerateArgs& args) {
     const ContactGraph graph = ContactGraph::build(packing, eps, options.neck);
     const double contacts_s = seconds_since(t1);
 
-    const auto t2 = std::chrono::steady_clock::now();
-    const bool dense = write_dense(args, graph);
-    std::vector<std::string> files = write_packing_files(folder, packing, graph, dense, args.format);
-    nlohmann::json traced = nlohmann::json::array();
+    PackingFiles files = packing_files(args, graph);
     if (!options.trace.empty()) {
-        io::write_trace_csv(folder.file("trace.csv"), deposition.traces());
-        files.emplace_back("trace.csv");
-        for (const DiscTrace& t : deposition.traces()) traced.push_back(t.disc + 1);
+        files.traces = &deposition.traces();
         for (const std::uint64_t i : options.trace)
             if (i >= packing.size())
                 std::fprintf(stderr, "pourpack: --trace: disc %llu was not placed (%zu discs), not traced\n",
                              static_cast<unsigned long long>(i + 1), packing.size());
     }
-    const double write_s = seconds_since(t2);
-
-    nlohmann::json s = make_summary(args, options, deposition, graph, eps, zone_width, dense);
-    if (!options.trace.empty()) s["traced"] = traced;
-    files.emplace_back("summary.json");
-    s["files"] = files;
-    s["timings"] = {{"deposition_s", deposition_s}, {"contacts_s", contacts_s}, {"write_s", write_s}};
-    io::write_text_file(folder.file("summary.json"), s.dump(2) + "\n");
+    nlohmann::json s = nlohmann::json::parse(
+        packing_summary(packing, graph, packing_run(deposition, args.radii, eps, zone_width), files.dense));
+    s["timings"] = {{"deposition_s", deposition_s}, {"contacts_s", contacts_s}};  // write_packing_folder adds write_s
+    write_packing_folder(folder, packing, graph, s.dump(), files);
     folder.keep();
 
     if (!args.quiet)

@@ -28,9 +28,11 @@ namespace fs = std::filesystem;
 
 void add_percolate_options(CLI::App& cmd, PercolateArgs& a) {
     cmd.add_option("input", a.input,
-                   "output folder of `pourpack generate` (CSV or npy, 2D or 3D), or a .mtx file (walls = last 4 nodes, "
-                   "6 in 3D)")
+                   "output folder of `pourpack generate` (CSV or npy, 2D or 3D), a .mtx file (walls = last 4 nodes, "
+                   "6 in 3D), or a packing from elsewhere (a folder without summary.json, or a particle file: .csv, "
+                   ".npy, .xyz, LAMMPS .dump; contacts from the geometry)")
         ->required();
+    add_packing_input_options(cmd, a.packing);
     auto* site = cmd.add_flag("--site", a.site, "site percolation: discs occupied in random order (default)");
     auto* bond = cmd.add_flag("--bond", a.bond, "bond percolation: contacts added in random order");
     site->excludes(bond);
@@ -119,14 +121,16 @@ Input load_input(const PercolateArgs& a) {
     Input in;
     std::error_code ec;
     const fs::path path(a.input);
-    if (fs::is_directory(path, ec)) {
+    const bool mtx = path.extension() == ".mtx";
+    if (fs::is_directory(path, ec) || (!mtx && fs::exists(path, ec))) {
         if (!a.particles.empty())
-            throw InputError("--particles: only for a bare .mtx input; '" + a.input + "' is a folder");
-        in.kind = "folder";
-        in.folder = path;
-        // CSV or npy; the contacts from the folder's file, else from the
-        // geometry with the run's gap and neck.
-        LoadedFolder folder = load_folder(a.input);
+            throw InputError("--particles: only for a bare .mtx input; '" + a.input + "' is " +
+                             (fs::is_directory(path, ec) ? "a folder" : "a particle file"));
+        in.kind = fs::is_directory(path, ec) ? "folder" : "particles";
+        in.folder = in.kind == "folder" ? path : path.parent_path().empty() ? fs::path(".") : path.parent_path();
+        // A folder (CSV or npy; the contacts from its file, else from the
+        // geometry with the run's gap and neck) or a particle file.
+        LoadedFolder folder = load_input(a.input, a.packing, stderr).loaded;
         in.graph = std::move(folder.graph);
         in.packing = std::move(folder.packing);
         if (folder.summary.present) {

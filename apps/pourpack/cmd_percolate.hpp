@@ -6,10 +6,13 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "packing_input.hpp"
+
 namespace pourpack::cli {
 
 struct PercolateArgs {
-    std::string input;            // output folder or .mtx file
+    std::string input;            // output folder, .mtx file, or particle file
+    PackingInputArgs packing;     // a packing from elsewhere: box, dimension, frame, eps
     bool site = false;            // default mode
     bool bond = false;
     std::string runs = "100";

@@ -248,10 +248,11 @@ EnsembleResult ensemble_from_json(const json& doc, const std::string& file) {
 /// The analysis of a packing folder: its analysis.json when `pourpack
 /// analyze` wrote one, else computed here (with the run's boundary zone) and
 /// not written.
-AnalysisResult folder_analysis(const fs::path& dir) {
+AnalysisResult folder_analysis(const fs::path& dir, const PlotArgs& a) {
     const fs::path file = dir / "analysis.json";
-    if (fs::exists(file)) return analysis_from_json(read_json(file), file.string());
-    const LoadedFolder in = load_folder(dir.string());
+    if (fs::is_directory(dir) && fs::exists(file)) return analysis_from_json(read_json(file), file.string());
+    const LoadedInput input = load_input(dir.string(), a.input, stderr, a.quiet);
+    const LoadedFolder& in = input.loaded;
     AnalysisOptions options;
     options.zone = in.summary.zone;
     PackingAnalysis analysis(options);
@@ -261,9 +262,10 @@ AnalysisResult folder_analysis(const fs::path& dir) {
 
 /// The radii of a packing folder, or pooled over the run-* folders of an
 /// ensemble kept with --keep.
-render::Figure radius_plot(const fs::path& dir, bool ensemble, int bins) {
+render::Figure radius_plot(const fs::path& dir, bool ensemble, int bins, const PlotArgs& a) {
     if (!ensemble) {
-        const LoadedFolder in = load_folder(dir.string());
+        const LoadedInput input = load_input(dir.string(), a.input, stderr, a.quiet);
+        const LoadedFolder& in = input.loaded;
         const json summary = in.summary.present ? json::parse(in.summary.json) : json();
         const auto requested = requested_distribution(summary);
         return render::radius_figure(in.packing.r, requested.get(), description_of(summary), bins);
@@ -289,9 +291,10 @@ render::Figure radius_plot(const fs::path& dir, bool ensemble, int bins) {
 
 void add_plot_options(CLI::App& cmd, PlotArgs& a) {
     cmd.add_option("dir", a.dir,
-                   "a packing folder (its analysis.json if there, else analysed here) or an ensemble folder "
-                   "(ensemble.json)")
+                   "a packing folder (its analysis.json if there, else analysed here), an ensemble folder "
+                   "(ensemble.json), or a particle file (.csv, .npy, .xyz, LAMMPS .dump)")
         ->required();
+    add_packing_input_options(cmd, a.input);
     cmd.add_option("--what", a.what, "coordination|profile|radius (default coordination)");
     cmd.add_option("--out", a.out, "FILE.png|.svg|.pdf")->required();
     cmd.add_option("--width-px", a.width_px, "plot width in pixels (default 900; the height follows)");
@@ -311,17 +314,17 @@ int run_plot(const PlotArgs& a) {
         bins = static_cast<int>(b);
     }
     const fs::path dir(a.dir);
-    if (!fs::is_directory(dir)) throw InputError("plot: '" + a.dir + "' is not a folder");
-    const bool ensemble = fs::exists(dir / "ensemble.json");
+    if (!fs::exists(dir)) throw InputError("plot: '" + a.dir + "' is neither a folder nor a file");
+    const bool ensemble = fs::is_directory(dir) && fs::exists(dir / "ensemble.json");
     render::Figure figure;
     if (kind == render::PlotKind::Radius) {
-        figure = radius_plot(dir, ensemble, bins);
+        figure = radius_plot(dir, ensemble, bins, a);
     } else if (ensemble) {
         const fs::path file = dir / "ensemble.json";
         const EnsembleResult e = ensemble_from_json(read_json(file), file.string());
         figure = kind == render::PlotKind::Coordination ? render::coordination_figure(e) : render::profile_figure(e);
     } else {
-        const AnalysisResult analysis = folder_analysis(dir);
+        const AnalysisResult analysis = folder_analysis(dir, a);
         figure = kind == render::PlotKind::Coordination ? render::coordination_figure(analysis)
                                                         : render::profile_figure(analysis);
     }

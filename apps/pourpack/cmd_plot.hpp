@@ -8,10 +8,13 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "packing_input.hpp"
+
 namespace pourpack::cli {
 
 struct PlotArgs {
     std::string dir;
+    PackingInputArgs input;  // a packing from elsewhere
     std::string out;
     std::string what = "coordination";
     std::string width_px = "900";

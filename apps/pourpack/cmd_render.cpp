@@ -21,7 +21,11 @@ namespace fs = std::filesystem;
 namespace pourpack::cli {
 
 void add_render_options(CLI::App& cmd, RenderArgs& a) {
-    cmd.add_option("dir", a.dir, "a packing folder (particles.csv or .npy, contacts.mtx or .npy, summary.json)")->required();
+    cmd.add_option("dir", a.dir,
+                   "a packing folder (particles.csv or .npy, contacts.mtx or .npy, summary.json), or a particle file "
+                   "(.csv, .npy, .xyz, LAMMPS .dump)")
+        ->required();
+    add_packing_input_options(cmd, a.input);
     cmd.add_option("--out", a.out, "picture FILE.png|.svg|.pdf; with --frames, a folder")->required();
     cmd.add_option("--color", a.color, "none|radius|coordination|order|cluster, 3D also height (default none)");
     cmd.add_option("--slice", a.slice,
@@ -68,13 +72,12 @@ int run_render(const RenderArgs& a) {
 
     // The contacts from contacts.mtx / contacts.npy, else from the geometry
     // with the run's gap and neck.
-    const LoadedFolder in = load_folder(a.dir);
+    const LoadedInput input = load_input(a.dir, a.input, stderr, a.quiet);
+    const LoadedFolder& in = input.loaded;
     const bool spheres = in.packing.dimension() == 3;
     render::SphereView view;
     if (spheres) {
         if (frames > 0) throw InputError("--frames: snapshots of the filling are 2D only, '" + a.dir + "' holds spheres");
-        if (!a.trace.empty()) throw InputError("--trace: paths are 2D only, '" + a.dir + "' holds spheres");
-        if (a.contacts) throw InputError("--contacts: the contact network is drawn in 2D only, '" + a.dir + "' holds spheres");
         if (!a.slice.empty()) view = render::parse_slice(a.slice);
         render::parse_sphere_coloring(a.color, options, view);
     } else {

@@ -6,10 +6,13 @@
 #include <CLI/CLI.hpp>
 #include <string>
 
+#include "packing_input.hpp"
+
 namespace pourpack::cli {
 
 struct RenderArgs {
     std::string dir;
+    PackingInputArgs input;  // a packing from elsewhere
     std::string out;
     std::string color = "none";
     bool contacts = false;

@@ -10,13 +10,18 @@
 namespace pourpack::cli {
 
 void add_validate_options(CLI::App& cmd, ValidateArgs& a) {
-    cmd.add_option("dir", a.dir, "output folder of `pourpack generate`")->required();
+    cmd.add_option("dir", a.dir,
+                   "output folder of `pourpack generate`, or a packing from elsewhere (a folder without "
+                   "summary.json, or a particle file: .csv, .npy, .xyz, LAMMPS .dump)")
+        ->required();
+    add_packing_input_options(cmd, a.input);
     cmd.add_flag("--quiet", a.quiet, "print only failures");
 }
 
 int run_validate(const ValidateArgs& a) {
-    const LoadedFolder loaded = load_folder(a.dir);
-    if (!loaded.contacts_from_file)
+    const LoadedInput in = load_input(a.dir, a.input, stdout);
+    const LoadedFolder& loaded = in.loaded;
+    if (!loaded.contacts_from_file && !loaded.foreign)
         throw InputError("validate: '" + a.dir + "' has neither contacts.mtx nor contacts.npy");
     const Packing& packing = loaded.packing;
     const ContactGraph& matrix = loaded.graph;
@@ -24,9 +29,13 @@ int run_validate(const ValidateArgs& a) {
     ValidationOptions options;
     options.eps = loaded.eps;
     options.neck = loaded.neck;
+    // A packing from elsewhere has no placement order (stability is not
+    // checked) and perhaps no contact file (nor is the matrix then).
+    options.placement_order = !loaded.foreign;
+    options.matrix_from_file = loaded.contacts_from_file;
     RadiusDistribution radii = RadiusDistribution::mono(1.0);
     bool have_radii = false;
-    try {
+    if (loaded.summary.present) try {
         const auto doc = nlohmann::json::parse(loaded.summary.json);
         const auto& par = doc.at("parameters");
         radii = make_distribution(distribution_args_from_json(par.at("distribution")));
@@ -44,9 +53,15 @@ int run_validate(const ValidateArgs& a) {
         std::printf("radii: not checked (%s)\n", e.what());
     }
     if (have_radii) options.radii = &radii;
+    std::string radii_not_checked;
+    if (!loaded.summary.present) radii_not_checked = "no summary.json: no size distribution";
 
     const ValidationReport report = validate(packing, matrix, options);
     for (const auto& check : report.checks) {
+        if (!check.not_checked.empty()) {
+            if (!a.quiet) std::printf("--    %s: not checked (%s)\n", check.name.c_str(), check.not_checked.c_str());
+            continue;
+        }
         if (check.failures == 0) {
             if (!a.quiet) std::printf("ok    %s\n", check.name.c_str());
             continue;
@@ -54,10 +69,12 @@ int run_validate(const ValidateArgs& a) {
         std::printf("FAIL  %s: %zu failures\n", check.name.c_str(), check.failures);
         for (const auto& ex : check.examples) std::printf("      %s\n", ex.c_str());
     }
+    if (!radii_not_checked.empty() && !a.quiet) std::printf("--    radii: not checked (%s)\n", radii_not_checked.c_str());
     const bool ok = report.ok();
     if (!a.quiet || !ok)
-        std::printf("%s: %zu %s, %zu contacts: %s\n", a.dir.c_str(), packing.size(),
-                    packing.dimension() == 3 ? "spheres" : "discs", matrix.edges().size(), ok ? "valid" : "INVALID");
+        std::printf("%s: %zu %s, %zu contacts: %s%s\n", a.dir.c_str(), packing.size(),
+                    packing.dimension() == 3 ? "spheres" : "discs", matrix.edges().size(), ok ? "valid" : "INVALID",
+                    loaded.foreign && ok ? " (the checks that apply to a packing from elsewhere)" : "");
     return ok ? 0 : 1;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "options.hpp"
+#include "packing_input.hpp"
 
 namespace pourpack::cli {
 
@@ -13,6 +14,7 @@ int run_generate(const GenerateArgs& args);
 
 struct ValidateArgs {
     std::string dir;
+    PackingInputArgs input;  // a packing from elsewhere
     bool quiet = false;
 };
 void add_validate_options(CLI::App& cmd, ValidateArgs& args);
@@ -22,8 +24,7 @@ struct AnalyzeArgs {
     std::string dir;
     std::string zone;  // default: the summary's, else 4
     std::string profile_bin = "0.5";
-    std::string width, height;  // for a packing without summary.json
-    std::string eps;            // contacts from geometry when there is no contacts.mtx
+    PackingInputArgs input;  // a packing from elsewhere: box, dimension, frame, eps
     bool json = false;
 };
 void add_analyze_options(CLI::App& cmd, AnalyzeArgs& args);

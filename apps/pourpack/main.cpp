@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "cmd_export.hpp"
 #include "cmd_percolate.hpp"
 #include "cmd_plot.hpp"
 #include "cmd_render.hpp"
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     RenderArgs render;
     PlotArgs plot;
     PercolateArgs percolate;
+    ExportArgs export_args;
     add("generate", "pour discs into a box and write the packing and its contacts", generate, add_generate_options,
         run_generate);
     add("validate", "check every invariant of a packing folder (exit 0 when all hold)", validate, add_validate_options,
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
     add("percolate",
         "site/bond percolation on a contact network (Newman-Ziff): thresholds, curves, clusters, fractal dimension",
         percolate, add_percolate_options, run_percolate);
+    add("export", "write a packing folder as MATLAB .mat, extended XYZ (OVITO), a LAMMPS data file or VTK .vtp (ParaView)",
+        export_args, add_export_options, run_export);
 
     try {
         app.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "pourpack/contacts.hpp"
 #include "pourpack/container.hpp"
@@ -54,6 +55,10 @@ struct FolderLoadOptions {
     std::optional<double> eps, neck;
     /// Find the contacts from the geometry even when the folder has a file.
     bool contacts_from_geometry = false;
+    /// A particle file's dimension (2 or 3; default: from the file) and the
+    /// frame read from it (1 = the first), for load_packing.
+    std::optional<int> dimension;
+    std::uint64_t frame = 1;
 };
 
 struct LoadedFolder {
@@ -65,6 +70,13 @@ struct LoadedFolder {
     double neck = 0.0;
     std::string particles_file;  ///< the file the particles came from
     std::string contacts_file;   ///< the contact file, empty if from geometry
+    /// A packing from elsewhere: a folder without summary.json, or a bare
+    /// particle file. Its order is not a placement order.
+    bool foreign = false;
+    std::string format = "CSV";  ///< the particle file's format (io::format_name)
+    std::string box_source;      ///< "summary.json", "--width/--height", "Lattice", "BOX BOUNDS", ...
+    /// The particle file's ids, in the packing's order; empty: 1..n.
+    std::vector<std::uint64_t> ids;
 };
 
 /// Reads folder `dir`. A folder without summary.json is an incomplete run
@@ -73,5 +85,15 @@ struct LoadedFolder {
 /// InputError (naming the file and the value) on anything missing, malformed
 /// or inconsistent.
 LoadedFolder load_folder(const std::string& dir, const FolderLoadOptions& options = {});
+
+/// The one entry point of every reading command: a folder (load_folder), or
+/// a bare particle file of any format that io::particle_file_format knows
+/// (.csv, .npy, extended .xyz, LAMMPS .dump; foreign.hpp). A file's box
+/// comes from the options (each side given replaces the file's), else from
+/// the file (Lattice and Origin, BOX BOUNDS; shifted to start at 0, particles
+/// wrapped into a periodic box), else InputError asking for --width and
+/// --height; its contacts are found from the geometry. The particles are
+/// checked as load_folder checks them.
+LoadedFolder load_packing(const std::string& path, const FolderLoadOptions& options = {});
 
 }  // namespace pourpack

@@ -18,6 +18,8 @@
 //            within eps (no side walls when periodic), of a graph of the
 //            packing's dimension;
 //   radii    (with a distribution) the radii follow it.
+// Without a placement order (a packing from elsewhere) "stable" is not
+// checked, and "matrix" is not when the contacts were found from the geometry.
 #pragma once
 
 #include <cstddef>
@@ -53,6 +55,13 @@ struct ValidationOptions {
     bool draws_known = false;
     std::uint64_t seed = 0;
     std::uint64_t attempts = 0;
+    /// The particles are in their placement order (a packing of pourpack's).
+    /// A packing from elsewhere has none: "stable" is then reported as not
+    /// checked rather than failed.
+    bool placement_order = true;
+    /// The matrix was read from a file. Contacts found from the geometry
+    /// would agree with it by construction: "matrix" is then not checked.
+    bool matrix_from_file = true;
 };
 
 struct ValidationReport {
@@ -60,6 +69,7 @@ struct ValidationReport {
         std::string name;     ///< e.g. "inside", "overlap", "stable", "matrix", "radii"
         std::size_t failures = 0;
         std::vector<std::string> examples;  ///< first few failures, human-readable
+        std::string not_checked;  ///< non-empty: the check did not apply, and why
     };
     std::vector<Check> checks;
 

@@ -430,7 +430,10 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
     std::vector<Overlap>().swap(overlaps);
 
     // ---------------------------------------------------------- stability
-    {
+    if (!options.placement_order) {
+        stable.get().not_checked = "no placement order";
+        std::vector<Support>().swap(supports);
+    } else {
         // Group the supports by particle (a counting sort: O(n)).
         std::vector<std::size_t> start(n + 1, 0);
         for (const Support& s : supports) ++start[s.disc + 1];
@@ -495,7 +498,9 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
         }
         return NAN;
     };
-    if (matrix.discs() != n || matrix.dimension() != D) {
+    if (!options.matrix_from_file) {
+        contacts.get().not_checked = "no contact file: the contacts are found from the geometry";
+    } else if (matrix.discs() != n || matrix.dimension() != D) {
         contacts.fail([&] {
             const auto walls = static_cast<std::size_t>(box.wall_count());
             return "the matrix has " + std::to_string(matrix.nodes()) + " nodes, the packing needs " +

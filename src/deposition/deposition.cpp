@@ -89,7 +89,7 @@ Landing land(const Engine& engine, const DepositionOptions& o, std::uint64_t k, 
              DrawsAhead<Engine>& ahead) {
     if constexpr (std::is_same_v<Engine, detail::SphereEngine>) {
         detail::SphereDraw& d = ahead.prefetch(engine, o, k);
-        const detail::SpherePlacement p = engine.drop(d.radius, d.x0, d.y0, d.stream);
+        const detail::SpherePlacement p = engine.drop(d.radius, d.x0, d.y0, d.stream, path);
         return {{p.x, p.y, p.z}, d.radius, p.locked, p.events, p.balances};
     } else if constexpr (kSphereEngine<Engine>) {
         detail::SphereDraw d = detail::draw_sphere_attempt(o, k);
@@ -139,7 +139,7 @@ void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats, s
         if (p.locked) ++stats.locked;
         stats.balances += p.balances;
         if (tracing) {
-            traces.push_back({packing.size(), path});
+            traces.push_back({packing.size(), path, o.box.dimension});
             ++next_trace;
         }
         if constexpr (kSphereEngine<Engine>) {
@@ -189,11 +189,9 @@ void check_options(const DepositionOptions& o) {
         throw InputError("a neck (set overlap) needs the exact method, got neck " + num(o.neck) + " with the stepped one");
     if (o.max_failures == 0) throw InputError("max-failures must be at least 1, got 0");
     if (!o.trace.empty() && o.method != Method::Exact)
-        throw InputError("tracing a disc's path needs the exact method, got trace of disc " +
+        throw InputError(std::string("tracing a ") + (spheres ? "sphere" : "disc") +
+                         "'s path needs the exact method, got trace of " + (spheres ? "sphere " : "disc ") +
                          std::to_string(o.trace.front() + 1) + " with the stepped one");
-    if (!o.trace.empty() && spheres)
-        throw InputError("tracing a path (--trace) is not available for spheres yet, got trace of sphere " +
-                         std::to_string(o.trace.front() + 1));
     if (o.box.periodic && o.method != Method::Exact)
         throw InputError("periodic boundaries need the exact method, got --method step with --periodic");
     if (std::isnan(o.dy) || o.dy < 0.0 || std::isinf(o.dy)) throw InputError("dy must be > 0, got " + num(o.dy));

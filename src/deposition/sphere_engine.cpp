@@ -325,7 +325,8 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
             const Sphere& q = s[batch.id[k]];
             double qx = q.x, qy = q.y;
             if constexpr (Periodic) qx += batch.sx[k], qy += batch.sy[k];
-            const bool outside = (std::abs(qx - mx) > hx) | (std::abs(qy - my) > hy) | (std::abs(q.z - mz) > hz);
+            // int, not bool: | on purpose (no branches), as clang wants it spelt.
+            const int outside = int(std::abs(qx - mx) > hx) | int(std::abs(qy - my) > hy) | int(std::abs(q.z - mz) > hz);
             kept[m] = batch.id[k];
             kept_x[m] = qx;
             kept_y[m] = qy;
@@ -535,12 +536,18 @@ SphereEngine::Motion SphereEngine::roll_off(const Contacts& cs, Vec3 w) const {
     return m;
 }
 
-SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& coins) const {
-    return box_.periodic ? drop_in<true>(r, x0, y0, coins) : drop_in<false>(r, x0, y0, coins);
+SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& coins,
+                                   std::vector<TraceSegment>* trace) const {
+    if (trace)
+        return box_.periodic ? drop_in<true, true>(r, x0, y0, coins, trace)
+                             : drop_in<false, true>(r, x0, y0, coins, trace);
+    return box_.periodic ? drop_in<true, false>(r, x0, y0, coins, nullptr)
+                         : drop_in<false, false>(r, x0, y0, coins, nullptr);
 }
 
-template <bool Periodic>
-SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64& coins) const {
+template <bool Periodic, bool Trace>
+SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64& coins,
+                                      [[maybe_unused]] std::vector<TraceSegment>* trace) const {
     if constexpr (Periodic) x0 = wrap_into(x0, box_.width), y0 = wrap_into(y0, box_.depth);
     const double rho = contact_radius(r, neck_);
     SpherePlacement out{x0, y0, r, false, 0, 0};
@@ -554,11 +561,21 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         out.locked = locked;
         return out;
     };
+    // Tracing: whether the motion to come leaves an exact balance.
+    [[maybe_unused]] bool rolls_off = false;
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
         out.events = segment;
         Near near;
         if (m.kind == Motion::Fall) {
             const FallHit hit = fall<Periodic>(p, r, rho, near);
+            if constexpr (Trace) {
+                TraceSegment s;
+                s.x0 = s.x1 = p.x;
+                s.y0 = s.y1 = p.y;
+                s.z0 = p.z;
+                s.z1 = hit.z;
+                trace->push_back(s);
+            }
             p.z = hit.z;
             if (hit.id < 0) return finish(false);
         } else {
@@ -574,6 +591,25 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
                 }
                 return finish(true);
             }
+            if constexpr (Trace) {
+                // The arc in the frame of its start (periodic: the supports'
+                // images nearest it), ending where the centre is put.
+                const Vec3 q = arc.at(end.t);
+                TraceSegment s;
+                s.kind = TraceSegment::Kind::Roll;
+                s.x0 = p.x, s.y0 = p.y, s.z0 = p.z;
+                s.x1 = q.x, s.y1 = q.y, s.z1 = end.kind == ArcEnd::Floor ? r : q.z;
+                s.pivot = m.a;
+                s.support2 = m.kind == Motion::Circle ? m.b : -1;
+                s.cx = arc.C.x, s.cy = arc.C.y, s.cz = arc.C.z;
+                s.radius = arc.rad;
+                s.e1 = {arc.e1.x, arc.e1.y, arc.e1.z};
+                s.e2 = {arc.e2.x, arc.e2.y, arc.e2.z};
+                s.angle = 2.0 * std::atan(end.t);
+                s.balance = rolls_off;
+                trace->push_back(s);
+                rolls_off = false;
+            }
             p = arc.at(end.t);
             if constexpr (Periodic) p.x = wrap_into(p.x, box_.width), p.y = wrap_into(p.y, box_.depth);
             if (end.kind == ArcEnd::Floor) {
@@ -585,7 +621,9 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         }
         contacts_at<Periodic>(p, r, rho, near, cs);
         if (cs.floor) return finish(false);
+        [[maybe_unused]] const std::uint32_t balances = out.balances;
         m = decide(cs, coins, out.balances);
+        if constexpr (Trace) rolls_off = out.balances != balances;
         if (m.kind == Motion::Rest) return finish(false);
         if (m.kind == Motion::Locked) return finish(true);
     }

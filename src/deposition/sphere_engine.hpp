@@ -44,6 +44,7 @@
 #include "geometry/sphere_support.hpp"
 #include "geometry/vec3.hpp"
 #include "memory/huge_pages.hpp"
+#include "pourpack/trace.hpp"
 
 namespace pourpack::detail {
 
@@ -115,8 +116,11 @@ public:
     /// Where a sphere of radius r dropped at (x0, y0) from above everything
     /// comes to rest (periodic box: x0, y0 in [0, L) x [0, W), and so is the
     /// centre returned). Does not change the engine's state; `coins` gives
-    /// the directions of roll-offs from exact balances.
-    SpherePlacement drop(double r, double x0, double y0, SplitMix64& coins) const;
+    /// the directions of roll-offs from exact balances. With `trace`, its
+    /// path is appended there segment by segment (trace.hpp): each fall, and
+    /// each roll as the arc it followed.
+    SpherePlacement drop(double r, double x0, double y0, SplitMix64& coins,
+                         std::vector<TraceSegment>* trace = nullptr) const;
     /// Prefetch hints for a drop to come at (x0, y0) (deposition.cpp calls
     /// stage 0 two drops ahead and stage 1 one drop ahead, so that the cache
     /// misses of its first scans overlap the drops before it). Reads only:
@@ -214,8 +218,11 @@ private:
         double z;
     };
 
-    template <bool Periodic>
-    SpherePlacement drop_in(double r, double x0, double y0, SplitMix64& coins) const;
+    // The drop, compiled once without tracing (the deposition's hot loop) and
+    // once with it, each for walled and for periodic sides.
+    template <bool Periodic, bool Trace>
+    SpherePlacement drop_in(double r, double x0, double y0, SplitMix64& coins,
+                            std::vector<TraceSegment>* trace) const;
     template <bool Periodic>
     FallHit fall(Vec3 p, double r, double rho, Near& near) const;
     template <bool Periodic>

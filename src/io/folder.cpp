@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "pourpack/error.hpp"
+#include "pourpack/foreign.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/npy.hpp"
 
@@ -111,6 +112,83 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
     return s;
 }
 
+namespace {
+
+std::string box_text(const Container& box) {
+    return num(box.width) + (box.dimension == 3 ? " x " + num(box.depth) : std::string()) + " x " +
+           (box.has_lid() ? num(box.height) : std::string("open top"));
+}
+
+/// What every loaded packing goes through once its particles and box are
+/// known: the particles checked against the box, eps and neck settled, and
+/// the contacts read from `contact_dir`'s file (when not empty) or found from
+/// the geometry.
+void finish(LoadedFolder& out, const FolderLoadOptions& options, const fs::path* contact_dir) {
+    std::error_code ec;
+    const Packing& p = out.packing;
+    const Container& box = p.box;
+    const int up = box.dimension - 1;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        // The readers refuse non-finite values and radii <= 0; a particle
+        // that does not even reach into the box means the box is wrong.
+        double c[3];
+        p.centre(i, c);
+        const double r = p.r[i];
+        // The particle as the messages name it (formatted only for one).
+        auto particle = [&] {
+            std::string at = "(";
+            at += num(c[0]);
+            for (int a = 1; a <= up; ++a) at += ", " + num(c[a]);
+            const std::uint64_t id = out.ids.empty() ? i + 1 : out.ids[i];
+            return out.particles_file + ": particle " + std::to_string(id) + " at " + at + ") of radius " + num(r);
+        };
+        for (int a = 0; a <= up; ++a)
+            if (!std::isfinite(c[a] + r) || !std::isfinite(c[a] - r))
+                throw InputError(particle() + " reaches beyond the largest number");
+        bool outside = false;
+        for (int a = 0; a <= up; ++a)
+            outside = outside || c[a] + r < 0.0 || ((a < up || box.has_lid()) && c[a] - r > box.extent(a));
+        if (outside)
+            throw InputError(particle() + " lies wholly outside the box " + box_text(box) +
+                             (out.foreign ? " (" + out.box_source + ")" : std::string()));
+    }
+
+    out.eps = options.eps ? *options.eps
+              : out.summary.present ? out.summary.eps
+                                    : 1e-6 * p.min_radius();
+    out.neck = options.neck ? *options.neck : out.summary.neck;
+    if (!std::isfinite(out.eps) || out.eps < 0.0) throw InputError("eps must be a finite number >= 0, got " + num(out.eps));
+    if (!std::isfinite(out.neck) || out.neck < 0.0 || (p.size() && out.neck >= p.min_radius()))
+        throw InputError("neck must be >= 0 and below the smallest radius " + num(p.min_radius()) + ", got " +
+                         num(out.neck));
+
+    if (contact_dir != nullptr && !options.contacts_from_geometry) {
+        const fs::path mtx = *contact_dir / "contacts.mtx", cnpy = *contact_dir / "contacts.npy";
+        if (fs::exists(mtx, ec)) {
+            out.graph = io::read_contacts_mtx(mtx.string(), box.dimension);
+            out.contacts_file = mtx.string();
+        } else if (fs::exists(cnpy, ec)) {
+            out.graph = io::read_contacts_npy(cnpy.string(), p.size(), box.dimension);
+            out.contacts_file = cnpy.string();
+        }
+    }
+    if (!out.contacts_file.empty()) {
+        out.contacts_from_file = true;
+        if (out.graph.discs() != p.size())
+            throw InputError(out.contacts_file + " has " + std::to_string(out.graph.discs()) +
+                             " particle nodes, " + out.particles_file + " " + std::to_string(p.size()) + " particles");
+        if (out.graph.dimension() != box.dimension)
+            throw InputError(out.contacts_file + " is a " + std::to_string(out.graph.dimension()) +
+                             "D matrix, the packing is " + std::to_string(box.dimension) + "D");
+    } else {
+        out.graph = ContactGraph::build(p, out.eps, out.neck);
+    }
+}
+
+const char* noun_of(int dimension) { return dimension == 3 ? "spheres (3D)" : "discs (2D)"; }
+
+}  // namespace
+
 LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& options) {
     const fs::path dir(dir_name);
     std::error_code ec;
@@ -120,11 +198,14 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
     if (fs::exists(summary, ec)) {
         out.summary = parse_summary(io::read_text_file(summary.string()), summary.string());
         out.packing.box = out.summary.box;
+        out.box_source = "summary.json";
     } else if (!options.width) {
         throw InputError("'" + dir_name +
                          "' has no summary.json: an incomplete run (generate writes it last), or a packing from "
                          "elsewhere (then give the box with --width and --height)");
     } else {
+        out.foreign = true;
+        out.box_source = "--width/--height";
         out.packing.box.height = kInf;  // no lid unless given
         if (options.depth) out.packing.box.dimension = 3;
     }
@@ -141,18 +222,21 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
     } else if (fs::exists(npy, ec)) {
         io::read_particles_npy(npy.string(), out.packing);
         out.particles_file = npy.string();
+        out.format = "npy";
     } else {
         throw InputError("'" + dir_name + "' has neither particles.csv nor particles.npy");
     }
     if (out.packing.box.dimension != dimension) {
         if (out.summary.present || options.depth || out.packing.box.dimension == 2)
-            throw InputError(out.particles_file + " holds " + (out.packing.box.dimension == 3 ? "spheres (3D)" : "discs (2D)") +
-                             " but " + (out.summary.present ? "summary.json says" : "the options say") + " dimension " +
+            throw InputError(out.particles_file + " holds " + noun_of(out.packing.box.dimension) + " but " +
+                             (out.summary.present ? "summary.json says" : "the options say") + " dimension " +
                              std::to_string(dimension));
         throw InputError(out.particles_file + " holds spheres (3D): give the box's depth with --depth");
     }
+    if (options.dimension && *options.dimension != out.packing.box.dimension)
+        throw InputError(out.particles_file + " holds " + noun_of(out.packing.box.dimension) + ", --dim " +
+                         std::to_string(*options.dimension) + " asked for");
     const Packing& p = out.packing;
-    const Container& box = p.box;
     if (out.summary.has_n && out.summary.n != p.size())
         throw InputError(out.particles_file + " holds " + std::to_string(p.size()) + " particles, summary.json says n = " +
                          std::to_string(out.summary.n));
@@ -160,59 +244,75 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
         (p.max_radius() > out.summary.rmax * (1 + 1e-12) || p.min_radius() < out.summary.rmin * (1 - 1e-12)))
         throw InputError(out.particles_file + ": radii " + num(p.min_radius()) + ".." + num(p.max_radius()) +
                          " outside summary.json's rmin..rmax " + num(out.summary.rmin) + ".." + num(out.summary.rmax));
-    const int up = box.dimension - 1;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        // The readers refuse non-finite values and radii <= 0; a particle
-        // that does not even reach into the box means the box is wrong.
-        double c[3];
-        p.centre(i, c);
-        const double r = p.r[i];
-        std::string at = "(";
-        at += num(c[0]);
-        for (int a = 1; a <= up; ++a) at += ", " + num(c[a]);
-        at += ")";
-        for (int a = 0; a <= up; ++a)
-            if (!std::isfinite(c[a] + r) || !std::isfinite(c[a] - r))
-                throw InputError(out.particles_file + ": particle " + std::to_string(i + 1) + " at " + at +
-                                 " of radius " + num(r) + " reaches beyond the largest number");
-        bool outside = false;
-        for (int a = 0; a <= up; ++a)
-            outside = outside || c[a] + r < 0.0 || ((a < up || box.has_lid()) && c[a] - r > box.extent(a));
-        if (outside)
-            throw InputError(out.particles_file + ": particle " + std::to_string(i + 1) + " at " + at + " of radius " +
-                             num(r) + " lies wholly outside the box " + num(box.width) +
-                             (box.dimension == 3 ? " x " + num(box.depth) : std::string()) + " x " +
-                             (box.has_lid() ? num(box.height) : std::string("open top")));
-    }
+    finish(out, options, &dir);
+    return out;
+}
 
-    out.eps = options.eps ? *options.eps
-              : out.summary.present ? out.summary.eps
-                                    : 1e-6 * p.min_radius();
-    out.neck = options.neck ? *options.neck : out.summary.neck;
-    if (!std::isfinite(out.eps) || out.eps < 0.0) throw InputError("eps must be a finite number >= 0, got " + num(out.eps));
-    if (!std::isfinite(out.neck) || out.neck < 0.0 || (p.size() && out.neck >= p.min_radius()))
-        throw InputError("neck must be >= 0 and below the smallest radius " + num(p.min_radius()) + ", got " +
-                         num(out.neck));
-
-    const fs::path mtx = dir / "contacts.mtx", cnpy = dir / "contacts.npy";
-    if (!options.contacts_from_geometry && fs::exists(mtx, ec)) {
-        out.graph = io::read_contacts_mtx(mtx.string(), box.dimension);
-        out.contacts_file = mtx.string();
-    } else if (!options.contacts_from_geometry && fs::exists(cnpy, ec)) {
-        out.graph = io::read_contacts_npy(cnpy.string(), p.size(), box.dimension);
-        out.contacts_file = cnpy.string();
+LoadedFolder load_packing(const std::string& path, const FolderLoadOptions& options) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) return load_folder(path, options);
+    if (!fs::exists(path, ec)) throw InputError("'" + path + "' is neither a folder nor a file");
+    if (options.dimension && *options.dimension != 2 && *options.dimension != 3)
+        throw InputError("--dim must be 2 or 3, got " + std::to_string(*options.dimension));
+    const io::ParticleFileFormat format = io::particle_file_format(path);
+    LoadedFolder out;
+    out.foreign = true;
+    out.particles_file = path;
+    out.format = io::format_name(format);
+    io::ForeignParticles file;
+    io::ForeignReadOptions read;
+    read.dimension = options.dimension;
+    read.frame = options.frame;
+    if (options.frame != 1 && (format == io::ParticleFileFormat::Csv || format == io::ParticleFileFormat::Npy))
+        throw InputError("--frame " + std::to_string(options.frame) + ": '" + path + "' is a " + out.format +
+                         " file, which holds one frame");
+    switch (format) {
+        case io::ParticleFileFormat::Csv: io::read_particles_csv(path, file.packing); break;
+        case io::ParticleFileFormat::Npy: io::read_particles_npy(path, file.packing); break;
+        case io::ParticleFileFormat::ExtXyz: file = io::read_extxyz(path, read); break;
+        case io::ParticleFileFormat::LammpsDump: file = io::read_lammps_dump(path, read); break;
     }
-    if (!out.contacts_file.empty()) {
-        out.contacts_from_file = true;
-        if (out.graph.discs() != p.size())
-            throw InputError(out.contacts_file + " has " + std::to_string(out.graph.discs()) +
-                             " particle nodes, " + out.particles_file + " " + std::to_string(p.size()) + " particles");
-        if (out.graph.dimension() != box.dimension)
-            throw InputError(out.contacts_file + " is a " + std::to_string(out.graph.dimension()) +
-                             "D matrix, the packing is " + std::to_string(box.dimension) + "D");
+    const int dim = file.packing.box.dimension;
+    if (options.dimension && *options.dimension != dim)
+        throw InputError(path + " holds " + noun_of(dim) + ", --dim " + std::to_string(*options.dimension) + " asked for");
+    out.packing = std::move(file.packing);
+    out.ids = std::move(file.ids);
+
+    // The box: each side the options give, the rest from the file.
+    Container box;
+    box.dimension = dim;
+    const bool given = options.width || options.height || options.depth;
+    if (file.box) {
+        box = *file.box;
+        out.box_source = given ? file.box_source + " and the options" : file.box_source;
     } else {
-        out.graph = ContactGraph::build(p, out.eps, out.neck);
+        if (!options.width || (dim == 3 && !options.depth)) {
+            const std::string need = dim == 3 ? "--width, --depth and --height" : "--width and --height";
+            throw InputError(path + (file.box_problem.empty() ? std::string(" gives no box") : ": " + file.box_problem) +
+                             ": give the box with " + need);
+        }
+        box.height = kInf;  // no lid unless given
+        out.box_source = "the options";
     }
+    if (options.depth && dim == 2) throw InputError("--depth: '" + path + "' holds discs (2D), which have no depth");
+    if (options.width) box.width = *options.width;
+    if (options.height) box.height = *options.height;
+    if (options.depth) box.depth = *options.depth;
+    check_box(box, "'" + path + "'");
+    out.packing.box = box;
+    // A periodic box holds its centres in [0, L) (a dump may write them just
+    // outside, or unwrapped).
+    for (int a = 0; a < dim; ++a) {
+        if (!box.wraps(a)) continue;
+        const double L = box.extent(a);
+        std::vector<double>& c = a == 0 ? out.packing.x : out.packing.y;
+        for (double& v : c) {
+            if (v >= 0.0 && v < L) continue;
+            v -= L * std::floor(v / L);
+            if (!(v >= 0.0 && v < L)) v = 0.0;  // rounding up to L
+        }
+    }
+    finish(out, options, nullptr);
     return out;
 }
 

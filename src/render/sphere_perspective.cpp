@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <utility>
 #include <vector>
 
@@ -13,6 +15,7 @@
 #include "sphere_paint.hpp"
 #include "sphere_scene.hpp"
 #include "sphere_style.hpp"
+#include "trace_paths.hpp"
 
 namespace pourpack::render::detail {
 
@@ -21,6 +24,15 @@ namespace {
 constexpr Colour kFloor = 0xE9E9E6;
 constexpr double kNearEdgeAlpha = 0.5;  // the edges in front of the pile, so it shows through
 constexpr double kRimAlpha = 0.3;       // the top rim of an open box
+// The contact network (as the 2D picture: red on plain spheres, near-black on
+// coloured ones) is drawn over the spheres faded towards the background by
+// kWash, so that the whole network shows; the far end of the network is
+// drawn at kFarAlpha, the near end opaque.
+constexpr Colour kContactsOnPlain = 0xB2182B;
+constexpr Colour kContactsOnColour = 0x1A1A1A;
+constexpr double kWash = 0.6;
+constexpr double kFarAlpha = 0.35;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 struct Frame {
     std::array<Vec3, 8> corner;  // bit 0: x = L, bit 1: y = W, bit 2: z = top
@@ -119,10 +131,100 @@ std::vector<SphereSprite> sprites(const Packing& p, const std::vector<Colour>& c
     return out;
 }
 
+/// The contact network: a segment from centre to centre for every touching
+/// pair (periodic: to the partner's image nearest the lower-numbered sphere)
+/// and from the centre to the contact point on the wall for every wall
+/// contact; drawn far to near by the depth of their midpoints, nearer ones
+/// wider (the perspective) and more opaque.
+void draw_contacts(cairo_t* cr, const Packing& p, const ContactGraph& g, const PerspectiveLayout& l,
+                   double width, Colour colour) {
+    struct Segment {
+        double depth;
+        Vec3 a, b;
+    };
+    std::vector<Segment> segments;
+    segments.reserve(g.edges().size());
+    const std::size_t n = g.discs();
+    for (const Edge& e : g.edges()) {
+        const std::size_t j = e.col;
+        const Vec3 a{p.x[j], p.y[j], p.z[j]};
+        Vec3 b = a;
+        if (e.row < n) {
+            const std::size_t i = e.row;
+            b = {a.x + p.box.min_image(0, p.x[i] - a.x), a.y + p.box.min_image(1, p.y[i] - a.y), p.z[i]};
+        } else {
+            switch (g.wall_of_node(e.row)) {
+                case Wall::Floor: b.z = 0.0; break;
+                case Wall::Left: b.x = 0.0; break;
+                case Wall::Right: b.x = p.box.width; break;
+                case Wall::Front: b.y = 0.0; break;
+                case Wall::Back: b.y = p.box.depth; break;
+                case Wall::Lid: b.z = l.box_height; break;
+            }
+        }
+        segments.push_back({l.camera.depth(0.5 * (a + b)), a, b});
+    }
+    if (segments.empty()) return;
+    std::sort(segments.begin(), segments.end(), [](const Segment& u, const Segment& v) { return u.depth > v.depth; });
+    // The depth cue over the box's depth range, whatever part of it the network fills.
+    double near = kInfinity, far = -kInfinity;
+    for (const Vec3 c : box_frame(p, l).corner) {
+        near = std::min(near, l.camera.depth(c));
+        far = std::max(far, l.camera.depth(c));
+    }
+    const double centre = l.camera.depth({p.box.width / 2.0, p.box.depth / 2.0, l.box_height / 2.0});
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    for (const Segment& s : segments) {
+        const double t = std::clamp(far > near ? (far - s.depth) / (far - near) : 1.0, 0.0, 1.0);  // 0 far, 1 near
+        double x0, y0, x1, y1;
+        l.camera.project(s.a, x0, y0);
+        l.camera.project(s.b, x1, y1);
+        cairo_new_path(cr);
+        cairo_move_to(cr, x0, y0);
+        cairo_line_to(cr, x1, y1);
+        cairo_set_line_width(cr, width * centre / s.depth);
+        set_colour(cr, colour, kFarAlpha + (1.0 - kFarAlpha) * t);
+        cairo_stroke(cr);
+    }
+}
+
+/// The recorded paths over everything: each a polyline of the centre (over a
+/// white halo, so that it shows on any sphere), and the traced sphere where
+/// it rests ringed, all in kTraceColour.
+void draw_paths(cairo_t* cr, const Packing& p, const std::vector<DiscTrace>& traces, const PerspectiveLayout& l) {
+    const SphereCamera& c = l.camera;
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    for (const DiscTrace& t : traces) {
+        const std::size_t i = t.disc;
+        const Vec3 q{p.x[i], p.y[i], p.z[i]};
+        double qx, qy;
+        c.project(q, qx, qy);
+        const double qr = c.focal * p.r[i] / c.depth(q);
+        const auto lines = trace_points_3d(t, l.box_height, 2.0 * std::numbers::pi / 180.0);
+        for (const bool halo : {true, false}) {
+            cairo_new_path(cr);
+            for (const auto& line : lines)
+                for (std::size_t k = 0; k < line.size(); ++k) {
+                    double x, y;
+                    c.project(line[k], x, y);
+                    if (k == 0) cairo_move_to(cr, x, y);
+                    else cairo_line_to(cr, x, y);
+                }
+            cairo_new_sub_path(cr);
+            cairo_arc(cr, qx, qy, qr, 0.0, 2.0 * std::numbers::pi);
+            if (halo) set_colour(cr, kBackground, 0.8);
+            else set_colour(cr, kTraceColour);
+            cairo_set_line_width(cr, (halo ? 4.0 : 2.0) * l.ui);
+            cairo_stroke(cr);
+        }
+    }
+}
+
 }  // namespace
 
-std::string render_perspective(const Packing& p, const DiscStyle& style, const RenderOptions& o,
-                               const SphereView& view, ImageFormat format) {
+std::string render_perspective(const Packing& p, const ContactGraph* graph, const DiscStyle& style,
+                               const RenderOptions& o, const SphereView& view, ImageFormat format) {
     const bool legend = sphere_legend(o, view.by_height);
     const PerspectiveLayout l = perspective_layout(p, o, view.elevation, legend);
     std::vector<SphereSprite> spheres = sprites(p, style.colours, l.camera);
@@ -143,7 +245,16 @@ std::string render_perspective(const Packing& p, const DiscStyle& style, const R
             raster_spheres(surface.surface(), spheres, outline, DeviceMap{});
         else
             vector_spheres(cr.get(), spheres, outline);
+        if (o.contacts) {
+            cairo_rectangle(cr.get(), 0.0, 0.0, l.width, l.height - l.legend_height);
+            set_colour(cr.get(), kBackground, kWash);
+            cairo_fill(cr.get());
+            const double width = std::clamp(0.16 * rmin_px, 0.4, 1.6 * l.ui);
+            const bool plain = style.legend.kind == Legend::Kind::None;
+            draw_contacts(cr.get(), p, *graph, l, width, plain ? kContactsOnPlain : kContactsOnColour);
+        }
         draw_frame(cr.get(), p, l, true);
+        draw_paths(cr.get(), p, o.traces, l);
         if (legend)
             draw_legend(canvas, style.legend, l.margin, l.height - l.legend_height, l.width - 2.0 * l.margin,
                         l.legend_height - 0.5 * l.margin, l.ui);

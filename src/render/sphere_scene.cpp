@@ -27,19 +27,34 @@ void parse_sphere_coloring(std::string_view name, RenderOptions& options, Sphere
 
 namespace {
 
-void check_packing(const Packing& packing) {
+void check_packing(const Packing& packing, const ContactGraph* graph, const RenderOptions& options) {
     if (packing.dimension() != 3)
         throw InputError("render: the packing is " + std::to_string(packing.dimension()) +
                          "D; the sphere pictures need a 3D packing");
     if (packing.z.size() != packing.size())
         throw InputError("render: the packing has " + std::to_string(packing.size()) + " radii but " +
                          std::to_string(packing.z.size()) + " heights");
+    if (options.contacts && graph == nullptr) throw InputError("render: --contacts needs the contacts");
+    if (options.contacts && (graph->discs() != packing.size() || graph->dimension() != 3))
+        throw InputError("render: the contact graph has " + std::to_string(graph->discs()) + " " +
+                         (graph->dimension() == 3 ? "spheres" : "discs") + ", the packing " +
+                         std::to_string(packing.size()) + " spheres (is contacts.mtx from another packing?)");
+    for (const DiscTrace& t : options.traces) {
+        if (t.dimension != 3)
+            throw InputError("render: --trace: the path of particle " + std::to_string(t.disc + 1) +
+                             " is of a disc (2D trace.csv); the packing holds spheres");
+        if (t.disc >= packing.size())
+            throw InputError("render: --trace: sphere " + std::to_string(t.disc + 1) + " is past the last sphere " +
+                             std::to_string(packing.size()));
+    }
 }
 
 }  // namespace
 
 PictureSize sphere_picture_size(const Packing& packing, const RenderOptions& options, const SphereView& view) {
-    check_packing(packing);
+    RenderOptions checked = options;
+    checked.contacts = false;  // the graph is checked when drawing
+    check_packing(packing, nullptr, checked);
     if (view.kind == SphereView::Kind::Slice) {
         const ImageLayout l = detail::slice_scene(packing, options, view).layout;
         return {l.width, l.height};
@@ -51,10 +66,11 @@ PictureSize sphere_picture_size(const Packing& packing, const RenderOptions& opt
 
 std::string render_spheres(const Packing& packing, const ContactGraph* graph, const RenderOptions& options,
                            const SphereView& view, ImageFormat format) {
-    check_packing(packing);
+    check_packing(packing, graph, options);
     const detail::DiscStyle style = detail::style_spheres(packing, graph, options, view.by_height);
-    if (view.kind == SphereView::Kind::Slice) return detail::render_slice(packing, style, options, view, format);
-    return detail::render_perspective(packing, style, options, view, format);
+    if (view.kind == SphereView::Kind::Slice)
+        return detail::render_slice(packing, graph, style, options, view, format);
+    return detail::render_perspective(packing, graph, style, options, view, format);
 }
 
 void write_spheres(const Packing& packing, const ContactGraph* graph, const RenderOptions& options,

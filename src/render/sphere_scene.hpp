@@ -12,9 +12,11 @@
 
 namespace pourpack::render::detail {
 
-/// The perspective view from above at an angle.
-std::string render_perspective(const Packing& packing, const DiscStyle& style, const RenderOptions& options,
-                               const SphereView& view, ImageFormat format);
+/// The perspective view from above at an angle; with options.contacts the
+/// network over the spheres faded (graph: over the packing's spheres), and
+/// options.traces (3D paths) over everything.
+std::string render_perspective(const Packing& packing, const ContactGraph* graph, const DiscStyle& style,
+                               const RenderOptions& options, const SphereView& view, ImageFormat format);
 
 /// A slice: the circles cut by the plane view.slice_axis = view.slice_at as
 /// a 2D packing in the plane's coordinates (across, up), the sphere each
@@ -28,8 +30,10 @@ struct SliceScene {
 };
 SliceScene slice_scene(const Packing& packing, const RenderOptions& options, const SphereView& view);
 
-/// The circles cut by the plane view.slice_axis = view.slice_at.
-std::string render_slice(const Packing& packing, const DiscStyle& style, const RenderOptions& options,
-                         const SphereView& view, ImageFormat format);
+/// The circles cut by the plane view.slice_axis = view.slice_at; with
+/// options.contacts the contacts between cut spheres and from cut spheres to
+/// the walls across the plane, and options.traces projected onto the plane.
+std::string render_slice(const Packing& packing, const ContactGraph* graph, const DiscStyle& style,
+                         const RenderOptions& options, const SphereView& view, ImageFormat format);
 
 }  // namespace pourpack::render::detail

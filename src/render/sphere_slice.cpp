@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "cairo_canvas.hpp"
@@ -14,6 +15,7 @@
 #include "sphere_scene.hpp"
 #include "sphere_style.hpp"
 #include "svg_canvas.hpp"
+#include "trace_paths.hpp"
 
 namespace pourpack::render {
 
@@ -127,6 +129,78 @@ private:
     double outline_;
 };
 
+/// The contacts of the spheres the plane cuts, as a graph over the cut
+/// circles: two circles whose spheres touch (in a periodic box, the images
+/// placed as the spheres' minimum image), and a circle and the
+/// plane's wall that its sphere touches (the walls perpendicular to the plane
+/// only: the floor and the lid of a z slice are not in it).
+ContactGraph slice_contacts(const Packing& p, const ContactGraph& g, const SliceScene& scene, int axis) {
+    const std::size_t n = p.size(), m = scene.plane.size();
+    // The circles of sphere i are first[i] .. first[i + 1] - 1 (cut() goes in sphere order).
+    std::vector<std::size_t> first(n + 1, 0);
+    for (const std::size_t i : scene.sphere) ++first[i + 1];
+    for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
+    // The plane's wall for each 3D wall, or none (-1).
+    auto plane_wall = [axis](Wall w) -> int {
+        switch (w) {
+            case Wall::Floor: return axis == 2 ? -1 : wall_offset(Wall::Floor, 2);
+            case Wall::Lid: return axis == 2 ? -1 : wall_offset(Wall::Lid, 2);
+            case Wall::Left: return axis == 0 ? -1 : wall_offset(Wall::Left, 2);
+            case Wall::Right: return axis == 0 ? -1 : wall_offset(Wall::Right, 2);
+            case Wall::Front: return axis == 1 ? -1 : wall_offset(axis == 0 ? Wall::Left : Wall::Floor, 2);
+            case Wall::Back: return axis == 1 ? -1 : wall_offset(axis == 0 ? Wall::Right : Wall::Lid, 2);
+        }
+        return -1;
+    };
+    const Packing& c = scene.plane;
+    const int across = kAcross[axis], up = kUp[axis];
+    const std::vector<double>& u = p.coord(across);
+    const std::vector<double>& w = p.coord(up);
+    const double tol = 1e-9 * std::max({p.box.width, p.box.depth, p.max_radius()});
+    std::vector<Edge> edges;
+    for (const Edge& e : g.edges()) {
+        const std::size_t j = e.col;
+        if (e.row >= n) {
+            const int pw = plane_wall(g.wall_of_node(e.row));
+            if (pw < 0) continue;
+            for (std::size_t b = first[j]; b < first[j + 1]; ++b)
+                edges.push_back({static_cast<std::uint32_t>(m + static_cast<std::size_t>(pw)),
+                                 static_cast<std::uint32_t>(b)});
+            continue;
+        }
+        // The pairs of circles as far apart in the plane as the spheres'
+        // minimum image (one pair in a walled box; across a periodic seam,
+        // one on each side).
+        const std::size_t i = e.row;
+        const double su = p.box.min_image(across, u[i] - u[j]), sw = p.box.min_image(up, w[i] - w[j]);
+        for (std::size_t a = first[i]; a < first[i + 1]; ++a)
+            for (std::size_t b = first[j]; b < first[j + 1]; ++b) {
+                const double du = c.x[a] - c.x[b], dw = c.y[a] - c.y[b];
+                if (std::abs(du - su) <= tol && std::abs(dw - sw) <= tol)
+                    edges.push_back({static_cast<std::uint32_t>(std::max(a, b)),
+                                     static_cast<std::uint32_t>(std::min(a, b))});
+            }
+    }
+    return ContactGraph(m, std::move(edges), 2);
+}
+
+/// The recorded paths projected onto the plane (across, up), over the
+/// picture, in kTraceColour: a z slice shows them from above, an x or y
+/// slice from the side.
+void draw_slice_paths(Canvas& canvas, const std::vector<DiscTrace>& traces, const ImageLayout& l, int axis) {
+    const int across = kAcross[axis], up = kUp[axis];
+    const double width = 1.5 * l.ui;
+    for (const DiscTrace& t : traces)
+        for (const auto& line : trace_points_3d(t, axis == 2 ? 0.0 : l.box_height, 3.0 * std::numbers::pi / 180.0))
+            for (std::size_t k = 1; k < line.size(); ++k) {
+                const double u0 = pourpack::detail::component(line[k - 1], across);
+                const double w0 = pourpack::detail::component(line[k - 1], up);
+                const double u1 = pourpack::detail::component(line[k], across);
+                const double w1 = pourpack::detail::component(line[k], up);
+                canvas.line(l.px(u0), l.py(w0), l.px(u1), l.py(w1), width, kTraceColour);
+            }
+}
+
 }  // namespace
 
 SliceScene slice_scene(const Packing& p, const RenderOptions& o, const SphereView& view) {
@@ -152,8 +226,8 @@ SliceScene slice_scene(const Packing& p, const RenderOptions& o, const SphereVie
     return scene;
 }
 
-std::string render_slice(const Packing& p, const DiscStyle& style, const RenderOptions& o, const SphereView& view,
-                         ImageFormat format) {
+std::string render_slice(const Packing& p, const ContactGraph* graph, const DiscStyle& style, const RenderOptions& o,
+                         const SphereView& view, ImageFormat format) {
     const SliceScene scene = slice_scene(p, o, view);
     const ImageLayout& layout = scene.layout;
     DiscStyle shown;
@@ -162,11 +236,13 @@ std::string render_slice(const Packing& p, const DiscStyle& style, const RenderO
     for (std::size_t i : scene.sphere) shown.colours.push_back(style.colours[i]);
     const double rmin_px = p.min_radius() * layout.scale;
     const double outline = rmin_px < 1.5 ? 0.0 : std::min(layout.ui, std::max(0.4, 0.06 * rmin_px));
-    const ContactGraph none;
+    const ContactGraph cut_contacts =
+        o.contacts ? slice_contacts(p, *graph, scene, view.slice_axis) : ContactGraph{};
     if (format == ImageFormat::Svg) {
         SvgCanvas svg(layout.width, layout.height);
         SliceCanvas canvas(svg, outline);
-        draw_scene(canvas, scene.plane, none, shown, layout, false, scene.legend);
+        draw_scene(canvas, scene.plane, cut_contacts, shown, layout, o.contacts, scene.legend);
+        draw_slice_paths(canvas, o.traces, layout, view.slice_axis);
         return svg.finish();
     }
     EncodedSurface surface(format, layout.width, layout.height);
@@ -174,7 +250,8 @@ std::string render_slice(const Packing& p, const DiscStyle& style, const RenderO
         ContextPtr cr(cairo_create(surface.surface()));
         CairoCanvas cairo(cr.get());
         SliceCanvas canvas(cairo, outline);
-        draw_scene(canvas, scene.plane, none, shown, layout, false, scene.legend);
+        draw_scene(canvas, scene.plane, cut_contacts, shown, layout, o.contacts, scene.legend);
+        draw_slice_paths(canvas, o.traces, layout, view.slice_axis);
         check_cairo(cairo_status(cr.get()), "drawing the slice");
     }
     return surface.finish();

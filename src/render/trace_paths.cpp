@@ -31,6 +31,29 @@ std::vector<std::pair<double, double>> trace_points(const DiscTrace& trace, doub
     return pts;
 }
 
+std::vector<std::vector<pourpack::detail::Vec3>> trace_points_3d(const DiscTrace& trace, double top, double max_step) {
+    using pourpack::detail::Vec3;
+    std::vector<std::vector<Vec3>> lines;
+    for (const TraceSegment& s : trace.segments) {
+        const Vec3 start{s.x0, s.y0, std::min(s.z0, top)};
+        if (lines.empty() || !(lines.back().back().x == s.x0 && lines.back().back().y == s.y0 &&
+                               lines.back().back().z == s.z0))
+            lines.push_back({start});
+        std::vector<Vec3>& pts = lines.back();
+        if (s.kind == TraceSegment::Kind::Roll) {
+            const int pieces = std::max(1, static_cast<int>(std::ceil(s.angle / max_step)));
+            for (int k = 1; k < pieces; ++k) {
+                const double a = s.angle * k / pieces, c = std::cos(a), n = std::sin(a);
+                pts.push_back({s.cx + s.radius * (c * s.e1[0] + n * s.e2[0]),
+                               s.cy + s.radius * (c * s.e1[1] + n * s.e2[1]),
+                               s.cz + s.radius * (c * s.e1[2] + n * s.e2[2])});
+            }
+        }
+        pts.push_back({s.x1, s.y1, s.z1});  // exactly the recorded end
+    }
+    return lines;
+}
+
 void draw_traces(Canvas& canvas, const std::vector<DiscTrace>& traces, const ImageLayout& l) {
     const double width = 1.5 * l.ui;
     for (const DiscTrace& t : traces) {

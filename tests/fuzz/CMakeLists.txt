@@ -34,6 +34,8 @@ set(POURPACK_FUZZERS
   radius_option
   mixture_option
   conducting_option
+  extxyz
+  lammps_dump
 )
 add_custom_target(fuzzers)
 foreach(name IN LISTS POURPACK_FUZZERS)

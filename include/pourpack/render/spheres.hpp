@@ -33,7 +33,22 @@
 // the drawing is 1024 px by default (plus margins m = 16 u and the legend
 // band), options.width_px sets the whole width, options.scale the pixels per
 // length unit at the box centre's distance.
-// RenderOptions::contacts and traces are not drawn in 3D.
+//
+// Contacts (RenderOptions::contacts; the graph is then required). Segments
+// from centre to centre for every touching pair and from the centre to the
+// contact point on the wall for every wall contact, red on plain spheres,
+// near-black on coloured ones, as in 2D. Perspective: the spheres are faded
+// towards the background (60 %) and the whole network drawn over them, far
+// to near, nearer segments wider and more opaque. Slice: the contacts
+// between two spheres the plane cuts (joining their circles' centres) and
+// from a cut sphere to a wall across the plane.
+//
+// Paths (RenderOptions::traces, 3D paths of trace.csv; InputError for 2D
+// paths or a sphere past the last). Perspective: each path as a polyline of
+// the centre over a white halo (rolls sampled on their recorded arcs), over
+// every sphere, and the traced sphere ringed where it rests, in
+// kTraceColour. Slice: the paths projected onto the plane (seen from the
+// side on an x or y slice, from above on a z slice).
 #pragma once
 
 #include <string>
@@ -73,9 +88,10 @@ PictureSize sphere_picture_size(const Packing& packing, const RenderOptions& opt
 
 /// The picture of a 3D packing (packing.dimension() == 3), encoded in
 /// `format`. `graph` (contacts over the packing's spheres) is needed for the
-/// coordination and cluster colourings and may be null otherwise.
-/// InputError on a 2D packing, a missing or foreign graph, a slice plane
-/// outside the box, or a picture too big (each side 1..32767 px).
+/// contacts and the coordination and cluster colourings and may be null
+/// otherwise. InputError on a 2D packing, a missing or foreign graph, a
+/// slice plane outside the box, a path that is not of one of its spheres,
+/// or a picture too big (each side 1..32767 px).
 std::string render_spheres(const Packing& packing, const ContactGraph* graph, const RenderOptions& options,
                            const SphereView& view, ImageFormat format);
 /// render_spheres to a file (format from the extension), written under a

@@ -1,4 +1,4 @@
-#include "output_folder.hpp"
+#include "pourpack/output_folder.hpp"
 
 #include <signal.h>
 #include <unistd.h>
@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 
-namespace pourpack::cli {
+namespace pourpack {
 
 namespace {
 
@@ -73,8 +73,8 @@ std::size_t OutputFolder::remove_stale_temporaries(const fs::path& dir) noexcept
     return removed;
 }
 
-OutputFolder::OutputFolder(const std::string& path) : path_(path) {
-    if (path.empty()) throw InputError("--out: empty folder name");
+OutputFolder::OutputFolder(const std::string& path, const std::string& what) : path_(path) {
+    if (path.empty()) throw InputError(what + ": empty folder name");
     std::error_code ec;
     // Create missing parents one by one so that exactly those can be removed.
     std::vector<fs::path> missing;
@@ -86,15 +86,15 @@ OutputFolder::OutputFolder(const std::string& path) : path_(path) {
         if (!fs::create_directory(*it, ec) || ec) {
             const std::string why = ec ? ec.message() : "cannot create it";
             for (auto& d : created_dirs_) fs::remove(d, ec);
-            throw InputError("--out: cannot create folder '" + it->string() + "': " + why);
+            throw InputError(what + ": cannot create folder '" + it->string() + "': " + why);
         }
         created_dirs_.insert(created_dirs_.begin(), *it);
     }
-    if (!fs::is_directory(path_, ec)) throw InputError("--out: '" + path + "' exists and is not a folder");
+    if (!fs::is_directory(path_, ec)) throw InputError(what + ": '" + path + "' exists and is not a folder");
     if (access(path_.c_str(), W_OK | X_OK) != 0) {
         const std::string why = std::strerror(errno);
         for (auto& d : created_dirs_) fs::remove(d, ec);
-        throw InputError("--out: cannot write to folder '" + path + "': " + why);
+        throw InputError(what + ": cannot write to folder '" + path + "': " + why);
     }
     if (created_dirs_.empty()) remove_stale_temporaries(path_);
 }
@@ -135,4 +135,4 @@ std::string OutputFolder::file(const std::string& name) {
     return files_.back().string();
 }
 
-}  // namespace pourpack::cli
+}  // namespace pourpack

@@ -1,0 +1,69 @@
+// The options of one generated packing as the command line spells them
+// (texts such as "512" or "3:7"), and their one checked conversion into
+// library objects. `pourpack generate` / `ensemble` and the Python module both
+// go through it, so a bad value gets the same one-line message naming the
+// option (--width, --radius, ...) wherever it comes from.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "pourpack/deposition.hpp"
+#include "pourpack/distribution.hpp"
+#include "pourpack/ensemble.hpp"
+#include "pourpack/packing_writer.hpp"
+
+namespace pourpack {
+
+/// Everything `generate` (and `ensemble`) takes, as text; empty means the
+/// default.
+struct GenerateOptions {
+    std::int64_t dim = 2;  ///< 2: discs, 3: spheres
+    std::string width = "512";
+    std::string depth;   ///< 3D: empty means the width
+    std::string height;  ///< empty: 512, or open when count is given
+    bool periodic = false;
+    DistributionSpec radii;  ///< kept verbatim for summary.json
+    std::string seed = "1";
+    std::string eps;  ///< empty: 1e-6 * Rmin
+    std::int64_t max_failures = 1000;
+    std::int64_t count = -1;  ///< -1: not given
+    std::string method = "exact";
+    std::string dy;     ///< empty: 0.01 * Rmin
+    std::string neck;   ///< empty: hard discs
+    std::string trace;  ///< disc ids (1-based, comma-separated) whose paths go to trace.csv
+    std::string zone_text = "4";
+    std::string format = "csv";  ///< csv, npy or both (packing_writer.hpp)
+    bool dense = false;     ///< connectivity.txt whatever the size
+    bool no_dense = false;  ///< never connectivity.txt
+};
+
+/// Checked deposition options (InputError naming the option and the value).
+/// Also checks format and the dense flags, so that nothing is written before
+/// every option is known to be good.
+DepositionOptions make_deposition_options(const GenerateOptions& options);
+/// The contact gap: eps, or 1e-6 * Rmin.
+double contact_eps(const GenerateOptions& options, const RadiusDistribution& radii);
+/// The boundary zone in units of Rmax (zone_text, default 4).
+double boundary_zone(const GenerateOptions& options);
+
+/// The files of a packing folder these options ask for: the formats of
+/// `format`, and connectivity.txt by dense / no_dense, else while small
+/// (dense_by_default).
+PackingFiles packing_files(const GenerateOptions& options, const ContactGraph& graph);
+
+/// The options of an ensemble of `runs` packings (>= 1) on `threads` threads
+/// (1..1024), each made with `options`; InputError naming --runs / --threads.
+EnsembleOptions make_ensemble_options(const GenerateOptions& options, std::int64_t runs, std::int64_t threads);
+
+/// A whole number 0..2^64-1, or InputError naming the option and the text.
+std::uint64_t parse_unsigned(std::string_view text, std::string_view option);
+/// --threads checked to be 1..1024 (InputError naming the value).
+unsigned checked_threads(std::int64_t threads);
+/// A comma-separated list of disc ids, 1-based as in particles.csv
+/// (InputError naming the bad entry).
+std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_view option);
+
+}  // namespace pourpack

@@ -1,0 +1,235 @@
+"""pourpack: dense random packings of discs (2D) and spheres (3D) by exact,
+event-driven pouring, and their contact networks.
+
+    >>> import pourpack
+    >>> p = pourpack.generate(width=512, height=512, radius=7, seed=1)
+    >>> p.n, p.summary["packing_fraction"]
+    >>> a = pourpack.analyze(p)             # the keys of analysis.json
+    >>> p.save("out")                       # the folder `pourpack generate` writes
+    >>> q = pourpack.load("out")
+
+The options and their checks are the command line's (`pourpack generate
+--help`): a bad value raises ValueError with the same one-line message, and
+the same seed gives the same packing, bit for bit. See docs/python.md.
+"""
+
+import json as _json
+import numbers as _numbers
+
+from . import _pourpack
+
+__version__ = _pourpack.__version__
+__all__ = ["Packing", "generate", "load", "analyze", "validate", "percolate", "ensemble"]
+
+
+def _number(value, name):
+    """A number as the command line's text (the shortest that reads back
+    exactly); ValueError naming the option otherwise."""
+    if isinstance(value, bool) or not isinstance(value, (_numbers.Real, str)):
+        raise ValueError(f"--{name}: {value!r} is not a number")
+    if isinstance(value, _numbers.Integral):
+        return str(int(value))
+    return value if isinstance(value, str) else repr(float(value))
+
+
+def _pair(value, name):
+    """(a, b) -> "a:b"; a plain number (or text) is kept as it is."""
+    if isinstance(value, (tuple, list)):
+        if len(value) != 2:
+            raise ValueError(f"--{name}: {value!r} is not a pair (a, b)")
+        return _number(value[0], name) + ":" + _number(value[1], name)
+    return _number(value, name)
+
+
+def _integer(value, name):
+    if isinstance(value, bool) or not isinstance(value, _numbers.Integral):
+        raise ValueError(f"--{name}: {value!r} is not a whole number")
+    return int(value)
+
+
+_GENERATE_KEYS = (
+    "width", "height", "depth", "dim", "periodic", "radius", "mixture", "by", "normal", "lognormal", "sieve",
+    "seed", "count", "max_failures", "method", "dy", "neck", "eps", "zone", "trace", "format", "dense",
+)
+
+
+def _generate_options(width=512, height=None, radius=None, seed=1, *, depth=None, dim=2, periodic=False,
+                      mixture=None, by="number", normal=None, lognormal=None, sieve=None, count=None,
+                      max_failures=1000, method="exact", dy=None, neck=None, eps=None, zone=4, trace=None,
+                      format="csv", dense=None):
+    """The generate keywords as the command line's option texts."""
+    o = _pourpack.GenerateOptions()
+    o.dim = _integer(dim, "dim")
+    o.width = _number(width, "width")
+    if depth is not None:
+        o.depth = _number(depth, "depth")
+    if height is not None:
+        o.height = _number(height, "height")
+    o.periodic = bool(periodic)
+    radii = _pourpack.DistributionSpec()
+    if radius is not None:
+        radii.radius = _pair(radius, "radius")
+    if mixture is not None:
+        if isinstance(mixture, str):
+            radii.mixture = mixture
+        else:
+            radii.mixture = ",".join(_pair(tuple(entry), "mixture") for entry in mixture)
+    radii.by = str(by)
+    if normal is not None:
+        radii.normal = _pair(normal, "normal")
+    if lognormal is not None:
+        radii.lognormal = _pair(lognormal, "lognormal")
+    if sieve is not None:
+        radii.sieve = str(sieve)
+    o.radii = radii
+    o.seed = str(_integer(seed, "seed")) if not isinstance(seed, str) else seed
+    if count is not None:
+        o.count = _integer(count, "count")
+    o.max_failures = _integer(max_failures, "max-failures")
+    o.method = str(method)
+    if dy is not None:
+        o.dy = _number(dy, "dy")
+    if neck is not None:
+        o.neck = _number(neck, "neck")
+    if eps is not None:
+        o.eps = _number(eps, "eps")
+    o.zone_text = _number(zone, "zone")
+    if trace is not None:
+        o.trace = trace if isinstance(trace, str) else ",".join(str(_integer(i, "trace")) for i in trace)
+    o.format = str(format)
+    if dense is not None:
+        o.dense, o.no_dense = bool(dense), not bool(dense)
+    return o
+
+
+class Packing:
+    """A packing: particle arrays (numpy views on the library's storage, read
+    only), the contact graph, and the summary (summary.json as a dict)."""
+
+    def __init__(self, data, format="csv", dense=None):
+        self._data = data
+        self._format = format
+        self._dense = dense
+
+    n = property(lambda self: self._data.n, doc="number of particles")
+    dimension = property(lambda self: self._data.dimension, doc="2 (discs) or 3 (spheres)")
+    x = property(lambda self: self._data.x, doc="centre abscissae, float64 (n,)")
+    y = property(lambda self: self._data.y, doc="centre ordinates (2D: height; 3D: depth), float64 (n,)")
+    z = property(lambda self: self._data.z, doc="3D: centre heights, float64 (n,); None in 2D")
+    r = property(lambda self: self._data.r, doc="radii, float64 (n,)")
+    box = property(lambda self: self._data.box, doc="dict: dimension, width, (depth), height (None: open), periodic")
+    contacts = property(lambda self: self._data.contacts,
+                        doc="particle-particle contacts, (m, 2) 0-based indices, row > col")
+    wall_contacts = property(lambda self: self._data.wall_contacts,
+                             doc="particle-wall contacts, (k, 2): particle index, wall index into walls")
+    walls = property(lambda self: self._data.walls, doc="wall names in node order (the last nodes of adjacency())")
+    coordination = property(lambda self: self._data.coordination, doc="particle-particle contacts of each particle")
+    eps = property(lambda self: self._data.eps, doc="the contact gap of the graph")
+
+    @property
+    def summary(self):
+        """summary.json as a dict ("files" once saved)."""
+        return _json.loads(self._data.summary_json)
+
+    def adjacency(self, walls=True):
+        """The contact matrix as a scipy.sparse.csr_matrix: (n+4) or (n+6)
+        square with the walls last (as contacts.mtx), or n square with
+        walls=False. Symmetric, 1 for a contact."""
+        try:
+            import numpy as np
+            import scipy.sparse as sparse
+        except ImportError as e:
+            raise ImportError("Packing.adjacency() needs scipy (Debian: apt-get install python3-scipy)") from e
+        c = np.asarray(self.contacts, dtype=np.int64)
+        size = self.n
+        if walls:
+            w = np.asarray(self.wall_contacts, dtype=np.int64)
+            size = self.n + len(self.walls)
+            c = np.concatenate([c, np.column_stack([w[:, 1] + self.n, w[:, 0]])]) if len(w) else c
+        rows = np.concatenate([c[:, 0], c[:, 1]])
+        cols = np.concatenate([c[:, 1], c[:, 0]])
+        data = np.ones(len(rows), dtype=np.int8)
+        return sparse.csr_matrix((data, (rows, cols)), shape=(size, size))
+
+    def save(self, folder, format=None, dense=None):
+        """Writes `folder` as `pourpack generate --out folder` does (created
+        with its parents; particles.csv + contacts.mtx, or .npy, or both;
+        connectivity.txt while n + walls <= 10000 unless dense says; summary.json
+        last). Returns the folder. ValueError, and nothing left, when it cannot
+        be written."""
+        fmt = self._format if format is None else format
+        d = self._dense if dense is None else dense
+        self._data.save(str(folder), str(fmt), -1 if d is None else int(bool(d)))
+        return folder
+
+    def __repr__(self):
+        kind = "spheres" if self.dimension == 3 else "discs"
+        return f"<pourpack.Packing: {self.n} {kind}, box {self.box}>"
+
+
+def generate(width=512, height=None, radius=None, seed=1, **options):
+    """A packing poured into a box, as `pourpack generate`: every option of
+    the command line as a keyword (--max-failures is max_failures):
+
+        width=512, height=512 (None with count: open top), depth (3D), dim=2|3,
+        periodic=False, radius=7 or (a, b), mixture=[(r, f), ...], by="number"|"area"|"volume",
+        normal=(mean, sd), lognormal=(median, sigma), sieve="file.csv", seed=1,
+        count, max_failures=1000, method="exact"|"step", dy, neck, eps, zone=4,
+        trace=[ids], format="csv"|"npy"|"both" and dense (the defaults of save()).
+
+    ValueError with the command line's message on a bad value."""
+    unknown = sorted(set(options) - set(_GENERATE_KEYS))
+    if unknown:
+        raise TypeError(f"generate() got unknown option(s) {', '.join(unknown)}; known: {', '.join(_GENERATE_KEYS)}")
+    o = _generate_options(width, height, radius, seed, **options)
+    return Packing(_pourpack.generate(o), format=o.format, dense=options.get("dense"))
+
+
+def load(folder, width=None, height=None, eps=None):
+    """A packing folder read back (particles.csv or .npy, contacts.mtx or
+    .npy, summary.json), as every command reads it; for a folder made
+    elsewhere give the box (width, height)."""
+    return Packing(_pourpack.load(str(folder), width, height, eps))
+
+
+def analyze(packing, zone=None, profile_bin=0.5):
+    """`pourpack analyze`: a dict with the keys of analysis.json (profiles as
+    numpy arrays). zone: the boundary zone in Rmax (default the run's, else 4)."""
+    return _pourpack.analyze(packing._data, zone, profile_bin)
+
+
+def validate(packing):
+    """`pourpack validate`: {"ok": bool, "checks": {name: {"failures", "examples"}}}
+    for the checks inside, overlap, stable, matrix and (with the run's size
+    distribution) radii."""
+    return _pourpack.validate(packing._data)
+
+
+def percolate(packing, mode="site", runs=100, seed=1, direction="vertical", top_zone=0.0, conducting=None, at=None,
+              points=201):
+    """`pourpack percolate` on the packing's contact network (Newman-Ziff):
+    thresholds, canonical curves (numpy arrays), cluster sizes, fractal
+    dimension. direction: a name ("vertical", "horizontal", "depth"), a list
+    of names, "both" or "all"; conducting: a radius condition such as "r<5"."""
+    if isinstance(direction, str):
+        if direction == "both":
+            direction = ["vertical", "horizontal"]
+        elif direction == "all":
+            direction = ["vertical", "horizontal"] + (["depth"] if packing.dimension == 3 else [])
+        else:
+            direction = direction.split(",")
+    return _pourpack.percolate(packing._data, str(mode), _integer(runs, "runs"), _integer(seed, "seed"),
+                               [str(d) for d in direction], float(top_zone), conducting,
+                               None if at is None else float(at), _integer(points, "points"))
+
+
+def ensemble(runs=20, threads=1, **generate_options):
+    """`pourpack ensemble`: `runs` packings (run k with the seed derived from
+    (seed, k)) on `threads` threads, the same whatever the threads. A dict:
+    metrics {name: {mean, std, ci95, count}}, coordination_histogram, pooled
+    profiles, boundary_width_rmax, and per_run (the columns of runs.csv)."""
+    unknown = sorted(set(generate_options) - set(_GENERATE_KEYS))
+    if unknown:
+        raise TypeError(f"ensemble() got unknown option(s) {', '.join(unknown)}")
+    o = _generate_options(**generate_options)
+    return _pourpack.ensemble(o, _integer(runs, "runs"), _integer(threads, "threads"))

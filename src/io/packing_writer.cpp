@@ -1,0 +1,228 @@
+#include "pourpack/packing_writer.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <nlohmann/json.hpp>
+
+#include "pourpack/coordination.hpp"
+#include "pourpack/distribution.hpp"
+#include "pourpack/error.hpp"
+#include "pourpack/export.hpp"
+#include "pourpack/folder.hpp"
+#include "pourpack/io.hpp"
+#include "pourpack/npy.hpp"
+#include "pourpack/version.hpp"
+
+namespace pourpack {
+
+namespace {
+
+// The dense matrix is (n+4)^2 numbers: written by default only while small.
+constexpr std::size_t kDenseLimit = 10000;
+
+nlohmann::json stats_json(const CoordinationStats& s) {
+    return {{"count", s.count}, {"mean", s.mean}, {"min", s.min}, {"max", s.max}};
+}
+
+// What a format writes from: the packing, its contacts, and its summary (the
+// parameters: eps, neck, seed, the size distribution, for formats that keep
+// metadata).
+struct FormatInput {
+    const Packing& packing;
+    const ContactGraph& graph;
+    const nlohmann::json& summary;
+};
+
+// Names a file of the folder: registers it with the folder (clean-up,
+// completion mark) and the list of names written, and returns its path.
+struct NamedFile {
+    OutputFolder& folder;
+    std::vector<std::string>& names;
+    std::string operator()(const char* name) {
+        names.emplace_back(name);
+        return folder.file(name);
+    }
+};
+
+struct Format {
+    const char* name;
+    void (*write)(NamedFile& file, const FormatInput& in);
+};
+
+// An exchange format (export.hpp) beside the packing's own files, with what
+// the summary records of the run.
+template <io::ExportFormat F>
+void write_exchange(NamedFile& file, const FormatInput& in) {
+    FolderSummary summary = parse_summary(in.summary.dump(), "summary.json");
+    summary.present = true;
+    io::write_export(F, file(io::export_file_name(F)), in.packing, in.graph, in.packing.box,
+                     io::export_metadata(summary));
+}
+
+// The table of formats; a new format (SPEC section 10) is a new row.
+constexpr std::array<Format, 6> kFormats{{
+    {"csv",
+     [](NamedFile& file, const FormatInput& in) {
+         io::write_particles_csv(file("particles.csv"), in.packing);
+         io::write_contacts_mtx(file("contacts.mtx"), in.graph);
+     }},
+    {"npy",
+     [](NamedFile& file, const FormatInput& in) {
+         io::write_particles_npy(file("particles.npy"), in.packing);
+         io::write_contacts_npy(file("contacts.npy"), in.graph);
+     }},
+    {"mat", write_exchange<io::ExportFormat::Mat>},
+    {"xyz", write_exchange<io::ExportFormat::Xyz>},
+    {"lammps", write_exchange<io::ExportFormat::Lammps>},
+    {"vtp", write_exchange<io::ExportFormat::Vtp>},
+}};
+
+const Format& find_format(std::string_view name) {
+    for (const Format& f : kFormats)
+        if (name == f.name) return f;
+    std::string known;
+    for (const Format& f : kFormats) known += (known.empty() ? "'" : ", '") + std::string(f.name) + "'";
+    throw InputError("format '" + std::string(name) + "' is none of " + known);
+}
+
+}  // namespace
+
+PackingRun packing_run(const Deposition& deposition, const DistributionSpec& distribution, double eps, double zone) {
+    PackingRun run;
+    run.options = deposition.options();
+    run.options.progress = nullptr;
+    run.distribution = distribution;
+    run.stats = deposition.stats();
+    for (const DiscTrace& t : deposition.traces()) run.traced.push_back(t.disc);
+    run.eps = eps;
+    run.zone = zone;
+    return run;
+}
+
+std::string distribution_json(const DistributionSpec& a) {
+    nlohmann::json j;
+    j["radius"] = a.radius.empty() && a.mixture.empty() && a.sieve.empty() && a.normal.empty() && a.lognormal.empty()
+                      ? std::string("7")
+                      : a.radius;
+    j["mixture"] = a.mixture;
+    j["by"] = a.by;
+    j["normal"] = a.normal;
+    j["lognormal"] = a.lognormal;
+    j["sieve"] = a.sieve;
+    return j.dump();
+}
+
+std::string packing_summary(const Packing& packing, const ContactGraph& graph, const PackingRun& run, bool dense) {
+    const DepositionOptions& options = run.options;
+    const std::vector<std::uint32_t> f = graph.coordination();
+    const CoordinationStats all = coordination_stats(f, {});
+    const CoordinationStats interior = coordination_stats(f, interior_mask(packing, run.zone));
+    const auto walls = graph.wall_contacts();
+    nlohmann::json s;
+    s["version"] = version;
+    s["dimension"] = options.box.dimension;
+    s["parameters"] = {
+        {"width", options.box.width},
+        {"height", options.box.has_lid() ? nlohmann::json(options.box.height) : nlohmann::json(nullptr)},
+        {"distribution", nlohmann::json::parse(distribution_json(run.distribution))},
+        {"distribution_description", options.radii.describe()},
+        {"rmin", options.radii.rmin()},
+        {"rmax", options.radii.rmax()},
+        {"seed", options.seed},
+        {"max_failures", options.max_failures},
+        {"count", options.count},
+        {"method", options.method == Method::Exact ? "exact" : "step"},
+        {"dy", options.method == Method::Step ? (options.dy > 0 ? options.dy : 0.01 * options.radii.rmin()) : 0.0},
+        {"eps", run.eps},
+        {"neck", options.neck},
+        {"zone", run.zone},
+        {"dense", dense},
+    };
+    if (options.box.dimension == 3) s["parameters"]["depth"] = options.box.depth;
+    if (options.box.periodic) s["parameters"]["periodic"] = true;
+    s["n"] = packing.size();
+    s["attempts"] = run.stats.attempts;
+    s["discards"] = run.stats.discards;
+    s["locked"] = run.stats.locked;
+    s["segments"] = run.stats.events;
+    if (options.box.dimension == 3) s["balances"] = run.stats.balances;
+    s["top"] = packing.top();
+    s["packing_fraction"] = packing.packing_fraction();
+    s["contacts"] = graph.edges().size();
+    s["wall_contacts"] = nlohmann::json::object();
+    for (const Wall w : packing.box.walls()) s["wall_contacts"][wall_name(w)] = walls[static_cast<std::size_t>(w)];
+    s["coordination_all"] = stats_json(all);
+    s["coordination_interior"] = stats_json(interior);
+    s["mean_coordination"] = all.mean;
+    s["mean_coordination_interior"] = interior.mean;
+    if (!options.trace.empty()) {
+        s["traced"] = nlohmann::json::array();
+        for (const std::uint64_t i : run.traced) s["traced"].push_back(i + 1);
+    }
+    return s.dump();
+}
+
+std::vector<std::string> packing_formats() {
+    std::vector<std::string> names;
+    for (const Format& f : kFormats) names.emplace_back(f.name);
+    return names;
+}
+
+std::vector<std::string> format_list(std::string_view format_option) {
+    // A comma-separated list; "both" is csv,npy. Each format once, in the
+    // order given; one of csv and npy at least (the folder's own files).
+    std::vector<std::string> out;
+    auto add = [&](std::string_view name) {
+        for (const std::string& f : out)
+            if (f == name) return;
+        out.emplace_back(name);
+    };
+    for (std::string_view name : split_list(format_option, ',')) {
+        if (name == "both") {
+            add("csv");
+            add("npy");
+            continue;
+        }
+        bool known = false;
+        for (const Format& f : kFormats) known = known || name == f.name;
+        if (!known)
+            throw InputError("--format: '" + std::string(name) +
+                             "' is not 'csv', 'npy', 'both', 'mat', 'xyz', 'lammps' or 'vtp'");
+        add(name);
+    }
+    const bool own = std::find(out.begin(), out.end(), "csv") != out.end() ||
+                     std::find(out.begin(), out.end(), "npy") != out.end();
+    if (!own) throw InputError("--format: '" + std::string(format_option) + "' has neither csv nor npy (or both)");
+    return out;
+}
+
+bool dense_by_default(const ContactGraph& graph) { return graph.nodes() <= kDenseLimit; }
+
+std::string write_packing_folder(OutputFolder& folder, const Packing& packing, const ContactGraph& graph,
+                                 std::string_view summary, const PackingFiles& files) {
+    nlohmann::json s = nlohmann::json::parse(summary, nullptr, false);
+    if (!s.is_object()) throw InputError("write_packing_folder: the summary is not a JSON object");
+    std::vector<const Format*> formats;
+    for (const std::string& name : files.formats) formats.push_back(&find_format(name));
+
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::string> names;
+    NamedFile file{folder, names};
+    const FormatInput input{packing, graph, s};
+    for (const Format* f : formats) f->write(file, input);
+    if (files.dense)
+        io::write_connectivity_txt(file("connectivity.txt"), packing, graph,
+                                   packing.min_radius() != packing.max_radius());
+    if (files.traces) io::write_trace_csv(file("trace.csv"), *files.traces);
+    const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    names.emplace_back("summary.json");
+    s["files"] = names;
+    if (s.contains("timings") && s["timings"].is_object()) s["timings"]["write_s"] = write_s;
+    const std::string text = s.dump(2) + "\n";
+    io::write_text_file(folder.file("summary.json"), text);
+    return text;
+}
+
+}  // namespace pourpack
