@@ -34,6 +34,19 @@ inline void put_shortest(AtomicFile& out, double v) {
     out.advance(static_cast<std::size_t>(res.ptr - p));
 }
 
+/// Appends "x y z" of particle i, each the shortest text; z = 0 for a disc
+/// (the text formats that hold discs in 3D).
+inline void put_centre(AtomicFile& out, const Packing& packing, std::size_t i) {
+    put_shortest(out, packing.x[i]);
+    out.put(' ');
+    put_shortest(out, packing.y[i]);
+    out.put(' ');
+    if (packing.dimension() == 3)
+        put_shortest(out, packing.z[i]);
+    else
+        out.put('0');
+}
+
 /// The shortest decimal text of `v`, as a string.
 std::string shortest(double v);
 

@@ -43,14 +43,7 @@ void write_lammps_data(const std::string& path, const Packing& packing, const Co
         out.append(" 1 ");
         put_shortest(out, 2.0 * packing.r[i]);  // doubling is exact: LAMMPS halves it back
         out.append(" 1 ");
-        put_shortest(out, packing.x[i]);
-        out.put(' ');
-        put_shortest(out, packing.y[i]);
-        out.put(' ');
-        if (three)
-            put_shortest(out, packing.z[i]);
-        else
-            out.put('0');
+        put_centre(out, packing, i);
         out.put('\n');
     }
     out.commit();

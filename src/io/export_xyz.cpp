@@ -35,14 +35,7 @@ void write_xyz(const std::string& path, const Packing& packing, const ContactGra
     for (std::size_t i = 0; i < packing.size(); ++i) {
         out.put_uint(i + 1);
         out.put(' ');
-        put_shortest(out, packing.x[i]);
-        out.put(' ');
-        put_shortest(out, packing.y[i]);
-        out.put(' ');
-        if (three)
-            put_shortest(out, packing.z[i]);
-        else
-            out.put('0');
+        put_centre(out, packing, i);
         out.put(' ');
         put_shortest(out, packing.r[i]);
         out.put('\n');
