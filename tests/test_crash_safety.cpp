@@ -21,7 +21,6 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -151,11 +150,14 @@ bool same_result(const fs::path& file, const fs::path& reference) {
 }
 
 /// The hidden name io::detail::AtomicFile writes under: .NAME.tmp.PID.
+/// (Parsed by hand: std::regex makes g++ 12 warn falsely under ASan.)
 bool is_temporary(const std::string& name, std::string* target = nullptr) {
-    static const std::regex pattern(R"(\.(.+)\.tmp\.([0-9]+))");
-    std::smatch m;
-    if (!std::regex_match(name, m, pattern)) return false;
-    if (target != nullptr) *target = m[1];
+    const std::size_t at = name.rfind(".tmp.");
+    if (name.empty() || name[0] != '.' || at == std::string::npos || at < 2) return false;
+    const std::string pid = name.substr(at + 5);
+    if (pid.empty() || !std::all_of(pid.begin(), pid.end(), [](unsigned char c) { return std::isdigit(c) != 0; }))
+        return false;
+    if (target != nullptr) *target = name.substr(1, at - 1);
     return true;
 }
 
