@@ -29,10 +29,8 @@ using detail::quote;
 
 namespace {
 
-// No more columns or key=value pairs than this in one file: a hostile header
-// must not make the reader allocate without bound.
-constexpr std::size_t kMaxColumns = 4096;
-constexpr std::uint64_t kMaxParticles = std::uint64_t{1} << 32;
+using detail::kMaxColumns;
+using detail::kMaxParticles;
 
 struct KeyValue {
     std::string key, value;

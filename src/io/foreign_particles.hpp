@@ -16,6 +16,12 @@
 
 namespace pourpack::io::detail {
 
+// The bounds both readers hold a hostile header to: no more columns or
+// key=value pairs than kMaxColumns in one file, no more particles than
+// kMaxParticles, so a header cannot make a reader allocate without bound.
+inline constexpr std::size_t kMaxColumns = 4096;
+inline constexpr std::uint64_t kMaxParticles = std::uint64_t{1} << 32;
+
 /// Splits `line` at runs of spaces and tabs into `fields` (room for `max`);
 /// returns how many there are, or max + 1 if there are more than max.
 std::size_t split_words(std::string_view line, std::string_view* fields, std::size_t max) noexcept;

@@ -32,8 +32,8 @@ using detail::quote;
 
 namespace {
 
-constexpr std::size_t kMaxColumns = 4096;
-constexpr std::uint64_t kMaxParticles = std::uint64_t{1} << 32;
+using detail::kMaxColumns;
+using detail::kMaxParticles;
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
