@@ -41,6 +41,9 @@ add_library(pourpack
   src/deposition/sphere_engine.cpp
   src/deposition/sphere_stepped_engine.cpp
   src/deposition/stepped_engine.cpp
+  src/tapping/tapping.cpp
+  src/tapping/knight_fit.cpp
+  src/deposition/rsa.cpp
   src/contacts/contact_graph.cpp
   src/geometry/disc_rectangle_area.cpp
   src/geometry/sphere_box_volume.cpp
@@ -68,6 +71,11 @@ add_library(pourpack
   src/io/export_xyz.cpp
   src/io/export_lammps.cpp
   src/io/export_vtp.cpp
+  src/options/analysis_options.cpp
+  src/options/percolate_options.cpp
+  src/analysis/percolation_run.cpp
+  src/io/analysis_json.cpp
+  src/io/ensemble_folders.cpp
 )
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -78,6 +86,10 @@ target_link_libraries(pourpack PRIVATE Boost::headers)  # Boost.Math, header-onl
 # Percolation (Newman-Ziff, clusters): its own folder and source list.
 include(src/percolation/sources.cmake)
 target_sources(pourpack PRIVATE ${POURPACK_PERCOLATION_SOURCES})
+# Voronoi / Laguerre tessellation (CGAL in 2D, voro++ in 3D): src/voronoi/.
+include(src/voronoi/sources.cmake)
+target_sources(pourpack PRIVATE ${POURPACK_VORONOI_SOURCES})
+target_link_libraries(pourpack PRIVATE ${POURPACK_VORONOI_LIBRARIES})
 
 # Pictures (cairo) in a library of their own, so the core needs no graphics.
 include(src/render/sources.cmake)
@@ -99,6 +111,8 @@ add_executable(pourpack_cli
   apps/pourpack/cmd_plot.cpp
   apps/pourpack/cmd_percolate.cpp
   apps/pourpack/cmd_export.cpp
+  apps/pourpack/cmd_tap.cpp
+  apps/pourpack/cmd_voronoi.cpp
 )
 set_target_properties(pourpack_cli PROPERTIES OUTPUT_NAME pourpack)
 target_include_directories(pourpack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/pourpack)

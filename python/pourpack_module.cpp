@@ -17,15 +17,19 @@
 #include <vector>
 
 #include "pourpack/analysis.hpp"
+#include "pourpack/analysis_json.hpp"
+#include "pourpack/analysis_options.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/ensemble.hpp"
+#include "pourpack/ensemble_folders.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/folder.hpp"
 #include "pourpack/generate_options.hpp"
 #include "pourpack/output_folder.hpp"
 #include "pourpack/packing_writer.hpp"
 #include "pourpack/percolation.hpp"
+#include "pourpack/percolation_run.hpp"
 #include "pourpack/validate.hpp"
 #include "pourpack/version.hpp"
 
@@ -42,16 +46,10 @@ struct PyPacking {
     ContactGraph graph;
     std::string summary;  // summary.json's object (text)
     double eps = 0.0, neck = 0.0;
+    std::string source = "the generated packing";  // as messages name it: the folder of a loaded one
 
     const Packing& packing() const noexcept { return deposition ? deposition->packing() : loaded; }
 };
-
-/// A number as a message shows it (-1, 0.25, 1e+07).
-std::string shown(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -126,6 +124,7 @@ PyPacking load(const std::string& dir, std::optional<double> width, std::optiona
         out.eps = f.eps;
         out.neck = f.neck;
     }
+    out.source = dir;
     return out;
 }
 
@@ -149,100 +148,28 @@ std::string save(PyPacking& p, const std::string& dir, const std::string& format
     return written;
 }
 
-py::dict histogram(const std::map<std::uint32_t, std::size_t>& h) {
-    py::dict d;
-    for (const auto& [f, c] : h) d[py::str(std::to_string(f))] = c;
-    return d;
-}
-
-py::dict coordination(const CoordinationSummary& s) {
-    py::dict d;
-    d["count"] = s.count;
-    d["mean"] = s.mean;
-    d["std"] = s.std;
-    d["min"] = s.min;
-    d["max"] = s.max;
-    d["histogram"] = histogram(s.histogram);
-    return d;
-}
-
 template <class T>
 py::array_t<T> array_of(const std::vector<T>& v) {
     return py::array_t<T>(static_cast<py::ssize_t>(v.size()), v.data());
 }
 
-/// analysis.json's keys (apps/pourpack/analysis_json.cpp), from the result.
-py::dict analysis_dict(const AnalysisResult& a) {
-    py::dict j;
-    j["n"] = a.n;
-    j["dimension"] = a.dimension;
-    j["width"] = a.width;
-    if (a.dimension == 3) j["depth"] = a.depth;
-    j["height"] = a.height;
-    if (a.periodic) j["periodic"] = true;
-    j["rmin"] = a.rmin;
-    j["rmax"] = a.rmax;
-    j["polydisperse"] = a.polydisperse;
-    j["packing_fraction"] = a.packing_fraction;
-    j["packing_fraction_union"] = a.packing_fraction_union;
-    j["packing_fraction_interior"] = a.packing_fraction_interior;
-    j["zone"] = a.zone;
-    py::dict w;
-    const char* names[] = {"x0", "x1", "y0", "y1", "z0", "z1"};
-    for (int k = 0; k < 2 * a.dimension; ++k) w[names[k]] = a.window[static_cast<std::size_t>(k)];
-    j["window"] = w;
-    j["interior_n"] = a.interior_n;
-    j["coordination"] = coordination(a.coordination);
-    j["coordination_all"] = coordination(a.coordination_all);
-    py::dict walls;
-    for (const Wall wall : walls_of(a.dimension)) walls[wall_name(wall)] = a.wall_contacts[static_cast<std::size_t>(wall)];
-    j["wall_contacts"] = walls;
-    py::list by;
-    for (const RadiusClass& c : a.by_radius) {
-        py::dict d;
-        d["r_lo"] = c.r_lo;
-        d["r_hi"] = c.r_hi;
-        d["count"] = c.count;
-        d["mean_coordination"] = c.mean_coordination;
-        by.append(d);
-    }
-    j["by_radius"] = by;
-    std::vector<double> lo, hi, eta, f;
-    std::vector<std::size_t> count;
-    for (const ProfileBin& b : a.profiles) {
-        lo.push_back(b.d_lo);
-        hi.push_back(b.d_hi);
-        eta.push_back(b.packing_fraction);
-        count.push_back(b.count);
-        f.push_back(b.mean_coordination);
-    }
-    py::dict p;
-    p["bin_width"] = a.profiles.empty() ? 0.0 : a.profiles[0].d_hi - a.profiles[0].d_lo;
-    p["d_lo"] = array_of(lo);
-    p["d_hi"] = array_of(hi);
-    p["packing_fraction"] = array_of(eta);
-    p["count"] = array_of(count);
-    p["mean_coordination"] = array_of(f);
-    j["profiles"] = p;
-    return j;
+/// A summary's parameters.NAME, else `otherwise`.
+double parameter(const std::string& summary, const char* name, double otherwise) {
+    const nlohmann::json s = nlohmann::json::parse(summary);
+    return s.contains("parameters") && s["parameters"].is_object() ? s["parameters"].value(name, otherwise) : otherwise;
 }
 
-py::dict analyze(const PyPacking& p, std::optional<double> zone, double profile_bin) {
-    AnalysisOptions options;
-    if (zone && !(*zone >= 0 && *zone <= 1e6))
-        throw InputError("--zone must be in [0, 1e6], got " + shown(*zone));
-    if (!(profile_bin > 0)) throw InputError("--profile-bin must be > 0, got " + shown(profile_bin));
+/// `pourpack analyze`: analysis.json's text (pourpack/analysis_json.hpp).
+std::string analyze(const PyPacking& p, const AnalyzeOptions& texts) {
+    make_analysis_options(texts);  // checked before anything else
     if (p.packing().size() == 0) throw InputError("the packing holds no discs");
-    options.profile_bin = profile_bin;
     // As `pourpack analyze`: the run's zone, else 4.
-    const nlohmann::json s = nlohmann::json::parse(p.summary);
-    options.zone = zone ? *zone : s.contains("parameters") ? s["parameters"].value("zone", 4.0) : 4.0;
-    PackingAnalysis analysis(options);
+    PackingAnalysis analysis(make_analysis_options(texts, parameter(p.summary, "zone", 4.0)));
     {
         py::gil_scoped_release release;
         analysis.compute(p.packing(), p.graph);
     }
-    return analysis_dict(analysis.result());
+    return analysis_json(analysis.result());
 }
 
 py::dict validate_packing(const PyPacking& p) {
@@ -263,6 +190,8 @@ py::dict validate_packing(const PyPacking& p) {
         radii = make_distribution(spec);
         options.radii = &*radii;
         const nlohmann::json& par = s["parameters"];
+        // Random sequential addition: no gravity, nothing rests (validate.hpp).
+        if (par.contains("method") && par["method"] == "rsa") options.gravity = false;
         if (par.contains("seed") && par["seed"].is_number_unsigned() && s.contains("attempts") &&
             s["attempts"].is_number_unsigned()) {
             options.draws_known = true;
@@ -289,229 +218,44 @@ py::dict validate_packing(const PyPacking& p) {
     return out;
 }
 
-py::dict threshold(const ThresholdEstimate& t) {
-    py::dict d;
-    d["mean"] = t.mean;
-    d["ci95"] = t.ci95;
-    d["sd"] = t.sd;
-    d["min"] = t.min;
-    d["max"] = t.max;
-    d["runs"] = t.runs;
-    d["defined"] = t.defined;
-    return d;
-}
-
-py::dict power_law(const PowerLawFit& f) {
-    py::dict d;
-    d["dimension"] = f.exponent;
-    d["error"] = f.error;
-    d["runs_mean"] = f.runs_mean;
-    d["runs_ci95"] = f.runs_ci95;
-    d["runs_fitted"] = f.runs_fitted;
-    d["scale"] = array_of(f.scale);
-    d["value"] = array_of(f.value);
-    return d;
-}
-
-/// `pourpack percolate` on a packing (apps/pourpack/cmd_percolate.cpp):
-/// directions by name ("vertical", "horizontal", "depth"), checked here.
-py::dict percolate(const PyPacking& p, const std::string& mode, std::int64_t runs, std::uint64_t seed,
-                   const std::vector<std::string>& directions, double top_zone_rmax,
-                   const std::optional<std::string>& conducting, std::optional<double> at, std::int64_t points) {
-    PercolationOptions options;
-    if (mode == "site") options.mode = PercolationMode::Site;
-    else if (mode == "bond") options.mode = PercolationMode::Bond;
-    else throw InputError("mode: '" + mode + "' is not 'site' or 'bond'");
-    if (runs < 1 || runs > 100000000) throw InputError("--runs: '" + std::to_string(runs) + "' is not in 1..100000000");
-    if (points < 2 || points > 10000000)
-        throw InputError("--points: '" + std::to_string(points) + "' is not in 2..10000000");
-    options.runs = static_cast<std::size_t>(runs);
-    options.points = static_cast<std::size_t>(points);
-    options.seed = seed;
-    const Packing& packing = p.packing();
-    const int dim = p.graph.dimension();
-    options.directions.clear();
-    for (const std::string& name : directions) {
-        const std::optional<SpanDirection> d = parse_direction(name, dim);
-        if (!d) throw InputError("--direction: '" + name + "' is not a direction of a " + std::to_string(dim) + "D packing");
-        for (SpanDirection e : options.directions)
-            if (e == *d) throw InputError("--direction: '" + name + "' repeats direction " + direction_name(*d));
-        options.directions.push_back(*d);
-    }
-    if (options.directions.empty()) throw InputError("--direction: no direction given");
-    if (!(top_zone_rmax >= 0.0)) throw InputError("--top-zone: '" + shown(top_zone_rmax) + "' is negative");
-    if (at) {
-        if (!(*at >= 0.0 && *at <= 1.0)) throw InputError("--at: '" + shown(*at) + "' is not in [0, 1]");
-        options.cluster_sizes_at = *at;
-    }
-    std::optional<RadiusCondition> condition;
-    if (conducting) condition = RadiusCondition::parse(*conducting);
-    const nlohmann::json s = nlohmann::json::parse(p.summary);
-    double rmax = s.contains("parameters") ? s["parameters"].value("rmax", 0.0) : 0.0;
-    if (!(rmax > 0.0)) rmax = packing.max_radius();
-
-    Percolation perc(options);
-    std::optional<Conduction> cond;
-    std::size_t zone_discs = 0;
+/// `pourpack percolate` on a packing (pourpack/percolation_run.hpp):
+/// percolation.json's text, and the canonical curve as arrays (percolation.csv).
+py::tuple percolate(const PyPacking& p, const PercolateOptions& texts) {
+    PercolateSettings settings = check_percolate_options(texts);
+    settings.percolation.directions = resolve_directions(settings.directions, p.graph.dimension(), p.source);
+    const double rmax = parameter(p.summary, "rmax", 0.0);  // as the program: the run's, else the largest radius
+    std::optional<PercolationRun> run;
     {
         py::gil_scoped_release release;
-        ContactGraph graph = p.graph;
-        if (top_zone_rmax > 0.0) {
-            const std::vector<bool> top = top_zone(packing, top_zone_rmax, rmax);
-            for (bool b : top) zone_discs += b;
-            graph = with_lid_contacts(graph, top);
-        }
-        std::optional<Packing> kept;
-        if (condition) {
-            std::vector<bool> mask(graph.discs());
-            for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = (*condition)(packing.r[i]);
-            cond = conduction(graph, mask, NetworkGeometry::of(packing));
-            graph = induced_subgraph(graph, mask);
-            kept = induced_packing(packing, mask);
-        }
-        perc.compute(graph, NetworkGeometry::of(kept ? *kept : packing));
+        run.emplace(run_percolation(p.graph, &p.packing(), rmax, settings));
     }
-
-    py::dict j;
-    j["mode"] = mode_name(options.mode);
-    j["runs"] = options.runs;
-    j["seed"] = options.seed;
-    j["points"] = options.points;
-    j["discs"] = p.graph.discs();
-    j["dimension"] = dim;
-    py::dict network;
-    network["discs"] = perc.discs();
-    network["elements"] = perc.elements();
-    j["network"] = network;
-    py::list dirs;
-    py::dict thresholds;
     py::dict curve;
-    const PercolationCurve& c = perc.curve();
+    const PercolationCurve& c = run->percolation.curve();
     curve["p"] = array_of(c.p);
-    for (SpanDirection d : options.directions) {
-        dirs.append(direction_name(d));
-        thresholds[direction_name(d)] = threshold(perc.threshold(d));
+    for (SpanDirection d : settings.percolation.directions)
         curve[py::str(std::string("R_") + direction_name(d))] = array_of(c.spanning[static_cast<std::size_t>(d)]);
-    }
     curve["P_inf"] = array_of(c.largest);
     curve["S"] = array_of(c.mean_finite);
-    j["directions"] = dirs;
-    j["threshold"] = threshold(perc.threshold());
-    j["thresholds"] = thresholds;
-    j["curve"] = curve;
-    if (top_zone_rmax > 0.0) {
-        py::dict z;
-        z["zone"] = top_zone_rmax;
-        z["rmax"] = rmax;
-        z["top"] = packing.top();
-        z["discs"] = zone_discs;
-        j["top_zone"] = z;
-    } else {
-        j["top_zone"] = py::none();
-    }
-    if (cond) {
-        py::dict d;
-        d["condition"] = condition->text();
-        d["discs"] = cond->discs;
-        d["conducting"] = cond->conducting;
-        d["fraction"] = cond->fraction;
-        d["clusters"] = cond->clusters;
-        d["largest_cluster"] = cond->largest_cluster;
-        for (SpanDirection dir : options.directions) {
-            const auto k = static_cast<std::size_t>(dir);
-            py::dict e;
-            e["spans"] = cond->spans[k];
-            e["spanning_cluster"] = cond->spanning_cluster[k];
-            d[direction_name(dir)] = e;
-        }
-        j["conducting"] = d;
-    } else {
-        j["conducting"] = py::none();
-    }
-    const ClusterSizeDistribution& ns = perc.cluster_sizes();
-    if (ns.defined) {
-        py::dict d;
-        d["p"] = ns.p;
-        d["occupied"] = ns.occupied;
-        d["mean_largest"] = ns.mean_largest;
-        d["mean_clusters"] = ns.mean_clusters;
-        d["size"] = array_of(ns.size);
-        d["count"] = array_of(ns.count);
-        d["n_s"] = array_of(ns.n_s);
-        j["cluster_sizes"] = d;
-    } else {
-        j["cluster_sizes"] = py::none();
-    }
-    const FractalDimension& fd = perc.fractal();
-    if (fd.defined) {
-        py::dict d;
-        d["p"] = fd.p;
-        d["occupied"] = fd.occupied;
-        d["spacing"] = fd.spacing;
-        d["mean_mass"] = fd.mean_mass;
-        d["mass_radius"] = power_law(fd.mass_radius);
-        d["mass_radius_centre"] = power_law(fd.mass_radius_centre);
-        d["box_counting"] = power_law(fd.box_counting);
-        j["fractal"] = d;
-    } else {
-        j["fractal"] = py::none();
-    }
-    return j;
+    return py::make_tuple(percolation_json(*run), curve);
 }
 
-py::dict estimate(const Estimate& e) {
-    py::dict d;
-    d["mean"] = e.mean;
-    d["std"] = e.std;
-    d["ci95"] = e.ci95;
-    d["count"] = e.count;
-    return d;
-}
-
-/// ensemble.json's figures (apps/pourpack/analysis_json.cpp) and the columns
-/// of runs.csv as arrays.
-py::dict ensemble(const GenerateOptions& args, std::int64_t runs, std::int64_t threads) {
+/// `pourpack ensemble`: ensemble.json's figures as text
+/// (pourpack/analysis_json.hpp) and the columns of runs.csv as arrays; with
+/// `keep`, each run's packing folder in it (`ensemble --keep`).
+py::tuple ensemble(const GenerateOptions& args, std::int64_t runs, std::int64_t threads,
+                   const std::optional<std::string>& keep) {
     EnsembleOptions options = make_ensemble_options(args, runs, threads);
+    std::optional<OutputFolder> folder;
+    if (keep) {
+        folder.emplace(*keep, "keep");
+        keep_run_folders(options, args, *keep);
+    }
     Ensemble e(options);
     {
         py::gil_scoped_release release;
         e.compute();
     }
-    py::dict j;
-    j["runs"] = e.runs().size();
-    py::dict metrics;
-    for (const auto& [name, est] : e.metrics()) metrics[py::str(name)] = estimate(est);
-    j["metrics"] = metrics;
-    j["coordination_histogram"] = histogram(e.coordination_histogram());
-    std::vector<double> lo, hi;
-    std::vector<double> eta_mean, eta_ci, f_mean, f_ci;
-    std::vector<std::size_t> eta_runs, f_runs;
-    for (const PooledProfileBin& b : e.profiles()) {
-        lo.push_back(b.d_lo);
-        hi.push_back(b.d_hi);
-        eta_mean.push_back(b.packing_fraction.mean);
-        eta_ci.push_back(b.packing_fraction.ci95);
-        eta_runs.push_back(b.packing_fraction.count);
-        f_mean.push_back(b.mean_coordination.mean);
-        f_ci.push_back(b.mean_coordination.ci95);
-        f_runs.push_back(b.mean_coordination.count);
-    }
-    py::dict profiles, eta, f;
-    profiles["d_lo"] = array_of(lo);
-    profiles["d_hi"] = array_of(hi);
-    eta["mean"] = array_of(eta_mean);
-    eta["ci95"] = array_of(eta_ci);
-    eta["runs"] = array_of(eta_runs);
-    f["mean"] = array_of(f_mean);
-    f["ci95"] = array_of(f_ci);
-    f["runs"] = array_of(f_runs);
-    profiles["packing_fraction"] = eta;
-    profiles["mean_coordination"] = f;
-    j["profiles"] = profiles;
-    py::dict width;
-    width["packing_fraction"] = e.boundary_width_packing_fraction();
-    width["coordination"] = e.boundary_width_coordination();
-    j["boundary_width_rmax"] = width;
+    if (folder) folder->keep();
     // runs.csv: run,seed,n,packing_fraction,packing_fraction_interior,f_mean,f_min,f_max,packing_fraction_union
     std::vector<std::uint64_t> run, seed, n, fmin, fmax;
     std::vector<double> pf, pfi, fm, pfu;
@@ -536,8 +280,7 @@ py::dict ensemble(const GenerateOptions& args, std::int64_t runs, std::int64_t t
     per_run["f_min"] = array_of(fmin);
     per_run["f_max"] = array_of(fmax);
     per_run["packing_fraction_union"] = array_of(pfu);
-    j["per_run"] = per_run;
-    return j;
+    return py::make_tuple(ensemble_results_json(e), per_run);
 }
 
 }  // namespace
@@ -581,7 +324,24 @@ PYBIND11_MODULE(_pourpack, m) {
         .def_readwrite("zone_text", &GenerateOptions::zone_text)
         .def_readwrite("format", &GenerateOptions::format)
         .def_readwrite("dense", &GenerateOptions::dense)
-        .def_readwrite("no_dense", &GenerateOptions::no_dense);
+        .def_readwrite("no_dense", &GenerateOptions::no_dense)
+        .def_readwrite("target_fraction", &GenerateOptions::target_fraction);
+
+    py::class_<AnalyzeOptions>(m, "AnalyzeOptions", "the analyze options as the command line's texts")
+        .def(py::init<>())
+        .def_readwrite("zone", &AnalyzeOptions::zone)
+        .def_readwrite("profile_bin", &AnalyzeOptions::profile_bin);
+
+    py::class_<PercolateOptions>(m, "PercolateOptions", "the percolate options as the command line's texts")
+        .def(py::init<>())
+        .def_readwrite("mode", &PercolateOptions::mode)
+        .def_readwrite("runs", &PercolateOptions::runs)
+        .def_readwrite("seed", &PercolateOptions::seed)
+        .def_readwrite("direction", &PercolateOptions::direction)
+        .def_readwrite("top_zone", &PercolateOptions::top_zone)
+        .def_readwrite("conducting", &PercolateOptions::conducting)
+        .def_readwrite("at", &PercolateOptions::at)
+        .def_readwrite("points", &PercolateOptions::points);
 
     py::class_<PyPacking>(m, "PackingData", "a packing, its contacts and its summary")
         .def_property_readonly("n", [](const PyPacking& p) { return p.packing().size(); })
@@ -637,10 +397,9 @@ PYBIND11_MODULE(_pourpack, m) {
     m.def("generate", &generate, py::arg("options"));
     m.def("load", &load, py::arg("folder"), py::arg("width") = py::none(), py::arg("height") = py::none(),
           py::arg("eps") = py::none());
-    m.def("analyze", &analyze, py::arg("packing"), py::arg("zone") = py::none(), py::arg("profile_bin") = 0.5);
+    m.def("analyze", &analyze, py::arg("packing"), py::arg("options"));
     m.def("validate", &validate_packing, py::arg("packing"));
-    m.def("percolate", &percolate, py::arg("packing"), py::arg("mode"), py::arg("runs"), py::arg("seed"),
-          py::arg("directions"), py::arg("top_zone"), py::arg("conducting"), py::arg("at"), py::arg("points"));
-    m.def("ensemble", &ensemble, py::arg("options"), py::arg("runs"), py::arg("threads"));
+    m.def("percolate", &percolate, py::arg("packing"), py::arg("options"));
+    m.def("ensemble", &ensemble, py::arg("options"), py::arg("runs"), py::arg("threads"), py::arg("keep") = py::none());
     m.def("packing_formats", &packing_formats);
 }

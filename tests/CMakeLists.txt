@@ -31,6 +31,10 @@ set(POURPACK_TEST_FILES
   test_packing_checksums
   test_export
   test_foreign_packings
+  test_tapping
+  test_voronoi
+  test_voronoi_cli
+  test_rsa
 )
 # Build time (CI runs two builds on two cores): GoogleTest and nlohmann-json
 # are parsed once, into a header precompiled by the first test and reused by
@@ -61,7 +65,8 @@ endforeach()
 # These run the `pourpack` program, so it is built with them. The byte-identity
 # test (its packing files against tests/data/packing-checksums.txt) names its
 # tests from that file: a change there rebuilds it and lists them again.
-foreach(name IN ITEMS test_cli test_cli_3d test_exact_engine test_packing_checksums test_export test_foreign_packings)
+foreach(name IN ITEMS test_cli test_cli_3d test_exact_engine test_packing_checksums test_export test_foreign_packings test_voronoi_cli
+                     test_rsa test_tapping)
   if(TARGET ${name})
     add_dependencies(${name} pourpack_cli)
   endif()

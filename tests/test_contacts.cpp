@@ -102,3 +102,48 @@ TEST(ContactGraph, ConstructorRefusesBadEdgesNamingThem) {
     EXPECT_EQ(g.edges(), (std::vector<Edge>{{1, 0}, {2, 0}, {3, 1}, {6, 2}}));
     EXPECT_EQ(g.wall_contacts(), (WallCounts{1, 0, 0, 0, 0, 1}));
 }
+
+namespace {
+
+// A cell of more than 256 particles whose volume exceeds 4 times the room
+// they could fill without overlapping is refused (the guard of
+// docs/foreign-packings.md); below either bound the contacts are built.
+Packing crowd(std::size_t n, double spread, double r) {
+    Packing p;
+    p.box = Container{100.0, 100.0};
+    for (std::size_t i = 0; i < n; ++i)
+        p.push_back(50.0 + spread * static_cast<double>(i % 17) / 17.0, 50.0 + spread * static_cast<double>(i / 17) / 17.0, r);
+    return p;
+}
+
+TEST(ContactGraph, RefusesACrowdOfCoincidentOrMassivelyOverlappingParticles) {
+    // 300 unit discs within 0.2 of a point: about 70 times their room.
+    pourpack::testing::expect_input_error([] { ContactGraph::build(crowd(300, 0.2, 1.0), 1e-9); },
+                                          {"contacts: 300 discs crowd at (50, 50)", "times the area", "limit 4",
+                                           "more than 256 in a cell", "docs/foreign-packings.md"});
+    // 300 coincident spheres.
+    Packing s;
+    s.box = Container{10.0, 10.0, 10.0, 3, false};
+    for (int i = 0; i < 300; ++i) s.push_back(5.0, 5.0, 5.0, 1.0);
+    pourpack::testing::expect_input_error([&] { ContactGraph::build(s, 1e-9); },
+                                          {"contacts: 300 spheres crowd at (5, 5, 5)", "times the volume"});
+    // 256 coincident discs are few enough to be built: every pair touches.
+    const ContactGraph few = ContactGraph::build(crowd(256, 0.0, 1.0), 1e-9);
+    EXPECT_EQ(few.edges().size(), 256u * 255u / 2u);
+}
+
+TEST(ContactGraph, ACellOfManySmallTouchingDiscsIsNoCrowd) {
+    // 400 discs of radius 0.5 on a touching square lattice beside one disc of
+    // radius 10 (cells of side 20): more than 256 in a cell, none overlapping.
+    Packing p;
+    p.box = Container{100.0, 100.0};
+    p.push_back(80.0, 10.0, 10.0);
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 20; ++j) p.push_back(0.5 + i, 0.5 + j, 0.5);
+    const ContactGraph g = ContactGraph::build(p, 1e-9);
+    std::size_t disc_pairs = 0;
+    for (const Edge& e : g.edges()) disc_pairs += e.row < g.discs();
+    EXPECT_EQ(disc_pairs, 2u * 20u * 19u);  // the lattice's neighbours
+}
+
+}  // namespace

@@ -11,9 +11,13 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include "io/export_common.hpp"
 #include "pourpack/contacts.hpp"
@@ -539,6 +543,43 @@ TEST(ExportCli, BadInputIsOneLineExitTwoAndNothingWritten) {
     const auto r = run_cli("export", "export " + folder.string() + " --to vtp");
     EXPECT_EQ(r.status, 2);
     EXPECT_FALSE(fs::exists(folder / "packing.vtp"));
+}
+
+// A pid that ran and is gone: a child that exited and was reaped.
+pid_t dead_pid() {
+    const pid_t pid = ::fork();
+    if (pid == 0) ::_exit(0);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return pid;
+}
+
+TEST(ExportCli, RemovesTheTemporariesOfKilledRunsAndKeepsLiveOnes) {
+    // As every output folder (pourpack/output_folder.hpp): the hidden
+    // temporaries of writers that are gone are removed, a running one's stay.
+    const fs::path folder = pourpack::testing::generate_small_packing("export");
+    const TempDir elsewhere;
+    const std::string dead = ".tmp." + std::to_string(dead_pid());
+    const std::string live = ".tmp." + std::to_string(::getpid());
+    for (const fs::path& dir : {folder, elsewhere.path()})
+        for (const std::string& name : {".packing.xyz" + dead, ".packing.vtp" + dead, ".packing.mat" + live}) {
+            std::ofstream(dir / name) << "partial";
+            ASSERT_TRUE(fs::exists(dir / name));
+        }
+    auto r = run_cli("export", "export " + folder.string() + " --to xyz --quiet");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(folder / "packing.xyz"));
+    EXPECT_FALSE(fs::exists(folder / (".packing.xyz" + dead)));
+    EXPECT_FALSE(fs::exists(folder / (".packing.vtp" + dead)));
+    EXPECT_TRUE(fs::exists(folder / (".packing.mat" + live)));
+    // With --out, in the folder of the file written.
+    const fs::path out = elsewhere.path() / "p.vtp";
+    r = run_cli("export", "export " + folder.string() + " --to vtp --quiet --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+    EXPECT_FALSE(fs::exists(elsewhere.path() / (".packing.xyz" + dead)));
+    EXPECT_FALSE(fs::exists(elsewhere.path() / (".packing.vtp" + dead)));
+    EXPECT_TRUE(fs::exists(elsewhere.path() / (".packing.mat" + live)));
 }
 
 }  // namespace

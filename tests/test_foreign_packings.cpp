@@ -6,6 +6,8 @@
 // 1324-disc drop_roll-like packing with 63 deliberate overlaps.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -640,3 +642,30 @@ TEST(ForeignCli, BadInputExitsTwoWithOneLineAndWritesNothing) {
     pourpack::testing::expect_bad_cli_cases("foreign", "percolate", "--out " + perc.string(),
                                             {{csv, "--width"}, {(d.path() / "tri.dump").string(), "triclinic"}}, perc);
 }
+
+namespace {
+
+TEST(ForeignCli, TwoHundredThousandParticlesAtOnePointAreRefusedFast) {
+    // Coincident particles would make the neighbour search quadratic (2e10
+    // pairs): the crowded cell is refused at once, with one line, exit 2.
+    TempDir d;
+    std::string text = "id,x,y,r\n";
+    for (int i = 1; i <= 200000; ++i) text += std::to_string(i) + ",50,50,1\n";
+    const std::string csv = (d.path() / "point.csv").string();
+    spit(csv, text);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const char* command : {"analyze", "validate", "render"}) {
+        const std::string extra = std::string(command) == "render" ? " --out " + (d.path() / "p.png").string() : "";
+        const auto r = run(std::string(command) + " " + csv + " --width 100 --height 100" + extra);
+        EXPECT_EQ(r.status, 2) << command << ": " << r.err;
+        EXPECT_NE(r.err.find("pourpack: contacts: 200000 discs crowd at (50, 50): "), std::string::npos) << r.err;
+        EXPECT_NE(r.err.find("coincident or massively overlapping particles"), std::string::npos) << r.err;
+        EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    }
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_LT(seconds, 20.0) << "three refusals of 200000 coincident discs took " << seconds << " s";
+    EXPECT_FALSE(fs::exists(csv + ".analysis.json"));
+    EXPECT_FALSE(fs::exists(d.path() / "p.png"));
+}
+
+}  // namespace

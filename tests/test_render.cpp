@@ -481,3 +481,84 @@ TEST_F(RenderCli, BadInputExitsTwoNamingTheValueAndWritesNothing) {
     EXPECT_EQ(run("render " + dir_.string() + " --frames 0 --out " + frames.string()).status, 2);
     EXPECT_FALSE(fs::exists(frames));
 }
+
+// ------------------------------------------------------------------ overlaps
+
+namespace {
+
+/// Discs 0 and 1 overlap (centres 15 apart, radii 10); disc 2 stands apart.
+Packing overlapping_discs() {
+    Packing p;
+    p.box = {100.0, 60.0};
+    p.push_back(25.0, 30.0, 10.0);
+    p.push_back(40.0, 30.0, 10.0);
+    p.push_back(75.0, 20.0, 10.0);
+    return p;
+}
+
+std::size_t pixels_of(const Png& png, Colour c) {
+    std::size_t n = 0;
+    for (int y = 0; y < png.height(); ++y)
+        for (int x = 0; x < png.width(); ++x) n += png.at(x, y) == c;
+    return n;
+}
+
+}  // namespace
+
+TEST(RenderOverlaps, AnOverlappingPairIsRingedAndJoinedInRed) {
+    const Packing p = overlapping_discs();
+    const ContactGraph g = contacts_of(p);
+    RenderOptions o;
+    o.scale = 4.0;
+    const ImageLayout l = image_layout(p, o);
+    const Png plain(render_image(p, g, o, ImageFormat::Png));
+    ASSERT_TRUE(plain.ok());
+    EXPECT_EQ(pixels_of(plain, kOverlapColour), 0u) << "no overlaps given, nothing red";
+    o.overlaps = {{0, 1}};
+    const Png marked(render_image(p, g, o, ImageFormat::Png));
+    ASSERT_TRUE(marked.ok());
+    // The segment between the centres (3 px wide at this scale) ...
+    EXPECT_EQ(hex(marked.at(l.px(32.5), l.py(30.0))), hex(kOverlapColour));
+    EXPECT_EQ(hex(marked.at(l.px(32.5), l.py(30.0) + 6.0)), hex(kPlainDisc));  // beside it
+    // ... and a ring just inside the edge of both discs of the pair,
+    EXPECT_EQ(hex(marked.at(l.px(25.0) - 38.5, l.py(30.0))), hex(kOverlapColour));
+    EXPECT_EQ(hex(marked.at(l.px(40.0) + 38.5, l.py(30.0))), hex(kOverlapColour));
+    EXPECT_EQ(hex(marked.at(l.px(25.0), l.py(30.0) - 38.5)), hex(kOverlapColour));
+    EXPECT_EQ(hex(marked.at(l.px(25.0) - 30.0, l.py(30.0))), hex(kPlainDisc));  // inside the ring
+    // but not on the disc that overlaps nothing.
+    EXPECT_EQ(hex(marked.at(l.px(75.0) + 38.5, l.py(20.0))), hex(kPlainDisc));
+    EXPECT_EQ(hex(marked.at(l.px(75.0), l.py(20.0))), hex(kPlainDisc));
+    // The SVG has them as two overlap circles and one line besides its discs.
+    const std::string svg = render_image(p, g, o, ImageFormat::Svg);
+    EXPECT_EQ(count(svg, "<circle class=\"overlap\""), 2u);
+    EXPECT_EQ(count(svg, "<circle"), 5u);
+    EXPECT_EQ(count(svg, "stroke=\"" + hex(kOverlapColour) + "\""), 3u);
+}
+
+TEST(RenderOverlaps, TheCommandMarksTheOverlapsOfAPackingFromElsewhere) {
+    const fs::path dir = scratch("overlaps");
+    fs::create_directories(dir);
+    const fs::path bad = dir / "bad.csv", good = dir / "good.csv";
+    pourpack::testing::spit(bad, "id,x,y,r\n1,25,30,10\n2,40,30,10\n3,75,20,10\n");
+    pourpack::testing::spit(good, "id,x,y,r\n1,15,30,10\n2,40,30,10\n3,75,20,10\n");
+    const Packing p = overlapping_discs();
+    RenderOptions o;
+    o.scale = 4.0;
+    const ImageLayout l = image_layout(p, o);
+    const fs::path out = dir / "bad.png";
+    CliResult r = run("render " + bad.string() + " --width 100 --height 60 --scale 4 --quiet --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.err.find("1 overlapping pair"), std::string::npos) << r.err;
+    const Png png(slurp(out));
+    ASSERT_TRUE(png.ok());
+    EXPECT_EQ(png.width(), l.width);
+    EXPECT_EQ(hex(png.at(l.px(32.5), l.py(30.0))), hex(kOverlapColour));
+    EXPECT_EQ(hex(png.at(l.px(25.0) - 38.5, l.py(30.0))), hex(kOverlapColour));
+    EXPECT_EQ(hex(png.at(l.px(75.0) + 38.5, l.py(20.0))), hex(kPlainDisc));
+    // Without an overlap, nothing is red.
+    r = run("render " + good.string() + " --width 100 --height 60 --scale 4 --quiet --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const Png clean(slurp(out));
+    ASSERT_TRUE(clean.ok());
+    EXPECT_EQ(pixels_of(clean, kOverlapColour), 0u);
+}

@@ -571,3 +571,38 @@ TEST(SphereTraceCli, GenerateWritesTheSpherePathsAndRenderDrawsThem) {
 }
 
 }  // namespace
+
+namespace {
+
+const char* const kSphereHeader =
+    "sphere,segment,kind,x0,y0,z0,x1,y1,z1,support,support2,cx,cy,cz,radius,e1x,e1y,e1z,e2x,e2y,e2z,angle,balance";
+const char* const kDiscHeader = "disc,segment,kind,x0,y0,x1,y1,pivot,cx,cy,radius,dir";
+
+TEST(SphereTrace, AnEmptyTraceHasTheHeaderOfItsPackingsDimension) {
+    const fs::path f = scratch("empty3.csv");
+    io::write_trace_csv(f.string(), {}, 3);
+    EXPECT_EQ(slurp(f), std::string(kSphereHeader) + "\n");
+    EXPECT_TRUE(io::read_trace_csv(f.string()).empty());
+    io::write_trace_csv(f.string(), {}, 2);
+    EXPECT_EQ(slurp(f), std::string(kDiscHeader) + "\n");
+    io::write_trace_csv(f.string(), {});  // no dimension given, no paths: the 2D header
+    EXPECT_EQ(slurp(f), std::string(kDiscHeader) + "\n");
+    // Paths of another dimension than the packing's are refused.
+    DiscTrace disc{0, {}, 2};
+    disc.segments.push_back({});
+    EXPECT_THROW(io::write_trace_csv(f.string(), {disc}, 3), InputError);
+    EXPECT_THROW(io::write_trace_csv(f.string(), {}, 4), InputError);
+}
+
+TEST(SphereTraceCli, ARunThatTracedNothingStillWritesTheSphereHeader) {
+    // Sphere 500 is never placed: the file has no rows, and the 3D header.
+    const fs::path out = scratch("untraced3");
+    fs::remove_all(out);
+    const CliResult r = run("generate --dim 3 --width 20 --height 20 --count 3 --radius 3 --trace 500 --quiet --out " +
+                            out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(slurp(out / "trace.csv"), std::string(kSphereHeader) + "\n");
+    EXPECT_TRUE(io::read_trace_csv((out / "trace.csv").string()).empty());
+}
+
+}  // namespace

@@ -4,6 +4,7 @@
 #include "analysis_json.hpp"
 #include "commands.hpp"
 #include "pourpack/analysis.hpp"
+#include "pourpack/analysis_options.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/folder.hpp"
 #include "pourpack/io.hpp"
@@ -22,20 +23,15 @@ void add_analyze_options(CLI::App& cmd, AnalyzeArgs& a) {
 }
 
 int run_analyze(const AnalyzeArgs& a) {
-    AnalysisOptions options;
-    if (!a.zone.empty()) {
-        options.zone = parse_number(a.zone, "--zone");
-        if (!(options.zone >= 0 && options.zone <= 1e6)) throw InputError("--zone must be in [0, 1e6], got " + a.zone);
-    }
-    options.profile_bin = parse_number(a.profile_bin, "--profile-bin");
-    if (options.profile_bin <= 0) throw InputError("--profile-bin must be > 0, got " + a.profile_bin);
+    const AnalyzeOptions texts{a.zone, a.profile_bin};
+    make_analysis_options(texts);  // every option is checked before anything is read
     // What a packing from elsewhere has wrong comes first: on stdout before
     // the table, on stderr when stdout is the JSON.
     const LoadedInput in = load_input(a.dir, a.input, a.json ? stderr : stdout);
     const LoadedFolder& loaded = in.loaded;
     if (loaded.packing.size() == 0) throw InputError("'" + a.dir + "' holds no particles");
-    if (a.zone.empty()) options.zone = loaded.summary.present ? loaded.summary.zone : 4.0;
-    PackingAnalysis analysis(options);
+    // The zone: --zone, else the run's, else 4.
+    PackingAnalysis analysis(make_analysis_options(texts, loaded.summary.present ? loaded.summary.zone : 4.0));
     analysis.compute(loaded.packing, loaded.graph);
     nlohmann::json j = to_json(analysis.result());
     if (in.defects) j["defects"] = to_json(*in.defects, loaded);

@@ -1,11 +1,10 @@
 #include <cstdio>
-#include <filesystem>
-#include <mutex>
 
 #include "analysis_json.hpp"
 #include "commands.hpp"
 #include "output_folder.hpp"
 #include "pourpack/ensemble.hpp"
+#include "pourpack/ensemble_folders.hpp"
 #include "pourpack/generate_options.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/packing_writer.hpp"
@@ -22,19 +21,7 @@ void add_ensemble_options(CLI::App& cmd, EnsembleArgs& a) {
 int run_ensemble(const EnsembleArgs& a) {
     EnsembleOptions options = make_ensemble_options(a.generate, a.runs, a.threads);
     OutputFolder folder(a.generate.out);
-    const std::filesystem::path out(a.generate.out);
-    if (a.keep)
-        options.on_run = [&](std::size_t run, std::uint64_t, const Deposition& d, const ContactGraph& g,
-                             const AnalysisResult&) {
-            char name[32];
-            std::snprintf(name, sizeof name, "run-%04zu", run + 1);
-            OutputFolder run_folder((out / name).string());
-            const PackingFiles run_files = packing_files(a.generate, g);
-            const PackingRun record = packing_run(d, a.generate.radii, options.eps, options.analysis.zone);
-            write_packing_folder(run_folder, d.packing(), g, packing_summary(d.packing(), g, record, run_files.dense),
-                                 run_files);
-            run_folder.keep();
-        };
+    if (a.keep) keep_run_folders(options, a.generate, a.generate.out);
     Progress progress(!a.generate.quiet);
     options.progress = [&](std::size_t k, std::size_t n) { progress.bar(k, n, "pourpack ensemble"); };
 

@@ -8,6 +8,7 @@
 #include "pourpack/error.hpp"
 #include "pourpack/export.hpp"
 #include "pourpack/folder.hpp"
+#include "pourpack/output_folder.hpp"
 
 namespace pourpack::cli {
 
@@ -35,6 +36,10 @@ int run_export(const ExportArgs& a) {
     const auto start = clock::now();
     const LoadedFolder loaded = load_folder(a.dir);
     const auto loaded_at = clock::now();
+    // What killed runs left beside the file goes first, as in every output
+    // folder (pourpack/output_folder.hpp).
+    const std::filesystem::path parent = std::filesystem::path(out).parent_path();
+    OutputFolder::remove_stale_temporaries(parent.empty() ? std::filesystem::path(".") : parent);
     io::write_export(format, out, loaded.packing, loaded.graph, loaded.packing.box, io::export_metadata(loaded));
     const auto written_at = clock::now();
 

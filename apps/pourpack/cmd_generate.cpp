@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -79,7 +80,20 @@ int run_generate(const GenerateArgs& args) {
     write_packing_folder(folder, packing, graph, s.dump(), files);
     folder.keep();
 
-    if (!args.quiet)
+    if (!args.quiet && options.method == Method::Rsa) {
+        // Random sequential addition: no contacts to speak of; how it stopped.
+        const auto& rsa = s["rsa"];
+        std::string target = "no target";
+        if (options.target_fraction > 0.0)
+            target = std::string("target ") + args.target_fraction +
+                     (rsa["target_reached"].get<bool>() ? " reached" : " not reached: a larger --max-failures gets closer");
+        std::printf("%zu %s, packing fraction %.4f (rsa, %s), %llu attempts, stopped by %s after a run of %llu "
+                    "rejections -> %s\n",
+                    packing.size(), noun, packing.packing_fraction(), target.c_str(),
+                    static_cast<unsigned long long>(deposition.stats().attempts),
+                    rsa["stopped_by"].get<std::string>().c_str(),
+                    static_cast<unsigned long long>(deposition.stats().last_rejections), args.out.c_str());
+    } else if (!args.quiet)
         std::printf("%zu %s, packing fraction %.4f, mean coordination %.3f (interior %.3f over %zu %s) -> %s\n",
                     packing.size(), noun, packing.packing_fraction(), s["mean_coordination"].get<double>(),
                     s["mean_coordination_interior"].get<double>(),

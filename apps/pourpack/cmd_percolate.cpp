@@ -19,6 +19,7 @@
 #include "pourpack/percolation/conduction.hpp"
 #include "pourpack/percolation/network.hpp"
 #include "pourpack/percolation/newman_ziff.hpp"
+#include "pourpack/percolation_run.hpp"
 #include "pourpack/version.hpp"
 #include "pourpack/wall.hpp"
 
@@ -55,58 +56,6 @@ void add_percolate_options(CLI::App& cmd, PercolateArgs& a) {
 }
 
 namespace {
-
-/// The names of --direction, checked before anything is read: a list of
-/// direction names (or "both", "all"), resolved per dimension by
-/// resolve_directions once the input is loaded.
-std::vector<std::string> direction_names(const std::string& text) {
-    if (text == "both") return {"vertical", "horizontal"};
-    std::vector<std::string> names;
-    std::size_t at = 0;
-    while (true) {
-        const std::size_t comma = text.find(',', at);
-        names.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
-        if (comma == std::string::npos) break;
-        at = comma + 1;
-    }
-    for (const std::string& n : names) {
-        if (n == "all" && names.size() == 1) continue;
-        if (!parse_direction(n, 3))
-            throw InputError("--direction: '" + text + "' is not vertical, horizontal, depth, both or all");
-    }
-    for (std::size_t i = 0; i < names.size(); ++i)
-        for (std::size_t j = 0; j < i; ++j)
-            if (parse_direction(names[i], 3) == parse_direction(names[j], 3))
-                throw InputError("--direction: '" + text + "' names one direction twice");
-    return names;
-}
-
-std::vector<SpanDirection> resolve_directions(const std::vector<std::string>& names, int dimension,
-                                              const std::string& input) {
-    if (names.size() == 1 && names[0] == "all") {
-        if (dimension == 3) return {SpanDirection::Vertical, SpanDirection::Horizontal, SpanDirection::Depth};
-        return {SpanDirection::Vertical, SpanDirection::Horizontal};
-    }
-    std::vector<SpanDirection> dirs;
-    for (const std::string& n : names) {
-        const std::optional<SpanDirection> d = parse_direction(n, dimension);
-        if (!d)
-            throw InputError("--direction: '" + n + "' needs a 3D packing, and '" + input + "' is " +
-                             std::to_string(dimension) + "D");
-        for (SpanDirection e : dirs)
-            if (e == *d) throw InputError("--direction: '" + n + "' repeats direction " + direction_name(*d));
-        dirs.push_back(*d);
-    }
-    return dirs;
-}
-
-std::size_t parse_count(const std::string& text, const char* option, std::uint64_t min, std::uint64_t max) {
-    const std::uint64_t v = parse_unsigned(text, option);
-    if (v < min || v > max)
-        throw InputError(std::string(option) + ": '" + text + "' is not in " + std::to_string(min) + ".." +
-                         std::to_string(max));
-    return static_cast<std::size_t>(v);
-}
 
 /// The network and what is known about its discs.
 struct Input {
@@ -158,17 +107,6 @@ Input load_input(const PercolateArgs& a) {
     return in;
 }
 
-nlohmann::json threshold_json(const ThresholdEstimate& t) {
-    return {{"mean", t.mean}, {"ci95", t.ci95}, {"sd", t.sd},         {"min", t.min},
-            {"max", t.max},   {"runs", t.runs}, {"defined", t.defined}};
-}
-
-nlohmann::json fit_json(const PowerLawFit& f, const char* method, const char* scale, const char* value) {
-    return {{"method", method},         {"dimension", f.exponent},   {"error", f.error},
-            {"runs_mean", f.runs_mean}, {"runs_ci95", f.runs_ci95}, {"runs_fitted", f.runs_fitted},
-            {scale, f.scale},           {value, f.value}};
-}
-
 std::string format_number(double v) {
     if (std::isnan(v)) return "nan";
     char buf[32];
@@ -212,140 +150,45 @@ std::string fmt(const char* format, double v) {
 
 int run_percolate(const PercolateArgs& a) {
     // Every option first, so bad input leaves nothing behind.
-    PercolationOptions options;
-    options.mode = a.bond ? PercolationMode::Bond : PercolationMode::Site;
-    options.runs = parse_count(a.runs, "--runs", 1, 100000000);
-    options.seed = parse_unsigned(a.seed, "--seed");
-    const std::vector<std::string> direction_list = direction_names(a.direction);
-    options.points = parse_count(a.points, "--points", 2, 10000000);
-    const double zone = parse_number(a.top_zone, "--top-zone");
-    if (zone < 0.0) throw InputError("--top-zone: '" + a.top_zone + "' is negative");
-    if (!a.at.empty()) {
-        options.cluster_sizes_at = parse_number(a.at, "--at");
-        if (!(options.cluster_sizes_at >= 0.0 && options.cluster_sizes_at <= 1.0))
-            throw InputError("--at: '" + a.at + "' is not in [0, 1]");
-    }
-    std::optional<RadiusCondition> condition;
-    if (!a.conducting.empty()) condition = RadiusCondition::parse(a.conducting);
+    PercolateOptions texts;
+    texts.mode = a.bond ? "bond" : "site";
+    texts.runs = a.runs;
+    texts.seed = a.seed;
+    texts.direction = a.direction;
+    texts.top_zone = a.top_zone;
+    texts.conducting = a.conducting;
+    texts.at = a.at;
+    texts.points = a.points;
+    PercolateSettings settings = check_percolate_options(texts);
+    const double zone = settings.top_zone;
 
     const Input in = load_input(a);
     const int dim = in.graph.dimension();
-    options.directions = resolve_directions(direction_list, dim, a.input);
+    settings.percolation.directions = resolve_directions(settings.directions, dim, a.input);
+    const PercolationOptions& options = settings.percolation;
     if (zone > 0.0 && !in.packing)
         throw InputError("--top-zone: '" + a.top_zone + "' needs disc positions, and '" + a.input +
                          "' has no particles.csv (give --particles FILE)");
-    if (condition && !in.packing)
+    if (settings.conducting && !in.packing)
         throw InputError("--conducting: '" + a.conducting + "' needs the radii, and '" + a.input +
                          "' has no particles.csv (give --particles FILE)");
 
     const auto t0 = std::chrono::steady_clock::now();
-    ContactGraph graph = in.graph;
-    std::size_t zone_discs = 0;
-    if (zone > 0.0) {
-        const std::vector<bool> top = top_zone(*in.packing, zone, in.rmax);
-        for (bool b : top) zone_discs += b;
-        graph = with_lid_contacts(graph, top);
-    }
-
-    std::optional<Conduction> cond;
-    // The positions of the percolated discs (and the periodic axes).
-    std::optional<Packing> kept;
-    if (condition) {
-        std::vector<bool> mask(graph.discs());
-        for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = (*condition)(in.packing->r[i]);
-        cond = conduction(graph, mask, NetworkGeometry::of(*in.packing));
-        graph = induced_subgraph(graph, mask);
-        kept = induced_packing(*in.packing, mask);
-    } else if (in.packing) {
-        kept = *in.packing;
-    }
-    NetworkGeometry geometry;
-    geometry.dimension = dim;
-    if (kept) geometry = NetworkGeometry::of(*kept);
-
-    Percolation perc(options);
-    perc.compute(graph, geometry);
+    const PercolationRun run = run_percolation(in.graph, in.packing ? &*in.packing : nullptr, in.rmax, settings);
     const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const Percolation& perc = run.percolation;
+    const std::optional<Conduction>& cond = run.conduction;
+    const std::optional<RadiusCondition>& condition = run.condition;
+    const std::size_t zone_discs = run.zone_discs;
 
-    // percolation.json
-    nlohmann::json j;
+    // percolation.json: the library's figures, and what the command knows.
+    nlohmann::json j = nlohmann::json::parse(percolation_json(run));
     j["version"] = version;
     j["input"] = a.input;
     j["input_kind"] = in.kind;
-    j["mode"] = mode_name(options.mode);
-    j["runs"] = options.runs;
-    j["seed"] = options.seed;
-    j["points"] = options.points;
-    j["discs"] = in.graph.discs();
-    // 2D packings with walls keep their form; 3D and periodic ones say so.
-    const bool plain_2d = dim == 2 && !geometry.periodic();
-    if (!plain_2d) {
-        j["dimension"] = dim;
-        j["periodic"] = geometry.periodic();
-        nlohmann::json how = nlohmann::json::object();
-        for (SpanDirection d : options.directions) {
-            if (perc.wraps(d)) {
-                how[direction_name(d)] = std::string("wraps around ") + "xyz"[direction_axis(d, dim)];
-            } else {
-                const auto w = direction_walls(d);
-                how[direction_name(d)] = std::string(wall_name(w[0])) + " to " + wall_name(w[1]);
-            }
-        }
-        j["spanning"] = how;
-    }
-    j["network"] = {{"discs", perc.discs()}, {"edges", graph.edges().size()}, {"elements", perc.elements()}};
-    j["top_zone"] = zone > 0.0 ? nlohmann::json{{"zone", zone},
-                                                {"rmax", in.rmax},
-                                                {"top", in.packing->top()},
-                                                {"discs", zone_discs}}
-                               : nlohmann::json(nullptr);
-    j["curve"] =
-        "canonical: run-averaged microcanonical observables convolved with binomial weights (Newman-Ziff)";
-    j["directions"] = nlohmann::json::array();
-    for (SpanDirection d : options.directions) j["directions"].push_back(direction_name(d));
-    j["threshold"] = threshold_json(perc.threshold());
-    j["thresholds"] = nlohmann::json::object();
-    for (SpanDirection d : options.directions) j["thresholds"][direction_name(d)] = threshold_json(perc.threshold(d));
-    if (cond) {
-        nlohmann::json c = {{"condition", condition->text()},
-                            {"discs", cond->discs},
-                            {"conducting", cond->conducting},
-                            {"fraction", cond->fraction},
-                            {"clusters", cond->clusters},
-                            {"largest_cluster", cond->largest_cluster}};
-        for (SpanDirection d : options.directions) {
-            const auto k = static_cast<std::size_t>(d);
-            c[direction_name(d)] = {
-                {"spans", cond->spans[k]},
-                {"spanning_cluster", cond->spanning_cluster[k]},
-                {"spanning_fraction", cond->conducting > 0 ? static_cast<double>(cond->spanning_cluster[k]) /
-                                                                  static_cast<double>(cond->conducting)
-                                                            : 0.0}};
-        }
-        j["conducting"] = c;
-    } else {
-        j["conducting"] = nullptr;
-    }
+    const bool plain_2d = dim == 2 && !run.periodic;
     const ClusterSizeDistribution& ns = perc.cluster_sizes();
-    j["cluster_sizes"] = ns.defined ? nlohmann::json{{"p", ns.p},
-                                                     {"occupied", ns.occupied},
-                                                     {"mean_largest", ns.mean_largest},
-                                                     {"mean_clusters", ns.mean_clusters},
-                                                     {"size", ns.size},
-                                                     {"count", ns.count},
-                                                     {"n_s", ns.n_s}}
-                                    : nlohmann::json(nullptr);
     const FractalDimension& fd = perc.fractal();
-    j["fractal"] = fd.defined
-                       ? nlohmann::json{{"p", fd.p},
-                                        {"occupied", fd.occupied},
-                                        {"spacing", fd.spacing},
-                                        {"mean_mass", fd.mean_mass},
-                                        {"fit", {{"min_spacings", options.fit_min}, {"max_extent", options.fit_max}}},
-                                        {"mass_radius", fit_json(fd.mass_radius, "sandbox", "r", "M")},
-                                        {"mass_radius_centre", fit_json(fd.mass_radius_centre, "centre of mass", "r", "M")},
-                                        {"box_counting", fit_json(fd.box_counting, "box counting", "box", "N")}}
-                       : nlohmann::json(nullptr);
     j["timings"] = {{"compute_s", compute_s}};
     j["files"] = {"percolation.csv", "percolation.json"};
 
@@ -373,7 +216,7 @@ int run_percolate(const PercolateArgs& a) {
             how += ": ";
             how += j["spanning"][direction_name(d)].get<std::string>();
         }
-        std::printf("%dD%s; spanning %s\n", dim, geometry.periodic() ? ", periodic sides" : "", how.c_str());
+        std::printf("%dD%s; spanning %s\n", dim, run.periodic ? ", periodic sides" : "", how.c_str());
     }
     if (zone > 0.0)
         std::printf("top zone %g Rmax (Rmax %g): %zu %s touch the lid\n", zone, in.rmax, zone_discs, noun);

@@ -1,4 +1,5 @@
 #include "cmd_plot.hpp"
+#include "commands.hpp"  // run_voronoi_render, run_voronoi_plot
 
 #include <algorithm>
 #include <charconv>
@@ -295,7 +296,7 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
                    "(ensemble.json), or a particle file (.csv, .npy, .xyz, LAMMPS .dump)")
         ->required();
     add_packing_input_options(cmd, a.input);
-    cmd.add_option("--what", a.what, "coordination|profile|radius (default coordination)");
+    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi (default coordination)");
     cmd.add_option("--out", a.out, "FILE.png|.svg|.pdf")->required();
     cmd.add_option("--width-px", a.width_px, "plot width in pixels (default 900; the height follows)");
     cmd.add_option("--bins", a.bins, "bins of the radius histogram (default: sqrt(n), 5..30)");
@@ -303,6 +304,7 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
 }
 
 int run_plot(const PlotArgs& a) {
+    if (a.what == "voronoi") return run_voronoi_plot(a);  // cmd_voronoi.cpp
     const render::PlotKind kind = render::parse_plot_kind(a.what);
     render::image_format(a.out);
     const std::uint64_t width = parse_unsigned(a.width_px, "--width-px");

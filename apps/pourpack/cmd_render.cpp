@@ -1,4 +1,5 @@
 #include "cmd_render.hpp"
+#include "commands.hpp"  // run_voronoi_render, run_voronoi_plot
 
 #include <algorithm>
 #include <chrono>
@@ -38,10 +39,14 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
     cmd.add_option("--trace", a.trace,
                    "draw the recorded paths of discs I,J,... or 'all' (trace.csv of generate --trace)");
     cmd.add_flag("--no-legend", a.no_legend, "no legend or colour bar");
+    cmd.add_flag("--voronoi", a.voronoi,
+                 "the Laguerre cells over the particles, --color fraction|neighbours (spheres: of --slice, default z = "
+                 "half the height)");
     cmd.add_flag("--quiet", a.quiet, "print nothing on success");
 }
 
 int run_render(const RenderArgs& a) {
+    if (a.voronoi) return run_voronoi_render(a);  // cmd_voronoi.cpp
     const auto start = std::chrono::steady_clock::now();
     render::RenderOptions options;
     // "height" (3D only) is told apart once the packing is read.
@@ -74,6 +79,8 @@ int run_render(const RenderArgs& a) {
     // with the run's gap and neck.
     const LoadedInput input = load_input(a.dir, a.input, stderr, a.quiet);
     const LoadedFolder& in = input.loaded;
+    // A packing from elsewhere: its overlapping pairs marked in red.
+    if (input.defects) options.overlaps = input.defects->overlapping;
     const bool spheres = in.packing.dimension() == 3;
     render::SphereView view;
     if (spheres) {

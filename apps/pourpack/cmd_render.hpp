@@ -22,6 +22,7 @@ struct RenderArgs {
     std::string trace;     // disc ids or "all": paths from trace.csv
     std::string slice;     // 3D: "z=VALUE" (or x=, y=): the circles that plane cuts
     bool no_legend = false;
+    bool voronoi = false;  // the Laguerre cells (cmd_voronoi.cpp)
     bool quiet = false;
 };
 void add_render_options(CLI::App& cmd, RenderArgs& args);

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "options.hpp"
@@ -6,6 +7,7 @@
 #include "pourpack/folder.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/validate.hpp"
+#include "pourpack/voronoi.hpp"
 
 namespace pourpack::cli {
 
@@ -38,6 +40,8 @@ int run_validate(const ValidateArgs& a) {
     if (loaded.summary.present) try {
         const auto doc = nlohmann::json::parse(loaded.summary.json);
         const auto& par = doc.at("parameters");
+        // Random sequential addition: no gravity, nothing rests (validate.hpp).
+        if (par.contains("method") && par.at("method") == "rsa") options.gravity = false;
         radii = make_distribution(distribution_args_from_json(par.at("distribution")));
         have_radii = true;
         // The seed and the attempts make the radii check exact (validate.hpp).
@@ -56,10 +60,24 @@ int run_validate(const ValidateArgs& a) {
     std::string radii_not_checked;
     if (!loaded.summary.present) radii_not_checked = "no summary.json: no size distribution";
 
-    const ValidationReport report = validate(packing, matrix, options);
+    ValidationReport report = validate(packing, matrix, options);
+    // The tessellation of `pourpack voronoi`, when the folder holds one: its
+    // own checker of the files (voronoi.hpp), not the tessellation re-run.
+    const std::filesystem::path voronoi_csv = std::filesystem::path(a.dir) / "voronoi.csv";
+    if (std::filesystem::is_directory(a.dir) && std::filesystem::exists(voronoi_csv)) {
+        const VoronoiCheck v = check_voronoi_files(voronoi_csv.string(), (std::filesystem::path(a.dir) / "cells.csv").string(),
+                                                   packing, matrix, loaded.ids);
+        ValidationReport::Check check;
+        check.name = "voronoi";
+        check.failures = v.failures;
+        check.examples = v.examples;
+        report.checks.push_back(check);
+    }
     for (const auto& check : report.checks) {
         if (!check.not_checked.empty()) {
-            if (!a.quiet) std::printf("--    %s: not checked (%s)\n", check.name.c_str(), check.not_checked.c_str());
+            if (!a.quiet)
+                std::printf("--    %s: %s (%s)\n", check.name.c_str(),
+                            check.not_applicable ? "not applicable" : "not checked", check.not_checked.c_str());
             continue;
         }
         if (check.failures == 0) {

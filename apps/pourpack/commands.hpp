@@ -30,6 +30,20 @@ struct AnalyzeArgs {
 void add_analyze_options(CLI::App& cmd, AnalyzeArgs& args);
 int run_analyze(const AnalyzeArgs& args);
 
+struct VoronoiArgs {
+    std::string dir;
+    std::string zone;  // default: the summary's, else 4
+    PackingInputArgs input;
+    bool json = false;
+};
+void add_voronoi_options(CLI::App& cmd, VoronoiArgs& args);
+int run_voronoi(const VoronoiArgs& args);
+struct RenderArgs;
+struct PlotArgs;
+/// render --voronoi and plot --what voronoi (cmd_voronoi.cpp).
+int run_voronoi_render(const RenderArgs& args);
+int run_voronoi_plot(const PlotArgs& args);
+
 struct EnsembleArgs {
     GenerateArgs generate;
     std::int64_t runs = 20;

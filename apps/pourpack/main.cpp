@@ -12,6 +12,7 @@
 #include "cmd_percolate.hpp"
 #include "cmd_plot.hpp"
 #include "cmd_render.hpp"
+#include "cmd_tap.hpp"
 #include "commands.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/version.hpp"
@@ -38,6 +39,8 @@ int main(int argc, char** argv) {
     PlotArgs plot;
     PercolateArgs percolate;
     ExportArgs export_args;
+    VoronoiArgs voronoi;
+    TapArgs tap;
     add("generate", "pour discs into a box and write the packing and its contacts", generate, add_generate_options,
         run_generate);
     add("validate", "check every invariant of a packing folder (exit 0 when all hold)", validate, add_validate_options,
@@ -55,6 +58,10 @@ int main(int argc, char** argv) {
         percolate, add_percolate_options, run_percolate);
     add("export", "write a packing folder as MATLAB .mat, extended XYZ (OVITO), a LAMMPS data file or VTK .vtp (ParaView)",
         export_args, add_export_options, run_export);
+    add("voronoi", "Laguerre (radical) tessellation of a packing: cells, neighbours, local packing fractions", voronoi,
+        add_voronoi_options, run_voronoi);
+    add("tap", "compaction by tapping: lift, shift and re-settle every particle, N times; taps.csv", tap,
+        add_tap_options, run_tap);
 
     try {
         app.parse(argc, argv);

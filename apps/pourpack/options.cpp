@@ -49,9 +49,17 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
     cmd.add_option("--sieve", a.radii.sieve, "CSV file of a cumulative size curve: radius,cumulative fraction or %")->check(kNotEmpty);
     cmd.add_option("--seed", a.seed, "random seed (default 1)");
     cmd.add_option("--eps", a.eps, "contact gap of the matrix, absolute (default 1e-6 * Rmin)");
-    cmd.add_option("--max-failures", a.max_failures, "stop after K consecutive discarded discs (default 1000)");
+    cmd.add_option("--max-failures", a.max_failures,
+                   "stop after K consecutive discarded discs (default 1000); with --method rsa, K consecutive "
+                   "rejections (overlaps)");
     cmd.add_option("--count", a.count, "stop once N discs are placed");
-    cmd.add_option("--method", a.method, "exact (event-driven, default) or step (the paper's stepped fall)");
+    cmd.add_option("--method", a.method,
+                   "exact (event-driven, default), step (the paper's stepped fall) or rsa (random sequential "
+                   "addition: uniform random places rejected on overlap, no gravity; needs --height)");
+    cmd.add_option("--target-fraction", a.target_fraction,
+                   "--method rsa: stop once the packing fraction reaches ETA (0 < ETA < 1); also stops at --count N "
+                   "or after --max-failures K consecutive rejections")
+        ->check(kNotEmpty);
     cmd.add_option("--dy", a.dy, "step of --method step (default 0.01 * Rmin)");
     cmd.add_option("--neck", a.neck,
                    "set overlap: touching discs share a neck of half-width r, D = sqrt(Ri^2-r^2) + sqrt(Rj^2-r^2) "

@@ -19,6 +19,10 @@ struct AnalysisOptions {
     double zone = 4.0;          ///< boundary zone, in units of Rmax
     double profile_bin = 0.5;   ///< profile bin width, in units of Rmax
     int radius_classes = 8;     ///< bins of [Rmin, Rmax] for by_radius (polydisperse only)
+    /// The profiles against the distance to the floor and the walls. Off for
+    /// statistics repeated many times (the per-tap figures of tapping.hpp):
+    /// for spheres they are the costly part (exact volumes cut by each band).
+    bool profiles = true;
 };
 
 /// Mean, extremes, spread and histogram of a set of coordination numbers.
@@ -70,6 +74,18 @@ struct AnalysisResult {
     std::vector<RadiusClass> by_radius;      ///< empty for monodisperse packings
     std::vector<ProfileBin> profiles;
 };
+
+/// The summary of counts f (coordination numbers, cell neighbours) over the
+/// particles whose mask entry is set (an empty mask: all of them).
+CoordinationSummary summarize_counts(const std::vector<std::uint32_t>& f, const std::vector<std::uint8_t>& mask);
+
+/// The mean of `value` over the masked particles of each radius class:
+/// one class per distinct radius when there are at most `bins` of them (a
+/// mixture), else `bins` equal classes of [Rmin, Rmax]. Each entry:
+/// {r_lo, r_hi, count, mean}. What analyze's by_radius (mean coordination)
+/// and the Voronoi statistics (mean local packing fraction) both report.
+std::vector<RadiusClass> radius_class_means(const Packing& p, const std::vector<double>& value,
+                                            const std::vector<std::uint8_t>& mask, int bins);
 
 class PackingAnalysis {
 public:

@@ -7,6 +7,7 @@
 // gap, filtered by their depth.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -35,6 +36,8 @@ struct DefectReport {
     double worst_overlap = 0.0;  ///< the largest rho_i + rho_j - D_ij
     /// Its pair, 0-based indices into the packing (smaller first).
     std::size_t worst_pair[2] = {0, 0};
+    /// Every overlapping pair, 0-based (smaller first), as `render` marks them.
+    std::vector<std::array<std::size_t, 2>> overlapping;
     /// Pairs whose centres are equal (D_ij = 0).
     std::size_t coincident_pairs = 0;
     std::size_t first_coincident[2] = {0, 0};  ///< 0-based, when there are any

@@ -17,6 +17,9 @@ namespace pourpack {
 enum class Method {
     Exact,  ///< event-driven, closed-form contacts (the default)
     Step,   ///< the paper's stepped fall by dy, kept as a reference
+    /// Random sequential addition: uniform random places, rejected on
+    /// overlap, no gravity (loose packings; deposition/rsa.hpp).
+    Rsa,
 };
 
 struct DepositionOptions {
@@ -24,11 +27,14 @@ struct DepositionOptions {
     RadiusDistribution radii = RadiusDistribution::mono(7.0);
     std::uint64_t seed = 1;
     /// Stop after this many consecutive discards (a disc whose resting
-    /// position pokes above the lid).
+    /// position pokes above the lid; with rsa, a disc that overlaps one).
     std::uint64_t max_failures = 1000;
     /// Stop once this many discs are placed; 0 = fill until max_failures.
     std::uint64_t count = 0;
     Method method = Method::Exact;
+    /// Rsa only: stop once the packing fraction reaches this, 0 < target < 1;
+    /// 0 = no target.
+    double target_fraction = 0.0;
     /// Step of the stepped method; 0 means 0.01 * Rmin.
     double dy = 0.0;
     /// Set overlap: discs touch at rho_i + rho_j, rho = sqrt(r^2 - neck^2)
@@ -49,6 +55,9 @@ struct DepositionStats {
     /// 3D: exact balances rolled off (SPEC section 6 item 4: dead-centre
     /// landings, the 2:1 coincidence); 0 in 2D.
     std::uint64_t balances = 0;
+    /// Rsa: the last run of consecutive rejections: the one that stopped the
+    /// run (= max_failures), else the one before the last particle placed.
+    std::uint64_t last_rejections = 0;
 };
 
 /// Checks the options; throws InputError naming the bad value.

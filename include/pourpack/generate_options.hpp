@@ -30,7 +30,8 @@ struct GenerateOptions {
     std::string eps;  ///< empty: 1e-6 * Rmin
     std::int64_t max_failures = 1000;
     std::int64_t count = -1;  ///< -1: not given
-    std::string method = "exact";
+    std::string method = "exact";  ///< exact, step or rsa
+    std::string target_fraction;   ///< --method rsa: stop at this packing fraction; empty: none
     std::string dy;     ///< empty: 0.01 * Rmin
     std::string neck;   ///< empty: hard discs
     std::string trace;  ///< disc ids (1-based, comma-separated) whose paths go to trace.csv

@@ -45,8 +45,11 @@ void write_connectivity_txt(const std::string& path, const Packing& packing,
 
 /// trace.csv: the recorded paths, one row per segment,
 /// `disc,segment,kind,x0,y0,x1,y1,pivot,cx,cy,radius,dir` (1-based disc and
-/// pivot ids, pivot 0 for a fall, kind fall or roll, y0 = inf at the start).
-void write_trace_csv(const std::string& path, const std::vector<DiscTrace>& traces);
+/// pivot ids, pivot 0 for a fall, kind fall or roll, y0 = inf at the start);
+/// spheres: the 23 columns of src/io/trace_csv.cpp. `dimension`: the
+/// packing's, whose header the file has even without rows; 0: the paths'
+/// (2D when there are none).
+void write_trace_csv(const std::string& path, const std::vector<DiscTrace>& traces, int dimension = 0);
 /// Reads trace.csv; InputError naming the file and line on a malformed one:
 /// segments numbered 1, 2, ... per disc, the first a fall from y0 = inf, a
 /// fall with pivot 0 and dir 0, a roll around an earlier disc (pivot < disc)

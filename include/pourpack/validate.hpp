@@ -20,6 +20,8 @@
 //   radii    (with a distribution) the radii follow it.
 // Without a placement order (a packing from elsewhere) "stable" is not
 // checked, and "matrix" is not when the contacts were found from the geometry.
+// A packing made without gravity (random sequential addition) has nothing to
+// rest on: "stable" does not apply to it.
 #pragma once
 
 #include <cstddef>
@@ -62,6 +64,10 @@ struct ValidationOptions {
     /// The matrix was read from a file. Contacts found from the geometry
     /// would agree with it by construction: "matrix" is then not checked.
     bool matrix_from_file = true;
+    /// The packing was made with gravity (pouring). False for random
+    /// sequential addition (`generate --method rsa`, summary.json
+    /// "method": "rsa"): "stable" is then not applicable (rsa).
+    bool gravity = true;
 };
 
 struct ValidationReport {
@@ -70,6 +76,9 @@ struct ValidationReport {
         std::size_t failures = 0;
         std::vector<std::string> examples;  ///< first few failures, human-readable
         std::string not_checked;  ///< non-empty: the check did not apply, and why
+        /// With not_checked: the check does not apply to this kind of packing
+        /// at all ("stable" of an rsa packing), rather than could not be made.
+        bool not_applicable = false;
     };
     std::vector<Check> checks;
 

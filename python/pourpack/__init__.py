@@ -41,6 +41,27 @@ def _pair(value, name):
     return _number(value, name)
 
 
+def _text(value, name):
+    """An optional number as the command line's text ("" for None)."""
+    return "" if value is None else _number(value, name)
+
+
+def _arrays(value):
+    """A JSON value (json.loads) with every non-empty list of numbers made a
+    numpy array (a null among them, a NaN, is NaN)."""
+    if isinstance(value, dict):
+        return {k: _arrays(v) for k, v in value.items()}
+    if isinstance(value, list):
+        numbers = [v for v in value if v is not None]
+        if numbers and all(isinstance(v, _numbers.Real) and not isinstance(v, bool) for v in numbers):
+            import numpy as np
+            if len(numbers) < len(value):
+                return np.array([np.nan if v is None else v for v in value], dtype=np.float64)
+            return np.asarray(value)
+        return [_arrays(v) for v in value]
+    return value
+
+
 def _integer(value, name):
     if isinstance(value, bool) or not isinstance(value, _numbers.Integral):
         raise ValueError(f"--{name}: {value!r} is not a whole number")
@@ -50,13 +71,14 @@ def _integer(value, name):
 _GENERATE_KEYS = (
     "width", "height", "depth", "dim", "periodic", "radius", "mixture", "by", "normal", "lognormal", "sieve",
     "seed", "count", "max_failures", "method", "dy", "neck", "eps", "zone", "trace", "format", "dense",
+    "target_fraction",
 )
 
 
 def _generate_options(width=512, height=None, radius=None, seed=1, *, depth=None, dim=2, periodic=False,
                       mixture=None, by="number", normal=None, lognormal=None, sieve=None, count=None,
                       max_failures=1000, method="exact", dy=None, neck=None, eps=None, zone=4, trace=None,
-                      format="csv", dense=None):
+                      format="csv", dense=None, target_fraction=None):
     """The generate keywords as the command line's option texts."""
     o = _pourpack.GenerateOptions()
     o.dim = _integer(dim, "dim")
@@ -87,6 +109,8 @@ def _generate_options(width=512, height=None, radius=None, seed=1, *, depth=None
         o.count = _integer(count, "count")
     o.max_failures = _integer(max_failures, "max-failures")
     o.method = str(method)
+    if target_fraction is not None:
+        o.target_fraction = _number(target_fraction, "target-fraction")
     if dy is not None:
         o.dy = _number(dy, "dy")
     if neck is not None:
@@ -193,9 +217,14 @@ def load(folder, width=None, height=None, eps=None):
 
 
 def analyze(packing, zone=None, profile_bin=0.5):
-    """`pourpack analyze`: a dict with the keys of analysis.json (profiles as
-    numpy arrays). zone: the boundary zone in Rmax (default the run's, else 4)."""
-    return _pourpack.analyze(packing._data, zone, profile_bin)
+    """`pourpack analyze`: a dict with the keys of analysis.json (lists of
+    numbers, such as the profiles, as numpy arrays; NaN as in the file: None).
+    zone: the boundary zone in Rmax (default the run's, else 4); profile_bin:
+    in Rmax. ValueError with the command line's message on a bad value."""
+    o = _pourpack.AnalyzeOptions()
+    o.zone = _text(zone, "zone")
+    o.profile_bin = _number(profile_bin, "profile-bin")
+    return _arrays(_json.loads(_pourpack.analyze(packing._data, o)))
 
 
 def validate(packing):
@@ -205,31 +234,47 @@ def validate(packing):
     return _pourpack.validate(packing._data)
 
 
-def percolate(packing, mode="site", runs=100, seed=1, direction="vertical", top_zone=0.0, conducting=None, at=None,
+def percolate(packing, mode="site", runs=100, seed=1, direction="vertical", top_zone=0, conducting=None, at=None,
               points=201):
-    """`pourpack percolate` on the packing's contact network (Newman-Ziff):
-    thresholds, canonical curves (numpy arrays), cluster sizes, fractal
-    dimension. direction: a name ("vertical", "horizontal", "depth"), a list
-    of names, "both" or "all"; conducting: a radius condition such as "r<5"."""
-    if isinstance(direction, str):
-        if direction == "both":
-            direction = ["vertical", "horizontal"]
-        elif direction == "all":
-            direction = ["vertical", "horizontal"] + (["depth"] if packing.dimension == 3 else [])
-        else:
-            direction = direction.split(",")
-    return _pourpack.percolate(packing._data, str(mode), _integer(runs, "runs"), _integer(seed, "seed"),
-                               [str(d) for d in direction], float(top_zone), conducting,
-                               None if at is None else float(at), _integer(points, "points"))
+    """`pourpack percolate` on the packing's contact network (Newman-Ziff): a
+    dict with the keys of percolation.json (thresholds, spanning, network,
+    top_zone, conducting, cluster_sizes, fractal with its fit range; lists of
+    numbers as numpy arrays), but "curve": instead of the file's description
+    of the canonical curves, the curves of percolation.csv (p, R_<direction>,
+    P_inf, S) as arrays. direction: a name
+    ("vertical", "horizontal", "depth"), a list of names, "both" or "all";
+    conducting: a radius condition such as "r<5". ValueError with the command
+    line's message on a bad value."""
+    o = _pourpack.PercolateOptions()
+    o.mode = str(mode)
+    o.runs = _number(runs, "runs")
+    o.seed = _number(seed, "seed")
+    o.direction = direction if isinstance(direction, str) else ",".join(str(d) for d in direction)
+    o.top_zone = _number(top_zone, "top-zone")
+    o.conducting = "" if conducting is None else str(conducting)
+    o.at = _text(at, "at")
+    o.points = _number(points, "points")
+    text, curve = _pourpack.percolate(packing._data, o)
+    result = _arrays(_json.loads(text))
+    result["curve"] = curve
+    return result
 
 
-def ensemble(runs=20, threads=1, **generate_options):
+def ensemble(runs=20, threads=1, keep=None, **generate_options):
     """`pourpack ensemble`: `runs` packings (run k with the seed derived from
-    (seed, k)) on `threads` threads, the same whatever the threads. A dict:
-    metrics {name: {mean, std, ci95, count}}, coordination_histogram, pooled
-    profiles, boundary_width_rmax, and per_run (the columns of runs.csv)."""
+    (seed, k)) on `threads` threads, the same whatever the threads. A dict
+    with the keys of ensemble.json but its parameters: runs, metrics {name:
+    {mean, std, ci95, count}}, coordination_histogram, pooled profiles (lists
+    of numbers as numpy arrays), boundary_width_rmax; and per_run (the columns
+    of runs.csv). keep: a folder (created with its parents) that receives
+    each run's packing folder, run-0001, run-0002, ..., as `ensemble --keep`
+    writes them (the files of format= and dense=)."""
     unknown = sorted(set(generate_options) - set(_GENERATE_KEYS))
     if unknown:
         raise TypeError(f"ensemble() got unknown option(s) {', '.join(unknown)}")
     o = _generate_options(**generate_options)
-    return _pourpack.ensemble(o, _integer(runs, "runs"), _integer(threads, "threads"))
+    text, per_run = _pourpack.ensemble(o, _integer(runs, "runs"), _integer(threads, "threads"),
+                                       None if keep is None else str(keep))
+    result = _arrays(_json.loads(text))
+    result["per_run"] = per_run
+    return result

@@ -42,6 +42,7 @@ DefectReport find_defects(const Packing& p, const DefectOptions& options) {
             rep.worst_pair[1] = e.row;
         }
         ++rep.overlapping_pairs;
+        rep.overlapping.push_back({e.col, e.row});
         if (d2 == 0.0) {
             if (rep.coincident_pairs == 0) {
                 rep.first_coincident[0] = e.col;

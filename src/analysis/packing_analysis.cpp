@@ -12,59 +12,6 @@ namespace pourpack {
 
 namespace {
 
-CoordinationSummary summarize(const std::vector<std::uint32_t>& f, const std::vector<std::uint8_t>& mask) {
-    CoordinationSummary s;
-    double sum = 0.0, sum2 = 0.0;
-    for (std::size_t i = 0; i < f.size(); ++i) {
-        if (!mask.empty() && !mask[i]) continue;
-        if (s.count == 0) s.min = s.max = f[i];
-        ++s.count;
-        sum += f[i];
-        sum2 += static_cast<double>(f[i]) * f[i];
-        s.min = std::min(s.min, f[i]);
-        s.max = std::max(s.max, f[i]);
-        ++s.histogram[f[i]];
-    }
-    if (s.count) {
-        const double c = static_cast<double>(s.count);
-        s.mean = sum / c;
-        s.std = std::sqrt(std::max(0.0, sum2 / c - s.mean * s.mean));
-    }
-    return s;
-}
-
-// Classes of radius: one per distinct radius when there are few (a mixture),
-// else equal bins of [rmin, rmax].
-std::vector<RadiusClass> radius_classes(const Packing& p, const std::vector<std::uint32_t>& f,
-                                        const std::vector<std::uint8_t>& mask, int bins) {
-    std::set<double> distinct;
-    for (double r : p.r) {
-        distinct.insert(r);
-        if (distinct.size() > static_cast<std::size_t>(bins)) break;
-    }
-    std::vector<RadiusClass> classes;
-    std::vector<double> sum;
-    if (distinct.size() <= static_cast<std::size_t>(bins)) {
-        for (double r : distinct) classes.push_back({r, r, 0, 0.0});
-    } else {
-        const double lo = p.min_radius(), hi = p.max_radius(), w = (hi - lo) / bins;
-        for (int k = 0; k < bins; ++k) classes.push_back({lo + k * w, k + 1 == bins ? hi : lo + (k + 1) * w, 0, 0.0});
-    }
-    sum.assign(classes.size(), 0.0);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        if (!mask[i]) continue;
-        // Last class whose lower bound is <= r.
-        auto it = std::upper_bound(classes.begin(), classes.end(), p.r[i],
-                                   [](double r, const RadiusClass& c) { return r < c.r_lo; });
-        const auto k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - classes.begin() - 1));
-        ++classes[k].count;
-        sum[k] += f[i];
-    }
-    for (std::size_t k = 0; k < classes.size(); ++k)
-        classes[k].mean_coordination = classes[k].count ? sum[k] / static_cast<double>(classes[k].count) : 0.0;
-    return classes;
-}
-
 // The boundary geometry both dimensions share: distances to the floor and
 // the side walls that exist (a periodic axis has none), and the measure
 // (area in 2D, volume in 3D) of a particle inside the region Region(d, top)
@@ -185,6 +132,57 @@ std::vector<ProfileBin> profiles(const Packing& p, const std::vector<std::uint32
 
 }  // namespace
 
+CoordinationSummary summarize_counts(const std::vector<std::uint32_t>& f, const std::vector<std::uint8_t>& mask) {
+    CoordinationSummary s;
+    double sum = 0.0, sum2 = 0.0;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        if (!mask.empty() && !mask[i]) continue;
+        if (s.count == 0) s.min = s.max = f[i];
+        ++s.count;
+        sum += f[i];
+        sum2 += static_cast<double>(f[i]) * f[i];
+        s.min = std::min(s.min, f[i]);
+        s.max = std::max(s.max, f[i]);
+        ++s.histogram[f[i]];
+    }
+    if (s.count) {
+        const double c = static_cast<double>(s.count);
+        s.mean = sum / c;
+        s.std = std::sqrt(std::max(0.0, sum2 / c - s.mean * s.mean));
+    }
+    return s;
+}
+
+std::vector<RadiusClass> radius_class_means(const Packing& p, const std::vector<double>& value,
+                                            const std::vector<std::uint8_t>& mask, int bins) {
+    std::set<double> distinct;
+    for (double r : p.r) {
+        distinct.insert(r);
+        if (distinct.size() > static_cast<std::size_t>(bins)) break;
+    }
+    std::vector<RadiusClass> classes;
+    std::vector<double> sum;
+    if (distinct.size() <= static_cast<std::size_t>(bins)) {
+        for (double r : distinct) classes.push_back({r, r, 0, 0.0});
+    } else {
+        const double lo = p.min_radius(), hi = p.max_radius(), w = (hi - lo) / bins;
+        for (int k = 0; k < bins; ++k) classes.push_back({lo + k * w, k + 1 == bins ? hi : lo + (k + 1) * w, 0, 0.0});
+    }
+    sum.assign(classes.size(), 0.0);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        if (!mask[i]) continue;
+        // Last class whose lower bound is <= r.
+        auto it = std::upper_bound(classes.begin(), classes.end(), p.r[i],
+                                   [](double r, const RadiusClass& c) { return r < c.r_lo; });
+        const auto k = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, it - classes.begin() - 1));
+        ++classes[k].count;
+        sum[k] += value[i];
+    }
+    for (std::size_t k = 0; k < classes.size(); ++k)
+        classes[k].mean_coordination = classes[k].count ? sum[k] / static_cast<double>(classes[k].count) : 0.0;
+    return classes;
+}
+
 PackingAnalysis::PackingAnalysis(AnalysisOptions options) : options_(options) {}
 
 void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
@@ -253,11 +251,12 @@ void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
 
     const std::vector<std::uint32_t> f = g.coordination();
     const std::vector<std::uint8_t> mask = interior_mask(p, options_.zone);
-    a.coordination = summarize(f, mask);
-    a.coordination_all = summarize(f, {});
+    a.coordination = summarize_counts(f, mask);
+    a.coordination_all = summarize_counts(f, {});
     a.interior_n = a.coordination.count;
-    if (a.polydisperse) a.by_radius = radius_classes(p, f, mask, options_.radius_classes);
-    a.profiles = profiles(p, f, options_.profile_bin * a.rmax, y_top);
+    if (a.polydisperse)
+        a.by_radius = radius_class_means(p, std::vector<double>(f.begin(), f.end()), mask, options_.radius_classes);
+    if (options_.profiles) a.profiles = profiles(p, f, options_.profile_bin * a.rmax, y_top);
 }
 
 }  // namespace pourpack

@@ -430,7 +430,11 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
     std::vector<Overlap>().swap(overlaps);
 
     // ---------------------------------------------------------- stability
-    if (!options.placement_order) {
+    if (!options.gravity) {
+        stable.get().not_checked = "rsa";
+        stable.get().not_applicable = true;
+        std::vector<Support>().swap(supports);
+    } else if (!options.placement_order) {
         stable.get().not_checked = "no placement order";
         std::vector<Support>().swap(supports);
     } else {

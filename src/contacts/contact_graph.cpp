@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <numbers>
 #include <string>
 
 #include "pourpack/error.hpp"
@@ -14,6 +16,56 @@ namespace {
 
 std::string edge_text(const Edge& e) {
     return "(" + std::to_string(std::uint64_t{e.row} + 1) + ", " + std::to_string(std::uint64_t{e.col} + 1) + ")";
+}
+
+// The guard against coincident or massively overlapping particles (packings
+// from elsewhere; docs/foreign-packings.md): the neighbour search is
+// quadratic in the particles of a cell, so a cell of more than kCrowded
+// particles is checked. Particles that do not overlap (at their contact
+// radii) lie in the box of their centres grown by the largest contact radius
+// on every side, so their volume (area) fits in it; a cell whose particles'
+// volume exceeds kOverfill times that room is refused.
+constexpr std::uint32_t kCrowded = 256;
+constexpr double kOverfill = 4.0;
+
+void check_crowding(const Packing& p, const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& items,
+                    const std::vector<double>& contact_r) {
+    const int dim = p.box.dimension;
+    for (std::size_t c = 0; c + 1 < start.size(); ++c) {
+        const std::uint32_t count = start[c + 1] - start[c];
+        if (count <= kCrowded) continue;
+        std::array<double, 3> lo{}, hi{};
+        lo.fill(std::numeric_limits<double>::infinity());
+        hi.fill(-std::numeric_limits<double>::infinity());
+        double volume = 0.0, reach = 0.0;
+        for (std::uint32_t s = start[c]; s < start[c + 1]; ++s) {
+            const std::uint32_t i = items[s];
+            for (int a = 0; a < dim; ++a) {
+                const double x = p.coord(a)[i];
+                lo[static_cast<std::size_t>(a)] = std::min(lo[static_cast<std::size_t>(a)], x);
+                hi[static_cast<std::size_t>(a)] = std::max(hi[static_cast<std::size_t>(a)], x);
+            }
+            const double r = contact_r[i];
+            volume += dim == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r;
+            reach = std::max(reach, r);
+        }
+        double room = 1.0;
+        for (int a = 0; a < dim; ++a)
+            room *= hi[static_cast<std::size_t>(a)] - lo[static_cast<std::size_t>(a)] + 2.0 * reach;
+        if (!(volume > kOverfill * room)) continue;
+        char at[96];
+        if (dim == 3)
+            std::snprintf(at, sizeof at, "(%.6g, %.6g, %.6g)", lo[0], lo[1], lo[2]);
+        else
+            std::snprintf(at, sizeof at, "(%.6g, %.6g)", lo[0], lo[1]);
+        char ratio[160];
+        std::snprintf(ratio, sizeof ratio, "%.3g times the %s they could fill without overlapping (limit %g", volume / room,
+                      dim == 3 ? "volume" : "area", kOverfill);
+        throw InputError("contacts: " + std::to_string(count) + (dim == 3 ? " spheres" : " discs") + " crowd at " +
+                         at + ": " + ratio + " for more than " + std::to_string(kCrowded) +
+                         " in a cell): coincident or massively overlapping particles, refused "
+                         "(docs/foreign-packings.md)");
+    }
 }
 
 }  // namespace
@@ -113,6 +165,7 @@ ContactGraph ContactGraph::build(const Packing& p, double eps, double neck) {
         for (std::size_t i = 0; i < n; ++i) rho[i] = contact_radius(p.r[i], neck);
     }
     const std::vector<double>& contact_r = neck > 0.0 ? rho : p.r;
+    check_crowding(p, start, items, contact_r);
     // The neighbouring cell coordinates along one axis: the cell and the two
     // beside it, wrapped on a periodic axis (each once when there are < 3).
     auto neighbours = [&](int a, std::size_t c, std::array<std::size_t, 3>& out) {

@@ -14,6 +14,7 @@
 
 #include "deposition/engine.hpp"
 #include "deposition/exact_engine.hpp"
+#include "deposition/rsa.hpp"
 #include "deposition/sphere_engine.hpp"
 #include "deposition/sphere_stepped_engine.hpp"
 #include "deposition/stepped_engine.hpp"
@@ -166,6 +167,10 @@ void check_options(const DepositionOptions& o) {
     const double W = spheres ? o.box.depth : 1.0;
     if (spheres && (!std::isfinite(W) || W <= 0.0)) throw InputError("depth must be a positive number, got " + num(W));
     if (std::isnan(H) || H <= 0.0) throw InputError("height must be a positive number, got " + num(H));
+    if (o.method == Method::Rsa) detail::check_rsa_options(o);
+    else if (o.target_fraction != 0.0)
+        throw InputError("a target packing fraction needs the rsa method, got target " + num(o.target_fraction) +
+                         " with --method " + (o.method == Method::Exact ? "exact" : "step"));
     if (!o.box.has_lid() && o.count == 0)
         throw InputError(std::string("an open box (no --height) needs a ") + (spheres ? "sphere" : "disc") +
                          " count (--count N)");
@@ -192,7 +197,7 @@ void check_options(const DepositionOptions& o) {
         throw InputError(std::string("tracing a ") + (spheres ? "sphere" : "disc") +
                          "'s path needs the exact method, got trace of " + (spheres ? "sphere " : "disc ") +
                          std::to_string(o.trace.front() + 1) + " with the stepped one");
-    if (o.box.periodic && o.method != Method::Exact)
+    if (o.box.periodic && o.method == Method::Step)
         throw InputError("periodic boundaries need the exact method, got --method step with --periodic");
     if (std::isnan(o.dy) || o.dy < 0.0 || std::isinf(o.dy)) throw InputError("dy must be > 0, got " + num(o.dy));
     if (o.count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
@@ -228,7 +233,9 @@ void check_options(const DepositionOptions& o) {
     if (spheres) columns *= std::max(1.0, std::floor(W / (2.0 * rmax)));
     if (o.count) columns = std::min(columns, 4.0 * static_cast<double>(o.count) + 64.0);
     const double grid_rows = o.box.has_lid() ? H / (2.0 * rmax) + 2.0 : 2.0;
-    const double need = count * (spheres ? kBytesPerSphere : kBytesPerDisc) + columns * (8.0 + 4.0 * grid_rows);
+    // Rsa's grid has at most 4 cells per particle that fits (deposition/rsa.cpp), 4 bytes each.
+    const double grid_bytes = o.method == Method::Rsa ? 4.0 * (4.0 * count + 64.0) : columns * (8.0 + 4.0 * grid_rows);
+    const double need = count * (spheres ? kBytesPerSphere : kBytesPerDisc) + grid_bytes;
     const double have = physical_memory_bytes();
     if (have > 0.0 && need > 0.8 * have) {
         char msg[160];
@@ -247,7 +254,9 @@ void Deposition::compute() {
     packing_.box = options_.box;
     stats_ = DepositionStats{};
     traces_.clear();
-    if (options_.box.dimension == 3 && options_.method == Method::Exact)
+    if (options_.method == Method::Rsa)
+        detail::run_rsa(options_, packing_, stats_);
+    else if (options_.box.dimension == 3 && options_.method == Method::Exact)
         run<detail::SphereEngine>(options_, packing_, stats_, traces_);
     else if (options_.box.dimension == 3)
         run<detail::SphereSteppedEngine>(options_, packing_, stats_, traces_);

@@ -15,6 +15,7 @@ struct Placement {
     double y;
     bool locked = false;       ///< rest only because no roll was free (degenerate)
     std::uint32_t events = 0;  ///< fall/roll segments it took
+    bool raised = false;       ///< settle: the start overlapped a disc and was raised until free
 };
 
 /// The random draws of attempt k: radius, then start abscissa x0 uniform on

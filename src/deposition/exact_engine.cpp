@@ -282,12 +282,46 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
     return m;
 }
 
+Placement ExactEngine::settle(double r, double x0, double y0, SplitMix64& coins) const {
+    return box_.periodic ? drop_impl<false, true>(r, x0, coins, nullptr, y0)
+                         : drop_impl<false, false>(r, x0, coins, nullptr, y0);
+}
+
+template <bool Periodic>
+double ExactEngine::raise_until_free(double x, double y, double rho) const {
+    const double reach = rho + rmax_ + tol_;
+    // Each lift puts the centre on top of a disc it overlapped, strictly
+    // higher: passes repeat until one lifts nothing (a finite set of discs).
+    for (;;) {
+        double lifted = y;
+        auto consider = [&](std::int32_t id, double shift) {
+            const Disc& d = discs_[static_cast<std::size_t>(id)];
+            const double dx = d.x + shift - x, dy = d.y - lifted;
+            const double s = rho + d.rho, lim = s - tol_;
+            if (dx * dx + dy * dy >= lim * lim) return;
+            lifted = std::max(lifted, d.y + std::sqrt(std::max(s * s - dx * dx, 0.0)));
+        };
+        const std::int64_t r0 = grid_.row_of(y - reach), r1 = grid_.row_of(y + reach);
+        if constexpr (Periodic) {
+            const std::int64_t c0 = grid_.unwrapped_column(x - reach), c1 = grid_.unwrapped_column(x + reach);
+            if (grid_.top_row_wrapped(c0, c1) < 0) return y;
+            for (std::int64_t row = r0; row <= r1; ++row) grid_.for_each_wrapped(c0, c1, row, box_.width, consider);
+        } else {
+            const std::int64_t c0 = grid_.column_of(x - reach), c1 = grid_.column_of(x + reach);
+            if (grid_.top_row(c0, c1) < 0) return y;
+            grid_.for_each(c0, c1, r0, r1, [&](std::int32_t id) { consider(id, 0.0); });
+        }
+        if (!(lifted > y)) return y;
+        y = lifted;
+    }
+}
+
 // flatten: fall, roll, the contact set and the choice of motion are inlined
 // into this loop (each is called from here only), which keeps the drop's state
 // in registers across segments: 6 % fewer instructions, 7-11 % less time.
 template <bool Trace, bool Periodic>
 [[gnu::flatten]] Placement ExactEngine::drop_impl(double r, double x0, SplitMix64& coins,
-                                                  std::vector<TraceSegment>* trace) const {
+                                                  std::vector<TraceSegment>* trace, double y0) const {
     const double rho = contact_radius(r, neck_);  // disc-disc contacts; walls and floor meet r
     if constexpr (Periodic) x0 = wrap_x(x0);
     Vec2 p{x0, kInf};
@@ -295,13 +329,29 @@ template <bool Trace, bool Periodic>
     bool falling = true;
     std::int32_t pivot = -1;
     int dir = 0;
+    bool raised = false;
+    if (y0 != kInf) {
+        // A start point (settle): free it, then its contacts there, found by
+        // a grid search, decide the first motion as at the end of a segment.
+        p.y = from_y = raise_until_free<Periodic>(x0, y0, rho);
+        raised = p.y != y0;
+        Near everything;
+        everything.overflow = true;
+        const ContactSet cs = contacts_at<Periodic>(p, r, rho, everything);
+        if (supported(cs)) return {p.x, p.y, false, 0, raised};
+        const Motion m = choose_motion(p, cs, -1, coins);
+        if (m.kind == Motion::None) return {p.x, p.y, true, 0, raised};
+        falling = m.kind == Motion::Fall;
+        pivot = m.pivot;
+        dir = m.dir;
+    }
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
         std::int32_t met;
         Near near;
         if (falling) {
             const FallHit hit = fall<Periodic>(p.x, from_y, r, rho, near);
             if constexpr (Trace) trace->push_back({TraceSegment::Kind::Fall, p.x, from_y, p.x, hit.id < 0 ? r : hit.y});
-            if (hit.id < 0) return {p.x, r, false, segment};
+            if (hit.id < 0) return {p.x, r, false, segment, raised};
             p.y = hit.y;
             met = hit.id;
         } else {
@@ -317,7 +367,7 @@ template <bool Trace, bool Periodic>
             near.add(pivot);
             p = end.at;
             if constexpr (Periodic) p.x = wrap_x(p.x);
-            if (end.kind == RollEnd::Floor) return {p.x, r, false, segment};
+            if (end.kind == RollEnd::Floor) return {p.x, r, false, segment, raised};
             if (end.kind == RollEnd::Detach) {
                 falling = true;
                 from_y = p.y;
@@ -326,10 +376,10 @@ template <bool Trace, bool Periodic>
             met = end.kind == RollEnd::Disc ? end.id : pivot;
         }
         const ContactSet cs = contacts_at<Periodic>(p, r, rho, near);
-        if (supported(cs)) return {p.x, p.y, false, segment};
+        if (supported(cs)) return {p.x, p.y, false, segment, raised};
         const Motion m = choose_motion(p, cs, met, coins);
         switch (m.kind) {
-            case Motion::None: return {p.x, p.y, true, segment};
+            case Motion::None: return {p.x, p.y, true, segment, raised};
             case Motion::Fall:
                 falling = true;
                 from_y = p.y;
@@ -341,12 +391,16 @@ template <bool Trace, bool Periodic>
                 break;
         }
     }
-    return {p.x, p.y, true, kMaxSegments};
+    return {p.x, p.y, true, kMaxSegments, raised};
 }
 
-template Placement ExactEngine::drop_impl<false, false>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
-template Placement ExactEngine::drop_impl<true, false>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
-template Placement ExactEngine::drop_impl<false, true>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
-template Placement ExactEngine::drop_impl<true, true>(double, double, SplitMix64&, std::vector<TraceSegment>*) const;
+template Placement ExactEngine::drop_impl<false, false>(double, double, SplitMix64&, std::vector<TraceSegment>*,
+                                                        double) const;
+template Placement ExactEngine::drop_impl<true, false>(double, double, SplitMix64&, std::vector<TraceSegment>*,
+                                                       double) const;
+template Placement ExactEngine::drop_impl<false, true>(double, double, SplitMix64&, std::vector<TraceSegment>*,
+                                                       double) const;
+template Placement ExactEngine::drop_impl<true, true>(double, double, SplitMix64&, std::vector<TraceSegment>*,
+                                                      double) const;
 
 }  // namespace pourpack::detail

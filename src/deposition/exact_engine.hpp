@@ -17,6 +17,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "deposition/engine.hpp"
@@ -41,6 +42,11 @@ public:
             return trace ? drop_impl<true, true>(r, x0, coins, trace) : drop_impl<false, true>(r, x0, coins, nullptr);
         return trace ? drop_impl<true, false>(r, x0, coins, trace) : drop_impl<false, false>(r, x0, coins, nullptr);
     }
+    /// Where a disc of radius r re-settles from the start (x0, y0) (a tap,
+    /// SPEC section 8): raised vertically until it overlaps no disc by more
+    /// than the tolerance, at rest there if its contacts hold it, else it
+    /// falls and rolls on from there exactly as a dropped disc does.
+    Placement settle(double r, double x0, double y0, SplitMix64& coins) const;
     void insert(double x, double y, double r);
     void reserve(std::size_t n);
 
@@ -90,7 +96,13 @@ private:
     // The drop, compiled once without tracing (the deposition's hot loop) and
     // once with it, each for walled and for periodic sides.
     template <bool Trace, bool Periodic>
-    [[gnu::flatten]] Placement drop_impl(double r, double x0, SplitMix64& coins, std::vector<TraceSegment>* trace) const;
+    // y0: the start height (+inf: a drop from above everything).
+    [[gnu::flatten]] Placement drop_impl(double r, double x0, SplitMix64& coins, std::vector<TraceSegment>* trace,
+                                         double y0 = std::numeric_limits<double>::infinity()) const;
+    /// The lowest height >= y at which a disc of contact radius rho centred
+    /// at abscissa x overlaps no disc by more than the tolerance.
+    template <bool Periodic>
+    double raise_until_free(double x, double y, double rho) const;
     /// The stopping rule of the top-down row scans: a disc in row `row` has
     /// its centre below (row+1)*cell, so none there or below can reach above
     /// (row+1)*cell + reach once the best event is that high.

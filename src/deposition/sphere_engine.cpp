@@ -545,9 +545,49 @@ SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& c
                          : drop_in<false, false>(r, x0, y0, coins, nullptr);
 }
 
+SpherePlacement SphereEngine::settle(double r, double x0, double y0, double z0, SplitMix64& coins) const {
+    return box_.periodic ? drop_in<true, false>(r, x0, y0, coins, nullptr, z0)
+                         : drop_in<false, false>(r, x0, y0, coins, nullptr, z0);
+}
+
+template <bool Periodic>
+double SphereEngine::raise_until_free(double x, double y, double z, double rho) const {
+    const double reach = rho + rmax_ + tol_;
+    // Each lift puts the centre on top of a sphere it overlapped, strictly
+    // higher: passes repeat until one lifts nothing (a finite set of spheres).
+    for (;;) {
+        double lifted = z;
+        auto consider = [&](std::int32_t id, double sx, double sy) {
+            const Sphere& q = spheres_[static_cast<std::size_t>(id)];
+            const double dx = q.x + sx - x, dy = q.y + sy - y, dz = q.z - lifted;
+            const double d = rho + q.rho, lim = d - tol_;
+            const double h2 = dx * dx + dy * dy;
+            if (h2 + dz * dz >= lim * lim) return;
+            lifted = std::max(lifted, q.z + std::sqrt(std::max(d * d - h2, 0.0)));
+        };
+        const std::int64_t r0 = grid_.row_of(z - reach), r1 = grid_.row_of(z + reach);
+        if constexpr (Periodic) {
+            const double w = reach + seam_;
+            const std::int64_t x0 = grid_.unwrapped_x(x - w), x1 = grid_.unwrapped_x(x + w);
+            const std::int64_t y0 = grid_.unwrapped_y(y - w), y1 = grid_.unwrapped_y(y + w);
+            if (grid_.top_row_wrapped(x0, x1, y0, y1) < 0) return z;
+            for (std::int64_t row = r0; row <= r1; ++row)
+                grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth, consider);
+        } else {
+            const std::int64_t x0 = grid_.column_x(x - reach), x1 = grid_.column_x(x + reach);
+            const std::int64_t y0 = grid_.column_y(y - reach), y1 = grid_.column_y(y + reach);
+            if (grid_.top_row(x0, x1, y0, y1) < 0) return z;
+            for (std::int64_t row = r0; row <= r1; ++row)
+                grid_.for_each(x0, x1, y0, y1, row, [&](std::int32_t id) { consider(id, 0.0, 0.0); });
+        }
+        if (!(lifted > z)) return z;
+        z = lifted;
+    }
+}
+
 template <bool Periodic, bool Trace>
 SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64& coins,
-                                      [[maybe_unused]] std::vector<TraceSegment>* trace) const {
+                                      [[maybe_unused]] std::vector<TraceSegment>* trace, double z0) const {
     if constexpr (Periodic) x0 = wrap_into(x0, box_.width), y0 = wrap_into(y0, box_.depth);
     const double rho = contact_radius(r, neck_);
     SpherePlacement out{x0, y0, r, false, 0, 0};
@@ -561,6 +601,19 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         out.locked = locked;
         return out;
     };
+    if (z0 != kInf) {
+        // A start point (settle): free it, then its contacts there, found by
+        // a grid search, decide the first motion as at the end of a segment.
+        p.z = raise_until_free<Periodic>(x0, y0, z0, rho);
+        out.raised = p.z != z0;
+        Near everything;
+        everything.overflow = true;
+        contacts_at<Periodic>(p, r, rho, everything, cs);
+        if (cs.floor) return finish(false);
+        m = decide(cs, coins, out.balances);
+        if (m.kind == Motion::Rest) return finish(false);
+        if (m.kind == Motion::Locked) return finish(true);
+    }
     // Tracing: whether the motion to come leaves an exact balance.
     [[maybe_unused]] bool rolls_off = false;
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {

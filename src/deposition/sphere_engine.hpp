@@ -56,6 +56,7 @@ struct SpherePlacement {
     bool locked = false;         ///< rest only because no motion was possible (degenerate)
     std::uint32_t events = 0;    ///< fall / roll segments it took
     std::uint32_t balances = 0;  ///< exact balances it rolled off (SPEC section 6 item 4)
+    bool raised = false;         ///< settle: the start overlapped a sphere and was raised until free
 };
 
 /// The random draws of attempt k in 3D, as draw_attempt in 2D: radius, then
@@ -121,6 +122,11 @@ public:
     /// each roll as the arc it followed.
     SpherePlacement drop(double r, double x0, double y0, SplitMix64& coins,
                          std::vector<TraceSegment>* trace = nullptr) const;
+    /// Where a sphere of radius r re-settles from the start (x0, y0, z0) (a
+    /// tap, SPEC section 8): raised vertically until it overlaps no sphere by
+    /// more than the tolerance, at rest there if its contacts hold it, else it
+    /// falls and rolls on from there exactly as a dropped sphere does.
+    SpherePlacement settle(double r, double x0, double y0, double z0, SplitMix64& coins) const;
     /// Prefetch hints for a drop to come at (x0, y0) (deposition.cpp calls
     /// stage 0 two drops ahead and stage 1 one drop ahead, so that the cache
     /// misses of its first scans overlap the drops before it). Reads only:
@@ -220,9 +226,14 @@ private:
 
     // The drop, compiled once without tracing (the deposition's hot loop) and
     // once with it, each for walled and for periodic sides.
+    // z0: the start height (+inf: a drop from above everything).
     template <bool Periodic, bool Trace>
-    SpherePlacement drop_in(double r, double x0, double y0, SplitMix64& coins,
-                            std::vector<TraceSegment>* trace) const;
+    SpherePlacement drop_in(double r, double x0, double y0, SplitMix64& coins, std::vector<TraceSegment>* trace,
+                            double z0 = std::numeric_limits<double>::infinity()) const;
+    /// The lowest height >= z at which a sphere of contact radius rho centred
+    /// over (x, y) overlaps no sphere by more than the tolerance.
+    template <bool Periodic>
+    double raise_until_free(double x, double y, double z, double rho) const;
     template <bool Periodic>
     FallHit fall(Vec3 p, double r, double rho, Near& near) const;
     template <bool Periodic>

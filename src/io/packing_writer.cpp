@@ -132,7 +132,7 @@ std::string packing_summary(const Packing& packing, const ContactGraph& graph, c
         {"seed", options.seed},
         {"max_failures", options.max_failures},
         {"count", options.count},
-        {"method", options.method == Method::Exact ? "exact" : "step"},
+        {"method", options.method == Method::Exact ? "exact" : options.method == Method::Step ? "step" : "rsa"},
         {"dy", options.method == Method::Step ? (options.dy > 0 ? options.dy : 0.01 * options.radii.rmin()) : 0.0},
         {"eps", run.eps},
         {"neck", options.neck},
@@ -147,6 +147,24 @@ std::string packing_summary(const Packing& packing, const ContactGraph& graph, c
     s["locked"] = run.stats.locked;
     s["segments"] = run.stats.events;
     if (options.box.dimension == 3) s["balances"] = run.stats.balances;
+    if (options.method == Method::Rsa) {
+        // Random sequential addition (deposition/rsa.hpp): how it stopped.
+        const double target = options.target_fraction;
+        const double eta = packing.packing_fraction();
+        const bool reached = target > 0.0 && eta >= target;
+        s["parameters"]["target_fraction"] = target > 0.0 ? nlohmann::json(target) : nlohmann::json(nullptr);
+        s["rsa"] = {
+            {"target_fraction", s["parameters"]["target_fraction"]},
+            {"reached_fraction", eta},
+            {"target_reached", target > 0.0 ? nlohmann::json(reached) : nlohmann::json(nullptr)},
+            {"attempts", run.stats.attempts},
+            {"rejections", run.stats.discards},
+            {"last_rejections", run.stats.last_rejections},
+            {"stopped_by", reached                                         ? "target"
+                           : options.count && packing.size() >= options.count ? "count"
+                                                                              : "max_failures"},
+        };
+    }
     s["top"] = packing.top();
     s["packing_fraction"] = packing.packing_fraction();
     s["contacts"] = graph.edges().size();
@@ -214,7 +232,7 @@ std::string write_packing_folder(OutputFolder& folder, const Packing& packing, c
     if (files.dense)
         io::write_connectivity_txt(file("connectivity.txt"), packing, graph,
                                    packing.min_radius() != packing.max_radius());
-    if (files.traces) io::write_trace_csv(file("trace.csv"), *files.traces);
+    if (files.traces) io::write_trace_csv(file("trace.csv"), *files.traces, packing.dimension());
     const double write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     names.emplace_back("summary.json");

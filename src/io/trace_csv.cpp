@@ -17,8 +17,8 @@
 // (trace.hpp); balance is 1 when the roll leaves an exact balance along a
 // drawn direction, else 0. The first fall starts at z0 = inf; a fall's arc
 // columns are 0. The header tells the two apart; a file without rows has the
-// header of its packing's dimension when written from a deposition with
-// traced particles (the 2D one when none was placed).
+// header of its packing's dimension (write_trace_csv is given it: a 3D run
+// whose traced spheres were never placed still gets the 3D header).
 
 #include <cmath>
 #include <cstdint>
@@ -114,19 +114,55 @@ void append(std::vector<DiscTrace>& traces, std::uint64_t id, std::uint64_t segm
     traces.back().segments.push_back(s);
 }
 
+/// The head of a row, shared by both layouts: exactly `columns` fields
+/// (split into f), the particle's id (named by `noun`, "disc" or "sphere")
+/// and its segment number, both positive.
+struct RowHead {
+    std::uint64_t id = 0;
+    std::uint64_t segment = 0;
+};
+
+RowHead read_row_head(std::string_view line, std::string_view* f, std::size_t columns, const char* noun,
+                      const std::string& path, std::size_t k) {
+    const std::size_t count = detail::split_fields(line, f, columns);
+    if (count > columns) bad_line(path, k, "more than " + std::to_string(columns) + " columns");
+    if (count != columns)
+        bad_line(path, k, "expected " + std::to_string(columns) + " columns, found " + std::to_string(count));
+    RowHead head;
+    if (!detail::parse_uint(f[0], head.id) || head.id == 0)
+        bad_line(path, k, std::string(noun) + " " + detail::quote(f[0]) + " is not a positive integer");
+    if (!detail::parse_uint(f[1], head.segment) || head.segment == 0)
+        bad_line(path, k, "segment " + detail::quote(f[1]) + " is not a positive integer");
+    return head;
+}
+
+/// The row's numbers: numbers[j] from field at[j], named names[j], finite,
+/// but the start height numbers[start] (y0, z0) of a first fall, which is
+/// +inf (from above everything): the first-fall rule, checked here.
+template <std::size_t N>
+void read_numbers(const std::string_view* f, double* const (&numbers)[N], const char* const (&names)[N],
+                  const std::size_t (&at)[N], std::size_t start, const RowHead& head, bool roll,
+                  const std::string& path, std::size_t k) {
+    for (std::size_t j = 0; j < N; ++j) {
+        const std::string_view v = f[at[j]];
+        if (!detail::parse_double(v, *numbers[j]))
+            bad_line(path, k, std::string(names[j]) + " " + detail::quote(v) + " is not a number");
+        const bool may_be_inf = j == start && head.segment == 1 && !roll;
+        if (!std::isfinite(*numbers[j]) && !(may_be_inf && *numbers[j] > 0.0))
+            bad_line(path, k, std::string(names[j]) + " " + detail::quote(v) + " is not finite");
+    }
+    if (head.segment == 1 && (roll || !std::isinf(*numbers[start])))
+        bad_line(path, k, "segment 1 is not a fall from " + std::string(names[start]) + " = inf");
+}
+
 void read_2d(detail::LineReader& reader, const std::string& path, std::vector<DiscTrace>& traces) {
     std::string_view line;
     std::string_view f[kColumns];
     while (reader.next(line)) {
         const std::size_t k = reader.line_number();
-        const std::size_t count = detail::split_fields(line, f, kColumns);
-        if (count > kColumns) bad_line(path, k, "more than 12 columns");
-        if (count != kColumns) bad_line(path, k, "expected 12 columns, found " + std::to_string(count));
-        std::uint64_t disc = 0, segment = 0, pivot = 0;
-        if (!detail::parse_uint(f[0], disc) || disc == 0)
-            bad_line(path, k, "disc " + detail::quote(f[0]) + " is not a positive integer");
-        if (!detail::parse_uint(f[1], segment) || segment == 0)
-            bad_line(path, k, "segment " + detail::quote(f[1]) + " is not a positive integer");
+        const RowHead head = read_row_head(line, f, kColumns, "disc", path, k);
+        const std::uint64_t disc = head.id, segment = head.segment;
+        std::uint64_t pivot = 0;
         TraceSegment s;
         if (f[2] == "roll") s.kind = TraceSegment::Kind::Roll;
         else if (f[2] != "fall") bad_line(path, k, "kind " + detail::quote(f[2]) + " is not fall or roll");
@@ -134,17 +170,7 @@ void read_2d(detail::LineReader& reader, const std::string& path, std::vector<Di
         double* const numbers[7] = {&s.x0, &s.y0, &s.x1, &s.y1, &s.cx, &s.cy, &s.radius};
         static constexpr const char* names[7] = {"x0", "y0", "x1", "y1", "cx", "cy", "radius"};
         static constexpr std::size_t at[7] = {3, 4, 5, 6, 8, 9, 10};
-        for (int j = 0; j < 7; ++j) {
-            const std::string_view v = f[at[j]];
-            if (!detail::parse_double(v, *numbers[j]))
-                bad_line(path, k, std::string(names[j]) + " " + detail::quote(v) + " is not a number");
-            // Only the first fall starts at y0 = inf (from above everything).
-            const bool may_be_inf = j == 1 && segment == 1 && !roll;
-            if (!std::isfinite(*numbers[j]) && !(may_be_inf && *numbers[j] > 0.0))
-                bad_line(path, k, std::string(names[j]) + " " + detail::quote(v) + " is not finite");
-        }
-        if (segment == 1 && (roll || !std::isinf(s.y0)))
-            bad_line(path, k, "segment 1 is not a fall from y0 = inf");
+        read_numbers(f, numbers, names, at, 1, head, roll, path, k);
         // A fall has pivot 0; a roll turns around a disc placed before this one.
         if (!detail::parse_uint(f[7], pivot) || (roll && (pivot == 0 || pivot >= disc)) || (!roll && pivot != 0))
             bad_line(path, k,
@@ -168,14 +194,9 @@ void read_3d(detail::LineReader& reader, const std::string& path, std::vector<Di
     std::string_view f[kColumns3];
     while (reader.next(line)) {
         const std::size_t k = reader.line_number();
-        const std::size_t count = detail::split_fields(line, f, kColumns3);
-        if (count > kColumns3) bad_line(path, k, "more than 23 columns");
-        if (count != kColumns3) bad_line(path, k, "expected 23 columns, found " + std::to_string(count));
-        std::uint64_t sphere = 0, segment = 0, support = 0;
-        if (!detail::parse_uint(f[0], sphere) || sphere == 0)
-            bad_line(path, k, "sphere " + detail::quote(f[0]) + " is not a positive integer");
-        if (!detail::parse_uint(f[1], segment) || segment == 0)
-            bad_line(path, k, "segment " + detail::quote(f[1]) + " is not a positive integer");
+        const RowHead head = read_row_head(line, f, kColumns3, "sphere", path, k);
+        const std::uint64_t sphere = head.id, segment = head.segment;
+        std::uint64_t support = 0;
         TraceSegment s;
         const bool circle = f[2] == "circle";
         if (circle || f[2] == "meridian") s.kind = TraceSegment::Kind::Roll;
@@ -187,17 +208,7 @@ void read_3d(detail::LineReader& reader, const std::string& path, std::vector<Di
         static constexpr const char* names[17] = {"x0", "y0", "z0",  "x1",  "y1",  "z1",  "cx",  "cy",   "cz",
                                                   "radius", "e1x", "e1y", "e1z", "e2x", "e2y", "e2z", "angle"};
         static constexpr std::size_t at[17] = {3, 4, 5, 6, 7, 8, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21};
-        for (int j = 0; j < 17; ++j) {
-            const std::string_view v = f[at[j]];
-            if (!detail::parse_double(v, *numbers[j]))
-                bad_line(path, k, std::string(names[j]) + " " + detail::quote(v) + " is not a number");
-            // Only the first fall starts at z0 = inf (from above everything).
-            const bool may_be_inf = j == 2 && segment == 1 && !roll;
-            if (!std::isfinite(*numbers[j]) && !(may_be_inf && *numbers[j] > 0.0))
-                bad_line(path, k, std::string(names[j]) + " " + detail::quote(v) + " is not finite");
-        }
-        if (segment == 1 && (roll || !std::isinf(s.z0)))
-            bad_line(path, k, "segment 1 is not a fall from z0 = inf");
+        read_numbers(f, numbers, names, at, 2, head, roll, path, k);
         // A fall has support 0; a roll rests on a sphere placed before this one.
         if (!detail::parse_uint(f[9], support) || (roll && (support == 0 || support >= sphere)) ||
             (!roll && support != 0))
@@ -235,8 +246,11 @@ void read_3d(detail::LineReader& reader, const std::string& path, std::vector<Di
 
 }  // namespace
 
-void write_trace_csv(const std::string& path, const std::vector<DiscTrace>& traces) {
-    const int dimension = traces.empty() ? 2 : traces.front().dimension;
+void write_trace_csv(const std::string& path, const std::vector<DiscTrace>& traces, int packing_dimension) {
+    if (packing_dimension != 0 && packing_dimension != 2 && packing_dimension != 3)
+        throw InputError("cannot write '" + path + "': dimension " + std::to_string(packing_dimension) +
+                         " (expected 2 or 3)");
+    const int dimension = packing_dimension != 0 ? packing_dimension : traces.empty() ? 2 : traces.front().dimension;
     for (const DiscTrace& t : traces)
         if (t.dimension != dimension || (dimension != 2 && dimension != 3))
             throw InputError("cannot write '" + path + "': paths of " + std::to_string(dimension) + "D and " +

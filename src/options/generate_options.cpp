@@ -55,7 +55,15 @@ DepositionOptions make_deposition_options(const GenerateOptions& a) {
     o.count = a.count > 0 ? static_cast<std::uint64_t>(a.count) : 0;
     if (a.method == "exact") o.method = Method::Exact;
     else if (a.method == "step") o.method = Method::Step;
-    else throw InputError("--method: '" + a.method + "' is not 'exact' or 'step'");
+    else if (a.method == "rsa") o.method = Method::Rsa;
+    else throw InputError("--method: '" + a.method + "' is not 'exact', 'step' or 'rsa'");
+    if (!a.target_fraction.empty()) {
+        o.target_fraction = parse_option_number(a.target_fraction, "--target-fraction");
+        if (!(o.target_fraction > 0.0 && o.target_fraction < 1.0))
+            throw InputError("--target-fraction must be > 0 and < 1, got " + a.target_fraction);
+        if (o.method != Method::Rsa)
+            throw InputError("--target-fraction " + a.target_fraction + " needs --method rsa, got --method " + a.method);
+    }
     if (!a.dy.empty()) {
         o.dy = parse_option_number(a.dy, "--dy");
         if (o.dy <= 0.0) throw InputError("--dy must be > 0, got " + a.dy);

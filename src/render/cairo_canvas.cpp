@@ -85,6 +85,14 @@ void CairoCanvas::line(double x0, double y0, double x1, double y1, double width,
     cairo_stroke(cr_);
 }
 
+void CairoCanvas::ring(double cx, double cy, double r, double width, Colour colour) {
+    cairo_new_path(cr_);
+    cairo_arc(cr_, cx, cy, r, 0.0, 2.0 * 3.14159265358979323846);
+    set_colour(cr_, colour);
+    cairo_set_line_width(cr_, width);
+    cairo_stroke(cr_);
+}
+
 void CairoCanvas::wall(double x0, double y0, double x1, double y1, double width, const char*) {
     line(x0, y0, x1, y1, width, kWallColour);
 }

@@ -14,6 +14,7 @@ public:
     void fill_rect(double x, double y, double w, double h, Colour fill) override;
     void stroke_rect(double x, double y, double w, double h, double width, Colour colour) override;
     void line(double x0, double y0, double x1, double y1, double width, Colour colour) override;
+    void ring(double cx, double cy, double r, double width, Colour colour) override;
     void wall(double x0, double y0, double x1, double y1, double width, const char* name) override;
     void colour_bar(double x, double y, double w, double h) override;
     void text(double x, double y, std::string_view s, double size, Align align, Colour colour) override;

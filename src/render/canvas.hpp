@@ -41,6 +41,9 @@ public:
     virtual void fill_rect(double x, double y, double w, double h, Colour fill) = 0;
     virtual void stroke_rect(double x, double y, double w, double h, double width, Colour colour) = 0;
     virtual void line(double x0, double y0, double x1, double y1, double width, Colour colour) = 0;
+    /// A circle's outline (centre, radius of the stroke's middle), in the SVG
+    /// a <circle class="overlap">.
+    virtual void ring(double cx, double cy, double r, double width, Colour colour) = 0;
     /// One wall of the box, named for the SVG (floor, left, right, lid).
     virtual void wall(double x0, double y0, double x1, double y1, double width, const char* name) = 0;
     /// The continuous colour map, left (0) to right (1).

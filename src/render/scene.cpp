@@ -10,6 +10,7 @@
 #include "pourpack/io.hpp"
 #include "pourpack/render/image.hpp"
 #include "svg_canvas.hpp"
+#include "overlaps.hpp"
 #include "trace_paths.hpp"
 
 namespace pourpack::render {
@@ -118,6 +119,7 @@ std::string render_image(const Packing& packing, const ContactGraph& graph, cons
         SvgCanvas canvas(layout.width, layout.height);
         draw_scene(canvas, packing, graph, style, layout, options.contacts, options.legend);
         draw_traces(canvas, options.traces, layout);
+        draw_overlaps(canvas, packing, options.overlaps, layout);
         return canvas.finish();
     }
     EncodedSurface surface(format, layout.width, layout.height);
@@ -126,6 +128,7 @@ std::string render_image(const Packing& packing, const ContactGraph& graph, cons
         CairoCanvas canvas(cr.get());
         draw_scene(canvas, packing, graph, style, layout, options.contacts, options.legend);
         draw_traces(canvas, options.traces, layout);
+        draw_overlaps(canvas, packing, options.overlaps, layout);
         check_cairo(cairo_status(cr.get()), "drawing the packing");
     }
     return surface.finish();

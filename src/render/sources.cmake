@@ -12,6 +12,7 @@ set(POURPACK_RENDER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/legend.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/trace_paths.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/overlaps.cpp
   ${CMAKE_CURRENT_LIST_DIR}/frames.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plot_figures.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plot_draw.cpp
@@ -21,4 +22,5 @@ set(POURPACK_RENDER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/sphere_perspective.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sphere_slice.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sphere_scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/voronoi_layer.cpp
 )

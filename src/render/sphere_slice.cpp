@@ -111,6 +111,7 @@ public:
     void line(double x0, double y0, double x1, double y1, double width, Colour c) override {
         inner_.line(x0, y0, x1, y1, width, c);
     }
+    void ring(double cx, double cy, double r, double width, Colour c) override { inner_.ring(cx, cy, r, width, c); }
     void wall(double x0, double y0, double x1, double y1, double width, const char* name) override {
         inner_.wall(x0, y0, x1, y1, width, name);
     }

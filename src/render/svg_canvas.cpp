@@ -80,6 +80,18 @@ void SvgCanvas::line(double x0, double y0, double x1, double y1, double width, C
     out_ += "/>\n";
 }
 
+void SvgCanvas::ring(double cx, double cy, double r, double width, Colour c) {
+    out_ += "<circle class=\"overlap\"";
+    attr("cx", cx);
+    attr("cy", cy);
+    attr("r", r);
+    out_ += " fill=\"none\" stroke=\"";
+    colour(c);
+    out_ += '"';
+    attr("stroke-width", width);
+    out_ += "/>\n";
+}
+
 void SvgCanvas::wall(double x0, double y0, double x1, double y1, double width, const char* name) {
     out_ += "<line class=\"wall\" id=\"";
     out_ += name;

@@ -302,3 +302,142 @@ def test_missing_package_skips_but_fails_under_ci(tmp_path, ci, outcome):
                        capture_output=True, text=True, env=env, cwd=tmp_path)
     assert f"1 {outcome}" in r.stdout, r.stdout
     assert "no_such_package_pourpack is not installed" in r.stdout
+
+
+def plain(value):
+    """numpy arrays as lists and NaN as None: a result as its JSON file has it."""
+    if isinstance(value, dict):
+        return {k: plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple, np.ndarray)):
+        return [plain(v) for v in (value.tolist() if isinstance(value, np.ndarray) else value)]
+    if isinstance(value, float) and value != value:
+        return None
+    return value
+
+
+@pytest.fixture(scope="module")
+def small_folder(cli, tmp_path_factory):
+    out = tmp_path_factory.mktemp("small") / "f"
+    run_cli(cli, "generate", "--width", 150, "--height", 150, "--radius", "3:7", "--seed", 4, "--quiet", "--out", out)
+    return out
+
+
+@pytest.mark.parametrize("kw,args", [
+    (dict(zone=-1), ["--zone", -1]),
+    (dict(zone="abc"), ["--zone", "abc"]),
+    (dict(zone=2e6), ["--zone", "2000000.0"]),
+    (dict(profile_bin=0), ["--profile-bin", 0]),
+    (dict(profile_bin="x"), ["--profile-bin", "x"]),
+])
+def test_bad_analyze_options_give_the_cli_message(cli, small_folder, kw, args):
+    r = run_cli(cli, "analyze", small_folder, *args, check=False)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    with pytest.raises(ValueError) as e:
+        pourpack.analyze(pourpack.load(small_folder), **kw)
+    assert r.stderr.strip() == "pourpack: " + str(e.value)
+
+
+@pytest.mark.parametrize("kw,args", [
+    (dict(direction="foo"), ["--direction", "foo"]),
+    (dict(direction="vertical,sideways"), ["--direction", "vertical,sideways"]),
+    (dict(direction="depth"), ["--direction", "depth"]),
+    (dict(direction=["vertical", "vertical"]), ["--direction", "vertical,vertical"]),
+    (dict(direction=["horizontal", "depth"]), ["--direction", "horizontal,depth"]),
+    (dict(top_zone=-1), ["--top-zone", -1]),
+    (dict(top_zone="high"), ["--top-zone", "high"]),
+    (dict(at=2), ["--at", 2]),
+    (dict(runs=0), ["--runs", 0]),
+    (dict(runs=2.5), ["--runs", 2.5]),
+    (dict(points=1), ["--points", 1]),
+    (dict(seed=-3), ["--seed", -3]),
+    (dict(conducting="q<3"), ["--conducting", "q<3"]),
+])
+def test_bad_percolate_options_give_the_cli_message(cli, small_folder, tmp_path, kw, args):
+    never = tmp_path / "never"
+    r = run_cli(cli, "percolate", small_folder, *args, "--out", never, check=False)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    with pytest.raises(ValueError) as e:
+        pourpack.percolate(pourpack.load(small_folder), **kw)
+    assert r.stderr.strip() == "pourpack: " + str(e.value)
+    assert not never.exists()
+
+
+@pytest.mark.parametrize("gen,perc,kw", [
+    (["--width", 200, "--height", 200, "--radius", "3:7", "--seed", 2],
+     ["--runs", 10, "--direction", "both", "--top-zone", 1, "--at", 0.55],
+     dict(runs=10, direction="both", top_zone=1, at=0.55)),
+    (["--width", 150, "--height", 150, "--radius", "3:7", "--seed", 4],
+     ["--runs", 5, "--direction", "vertical,horizontal", "--conducting", "r<5"],
+     dict(runs=5, direction=["vertical", "horizontal"], conducting="r<5")),
+    (["--dim", 3, "--width", 24, "--count", 60, "--radius", "2:3", "--periodic", "--seed", 8],
+     ["--runs", 6, "--direction", "all", "--bond", "--top-zone", 1],
+     dict(runs=6, direction="all", mode="bond", top_zone=1)),
+])
+def test_percolate_has_every_field_of_percolation_json(cli, tmp_path, gen, perc, kw):
+    folder = cli_folder(cli, tmp_path, "cli", *gen)
+    run_cli(cli, "percolate", folder, *perc, "--out", tmp_path / "perc")
+    j = json.loads((tmp_path / "perc" / "percolation.json").read_text())
+    for key in ("version", "input", "input_kind", "timings", "files"):
+        j.pop(key)
+    q = pourpack.percolate(pourpack.load(folder), **kw)
+    curve = q.pop("curve")
+    assert j.pop("curve").startswith("canonical: ")  # the file describes the curve; the module gives it
+    assert plain(q) == j
+    if "--dim" in gen:
+        assert q["spanning"] == {"vertical": "floor to lid", "horizontal": "wraps around x", "depth": "wraps around y"}
+        assert q["periodic"] and q["dimension"] == 3 and q["directions"] == ["vertical", "horizontal", "depth"]
+    else:
+        assert "spanning" not in q  # a 2D box with walls, as the program writes it
+    if "--at" in perc:
+        assert q["fractal"]["fit"] == {"min_spacings": 2.0, "max_extent": 0.25}
+        assert q["cluster_sizes"]["p"] == 0.55 and isinstance(q["fractal"]["mass_radius"]["r"], np.ndarray)
+    if "--conducting" in perc:
+        c = q["conducting"]
+        assert 0 < c["conducting"] < c["discs"]
+        for d in ("vertical", "horizontal"):
+            assert c[d]["spanning_fraction"] == c[d]["spanning_cluster"] / c["conducting"]
+    # The curve is percolation.csv's, column by column.
+    rows = np.genfromtxt(tmp_path / "perc" / "percolation.csv", delimiter=",", names=True)
+    assert list(curve) == list(rows.dtype.names)
+    for name in rows.dtype.names:
+        assert np.allclose(curve[name], rows[name], rtol=1e-9, atol=0, equal_nan=True), name
+
+
+def test_ensemble_keep_writes_the_cli_run_folders(cli, tmp_path):
+    args = dict(width=100, height=100, radius=(3, 6), seed=2, format="both")
+    run_cli(cli, "ensemble", "--runs", 3, "--threads", 2, "--width", 100, "--height", 100, "--radius", "3:6",
+            "--seed", 2, "--format", "both", "--keep", "--quiet", "--out", tmp_path / "cli")
+    e = pourpack.ensemble(runs=3, threads=2, keep=tmp_path / "deep" / "py", **args)
+    kept = tmp_path / "deep" / "py"
+    assert sorted(os.listdir(kept)) == ["run-0001", "run-0002", "run-0003"]
+    for run in os.listdir(kept):
+        names = sorted(os.listdir(kept / run))
+        assert names == sorted(os.listdir(tmp_path / "cli" / run)) and "particles.npy" in names
+        for name in names:
+            assert (kept / run / name).read_bytes() == (tmp_path / "cli" / run / name).read_bytes(), (run, name)
+    assert e["per_run"]["n"].tolist() == [pourpack.load(kept / r).n for r in sorted(os.listdir(kept))]
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    with pytest.raises(ValueError, match="keep: '.*file' exists and is not a folder"):
+        pourpack.ensemble(runs=1, keep=blocker, **args)
+
+
+@pytest.mark.parametrize("dim", [2, 3])
+def test_rsa_as_cli_and_valid(cli, tmp_path, dim):
+    # Random sequential addition (generate --method rsa): the same arrays as
+    # the CLI's, and valid with stability not applicable (no gravity).
+    target = 0.3 if dim == 2 else 0.2
+    kw = dict(width=20, height=20, radius=1, seed=4, method="rsa", target_fraction=target, dim=dim)
+    args = ["--width", 20, "--height", 20, "--radius", 1, "--seed", 4, "--method", "rsa",
+            "--target-fraction", target, "--dim", dim, "--format", "npy"]
+    if dim == 3:
+        kw["depth"] = 20
+        args += ["--depth", 20]
+    p = pourpack.generate(**kw)
+    assert p.summary["parameters"]["method"] == "rsa"
+    assert p.summary["rsa"]["target_reached"] is True
+    assert_same_as_npy(p, cli_folder(cli, tmp_path, "rsa", *args))
+    v = pourpack.validate(p)
+    assert v["ok"], v
+    with pytest.raises(ValueError, match="target"):
+        pourpack.generate(**{**kw, "target_fraction": 1.5})

@@ -36,6 +36,8 @@
 // >= 2 px (without contacts) has exactly the disc's colour.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -59,9 +61,14 @@ struct RenderOptions {
     /// Paths drawn over the discs (falls as vertical lines from the top of
     /// the picture, rolls as arcs around their pivots), in kTraceColour.
     std::vector<DiscTrace> traces;
+    /// Pairs of discs marked as overlapping (0-based; a packing from
+    /// elsewhere, DefectReport::overlapping): each disc ringed and the pair's
+    /// centres joined in kOverlapColour, over everything.
+    std::vector<std::array<std::size_t, 2>> overlaps;
 };
 
 inline constexpr Colour kTraceColour = 0xD62728;
+inline constexpr Colour kOverlapColour = 0xFF0000;
 
 /// Where everything goes (the size rule above).
 struct ImageLayout {

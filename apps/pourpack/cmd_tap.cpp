@@ -1,0 +1,172 @@
+#include "cmd_tap.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "commands.hpp"
+#include "options.hpp"
+#include "pourpack/contacts.hpp"
+#include "pourpack/analysis_options.hpp"
+#include "pourpack/error.hpp"
+#include "pourpack/folder.hpp"
+#include "pourpack/io.hpp"
+#include "pourpack/output_folder.hpp"
+#include "pourpack/packing_writer.hpp"
+#include "pourpack/tapping.hpp"
+
+namespace pourpack::cli {
+
+namespace {
+
+// summary.json of a tapped packing: the source's parameters, the figures of
+// the new packing, and a "tapping" record. No "attempts": the radii are the
+// source's in a new order, so validate checks their range and distribution
+// rather than recomputing the draws of a pour.
+std::string tapped_summary(const Packing& packing, const ContactGraph& graph, const nlohmann::json& source,
+                           const TapArgs& a, const TapOptions& o, const std::vector<TapRecord>& records, bool dense) {
+    const nlohmann::json& par = source.at("parameters");
+    PackingRun run;
+    run.distribution = distribution_args_from_json(par.at("distribution"));
+    run.options.radii = make_distribution(run.distribution);
+    run.options.box = packing.box;
+    run.options.seed = par.value("seed", std::uint64_t{1});
+    run.options.max_failures = par.value("max_failures", std::uint64_t{1});
+    run.options.count = par.value("count", std::uint64_t{0});
+    run.options.neck = o.neck;
+    run.eps = o.eps;
+    run.zone = o.zone;
+    nlohmann::json s = nlohmann::json::parse(packing_summary(packing, graph, run, dense));
+    s["parameters"]["method"] = par.value("method", std::string("exact"));
+    for (const char* key : {"attempts", "discards", "segments", "balances"}) s.erase(key);
+    std::uint64_t locked = 0, raised = 0;
+    for (const TapRecord& r : records) locked += r.locked, raised += r.raised;
+    s["locked"] = locked;
+    s["tapping"] = {
+        {"source", a.dir},
+        {"taps", o.amplitudes.size()},
+        {"amplitude", a.amplitude},
+        {"amplitude_first", o.amplitudes.front()},
+        {"amplitude_last", o.amplitudes.back()},
+        {"order", a.order},
+        {"seed", o.seed},
+        {"raised", raised},
+        {"packing_fraction_interior_start", records.front().packing_fraction_interior},
+        {"packing_fraction_interior_end", records.back().packing_fraction_interior},
+        {"coordination_mean_start", records.front().coordination_mean},
+        {"coordination_mean_end", records.back().coordination_mean},
+    };
+    // The Knight et al. law fitted to the compaction curve (5 points at least).
+    std::vector<double> t, rho;
+    for (const TapRecord& r : records) t.push_back(static_cast<double>(r.tap)), rho.push_back(r.packing_fraction_interior);
+    const KnightFit fit = fit_knight(t, rho);
+    s["tapping"]["knight_fit"] = fit.ok ? nlohmann::json{{"rho_f", fit.rho_f}, {"delta", fit.delta}, {"B", fit.B},
+                                                         {"tau", fit.tau}, {"rms", fit.rms}}
+                                        : nlohmann::json(nullptr);
+    return s.dump();
+}
+
+std::string taps_csv(const std::vector<TapRecord>& records) {
+    std::string out = "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised\n";
+    char line[256];
+    for (const TapRecord& r : records) {
+        std::snprintf(line, sizeof line, "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu\n",
+                      static_cast<unsigned long long>(r.tap), r.amplitude, r.packing_fraction_interior,
+                      r.coordination_mean, r.height, r.moved_mean, r.moved_fraction,
+                      static_cast<unsigned long long>(r.raised));
+        out += line;
+    }
+    return out;
+}
+
+}  // namespace
+
+void add_tap_options(CLI::App& cmd, TapArgs& a) {
+    cmd.add_option("dir", a.dir, "a packing folder of pourpack's (poured, or tapped before)")->required();
+    cmd.add_option("--taps", a.taps, "number of taps (default: the length of an --amplitude list)");
+    cmd.add_option("--amplitude", a.amplitude,
+                   "tap amplitude in units of Rmax: A, A0:A1 (a linear ramp over the taps: annealing) or "
+                   "A1,A2,... (one per tap)")
+        ->required();
+    cmd.add_option("--order", a.order, "re-settling order: height (of the start points, default) or placement");
+    cmd.add_option("--seed", a.seed, "seed of the taps' random streams (default 1)");
+    cmd.add_option("--every", a.every, "write a snapshot folder OUT/tap-NNNNNN every K taps (default: none)");
+    cmd.add_option("--zone", a.zone, "boundary zone in Rmax of the per-tap statistics (default: the summary's)");
+    cmd.add_option("--format", a.format, "the packing files, as generate's --format (default csv)");
+    cmd.add_flag("--quiet", a.quiet, "print nothing on success, no progress");
+    cmd.add_option("--out", a.out, "output folder")->required();
+}
+
+int run_tap(const TapArgs& a) {
+    // Every input is checked before anything is created on disk.
+    TapOptions o;
+    o.amplitudes = amplitude_schedule(a.amplitude, a.taps);
+    if (a.order == "height") o.order = TapOrder::Height;
+    else if (a.order == "placement") o.order = TapOrder::Placement;
+    else throw InputError("--order must be height or placement, got '" + a.order + "'");
+    o.seed = a.seed;
+    const std::vector<std::string> formats = format_list(a.format);
+    const LoadedFolder loaded = load_folder(a.dir);
+    if (!loaded.summary.present || loaded.foreign)
+        throw InputError("tap: '" + a.dir + "' has no summary.json: tapping needs a packing folder of pourpack's");
+    const nlohmann::json source = nlohmann::json::parse(loaded.summary.json);
+    o.eps = loaded.eps;
+    o.neck = loaded.neck;
+    AnalyzeOptions zone;
+    zone.zone = a.zone;
+    o.zone = make_analysis_options(zone, loaded.summary.zone).zone;
+    if (a.every > o.amplitudes.size())
+        throw InputError("--every " + std::to_string(a.every) + " is more than the " +
+                         std::to_string(o.amplitudes.size()) + " taps");
+    check_tap_options(o);
+
+    OutputFolder folder(a.out);
+    Progress progress(!a.quiet, "taps");
+    const std::size_t total = o.amplitudes.size();
+    const Tapping* running = nullptr;  // its records so far name a snapshot's summary
+    o.after_tap = [&](std::uint64_t tap, const Packing& p) {
+        progress.bar(tap, total, "pourpack tap");
+        if (a.every == 0 || tap % a.every != 0 || tap == total) return;
+        char name[32];
+        std::snprintf(name, sizeof name, "tap-%06llu", static_cast<unsigned long long>(tap));
+        const std::string dir = (std::filesystem::path(a.out) / name).string();
+        OutputFolder snap(dir, "--every");
+        const ContactGraph g = ContactGraph::build(p, o.eps, o.neck);
+        PackingFiles files;
+        files.formats = formats;
+        files.dense = dense_by_default(g);
+        write_packing_folder(snap, p, g, tapped_summary(p, g, source, a, o, running->records(), files.dense), files);
+        snap.keep();
+    };
+    const auto t0 = std::chrono::steady_clock::now();
+    Tapping tapping(o);
+    running = &tapping;
+    tapping.compute(loaded.packing);
+    progress.done();
+    const double tap_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+    const Packing& packing = tapping.packing();
+    const ContactGraph graph = ContactGraph::build(packing, o.eps, o.neck);
+    PackingFiles files;
+    files.formats = formats;
+    files.dense = dense_by_default(graph);
+    io::write_text_file(folder.file("taps.csv"), taps_csv(tapping.records()));
+    nlohmann::json s = nlohmann::json::parse(tapped_summary(packing, graph, source, a, o, tapping.records(), files.dense));
+    s["timings"] = {{"tapping_s", tap_s}};
+    write_packing_folder(folder, packing, graph, s.dump(), files);
+    folder.keep();
+    if (!a.quiet) {
+        const TapRecord& first = tapping.records().front();
+        const TapRecord& last = tapping.records().back();
+        std::printf("%zu taps of %zu %s in %.3f s: interior packing fraction %.4f -> %.4f, mean coordination %.3f -> %.3f\n",
+                    total, packing.size(), packing.dimension() == 3 ? "spheres" : "discs", tap_s,
+                    first.packing_fraction_interior, last.packing_fraction_interior, first.coordination_mean,
+                    last.coordination_mean);
+    }
+    return 0;
+}
+
+}  // namespace pourpack::cli
