@@ -43,15 +43,18 @@ add_library(pourpack
   src/deposition/stepped_engine.cpp
   src/tapping/tapping.cpp
   src/tapping/knight_fit.cpp
+  src/tapping/taps_csv.cpp
   src/deposition/rsa.cpp
   src/contacts/contact_graph.cpp
   src/geometry/disc_rectangle_area.cpp
   src/geometry/sphere_box_volume.cpp
   src/analysis/coordination.cpp
   src/analysis/packing_analysis.cpp
+  src/analysis/bond_order.cpp
   src/analysis/statistics.cpp
   src/analysis/ensemble.cpp
   src/analysis/validate.cpp
+  src/analysis/summary_checks.cpp
   src/io/atomic_file.cpp
   src/io/particles_csv.cpp
   src/io/matrix_market.cpp

@@ -176,29 +176,10 @@ py::dict validate_packing(const PyPacking& p) {
     ValidationOptions options;
     options.eps = p.eps;
     options.neck = p.neck;
-    // As `pourpack validate`: the radii against the summary's distribution,
-    // exactly when the seed and the attempts are known.
-    std::optional<RadiusDistribution> radii;
-    const nlohmann::json s = nlohmann::json::parse(p.summary);
-    if (s.contains("parameters") && s["parameters"].contains("distribution")) {
-        const nlohmann::json& d = s["parameters"]["distribution"];
-        DistributionSpec spec;
-        for (auto [key, field] : {std::pair{"radius", &spec.radius}, std::pair{"mixture", &spec.mixture},
-                                  std::pair{"by", &spec.by}, std::pair{"normal", &spec.normal},
-                                  std::pair{"lognormal", &spec.lognormal}, std::pair{"sieve", &spec.sieve}})
-            if (d.contains(key) && d[key].is_string()) *field = d[key].get<std::string>();
-        radii = make_distribution(spec);
-        options.radii = &*radii;
-        const nlohmann::json& par = s["parameters"];
-        // Random sequential addition: no gravity, nothing rests (validate.hpp).
-        if (par.contains("method") && par["method"] == "rsa") options.gravity = false;
-        if (par.contains("seed") && par["seed"].is_number_unsigned() && s.contains("attempts") &&
-            s["attempts"].is_number_unsigned()) {
-            options.draws_known = true;
-            options.seed = par["seed"].get<std::uint64_t>();
-            options.attempts = s["attempts"].get<std::uint64_t>();
-        }
-    }
+    // As `pourpack validate`: the radii against the summary's distribution
+    // (exactly when the seed and the attempts are known), gravity but for rsa.
+    const SummaryChecks from_summary = summary_checks(p.summary);
+    from_summary.apply(options);
     ValidationReport report;
     {
         py::gil_scoped_release release;
@@ -213,7 +194,7 @@ py::dict validate_packing(const PyPacking& p) {
     }
     py::dict out;
     out["ok"] = report.ok();
-    out["radii_checked"] = radii.has_value();
+    out["radii_checked"] = from_summary.radii.has_value();
     out["checks"] = checks;
     return out;
 }

@@ -35,6 +35,7 @@ set(POURPACK_TEST_FILES
   test_voronoi
   test_voronoi_cli
   test_rsa
+  test_bond_order
 )
 # Build time (CI runs two builds on two cores): GoogleTest and nlohmann-json
 # are parsed once, into a header precompiled by the first test and reused by

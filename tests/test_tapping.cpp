@@ -316,3 +316,264 @@ TEST(TapCli, BadInputExitsTwoNamingTheValueAndWritesNothing) {
     EXPECT_EQ(none.status, 2);
     EXPECT_FALSE(fs::exists(scratch("bad-out2")));
 }
+
+// ---------------------------------------------------------------- taps.csv and the compaction plot
+
+#include "decoded_png.hpp"
+#include "pourpack/io.hpp"
+#include "pourpack/render/plots.hpp"
+
+namespace {
+
+constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+constexpr pourpack::render::Colour kFitColour = 0xD1495B;
+
+double knight_law(double t) { return 0.85 - 0.05 / (1.0 + 0.6 * std::log1p(t / 4.0)); }
+
+/// Tap 0 and `taps` taps whose packing fraction follows the Knight law
+/// exactly, the coordination rising from 3.6.
+std::vector<TapRecord> knight_records(int taps) {
+    std::vector<TapRecord> out;
+    for (int k = 0; k <= taps; ++k) {
+        TapRecord r;
+        r.tap = static_cast<std::uint64_t>(k);
+        r.amplitude = k == 0 ? 0.0 : 0.5;
+        r.packing_fraction_interior = knight_law(k);
+        r.coordination_mean = 3.6 + 0.3 * (1.0 - 1.0 / (1.0 + 0.1 * k));
+        r.height = 100.0 - 0.01 * k;
+        r.moved_mean = 0.3;
+        r.moved_fraction = 0.9;
+        r.raised = static_cast<std::uint64_t>(k % 3);
+        out.push_back(r);
+    }
+    return out;
+}
+
+bool same_value(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+std::string fmt_double(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+}  // namespace
+
+TEST(TapsCsv, WritesAndReadsBackBitForBit) {
+    std::vector<TapRecord> r = knight_records(20);
+    r[3].packing_fraction_interior = kNoValue;  // an empty interior window
+    r[3].coordination_mean = kNoValue;
+    r[5].moved_mean = 1.0 / 3.0;
+    r[7].height = 1e-300;
+    r[8].raised = 12345678901ull;
+    r[9].locked = 4;  // not in the file
+    const fs::path f = scratch("round.csv");
+    write_taps_csv(f.string(), r);
+    const std::string text = slurp(f);
+    EXPECT_EQ(text, taps_csv_text(r));
+    EXPECT_EQ(text.substr(0, text.find('\n')),
+              "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised");
+    EXPECT_EQ(lines(text), r.size() + 1);
+    const std::vector<TapRecord> back = read_taps_csv(f.string());
+    ASSERT_EQ(back.size(), r.size());
+    for (std::size_t k = 0; k < r.size(); ++k) {
+        EXPECT_EQ(back[k].tap, r[k].tap);
+        EXPECT_TRUE(same_value(back[k].amplitude, r[k].amplitude)) << k;
+        EXPECT_TRUE(same_value(back[k].packing_fraction_interior, r[k].packing_fraction_interior)) << k;
+        EXPECT_TRUE(same_value(back[k].coordination_mean, r[k].coordination_mean)) << k;
+        EXPECT_TRUE(same_value(back[k].height, r[k].height)) << k;
+        EXPECT_TRUE(same_value(back[k].moved_mean, r[k].moved_mean)) << k;
+        EXPECT_TRUE(same_value(back[k].moved_fraction, r[k].moved_fraction)) << k;
+        EXPECT_EQ(back[k].raised, r[k].raised);
+        EXPECT_EQ(back[k].locked, 0u);
+    }
+    EXPECT_EQ(taps_csv_text(back), text);
+}
+
+TEST(TapsCsv, BadFilesAreOneLineInputErrorsNamingTheFileAndTheLine) {
+    const std::string header =
+        "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised\n";
+    const std::string tap0 = "0,0,0.8,4,10,0,0,0\n";
+    const struct {
+        std::string text;
+        std::string names;
+    } cases[] = {
+        {"", "empty"},
+        {"tap,amplitude\n" + tap0, "line 1"},
+        {header, "no line after the header"},
+        {header + "0,0,0.8,4,10,0,0\n", "line 2: expected 8 columns, found 7"},
+        {header + "0,0,0.8,4,10,0,0,0,9\n", "line 2: more than 8 columns"},
+        {header + tap0 + "2,0.5,0.8,4,10,0,0,0\n", "line 3: tap '2' out of order"},
+        {header + "1,0,0.8,4,10,0,0,0\n", "line 2: tap '1'"},
+        {header + "0,-1,0.8,4,10,0,0,0\n", "amplitude '-1'"},
+        {header + "0,inf,0.8,4,10,0,0,0\n", "amplitude 'inf'"},
+        {header + "0,0,x,4,10,0,0,0\n", "packing_fraction_interior 'x'"},
+        {header + "0,0,0.8,4,10,0,0.5.1,0\n", "moved_fraction '0.5.1'"},
+        {header + "0,0,0.8,4,10,0,0,1.5\n", "raised '1.5'"},
+        {header + "-0,0,0.8,4,10,0,0,0\n", "tap '-0'"},
+        {header + tap0 + "\n", "line 3"},
+    };
+    for (const auto& c : cases) {
+        const fs::path f = scratch("bad-taps.csv");
+        pourpack::io::write_text_file(f.string(), c.text);
+        try {
+            read_taps_csv(f.string());
+            ADD_FAILURE() << "accepted: " << c.text;
+        } catch (const InputError& e) {
+            const std::string what = e.what();
+            EXPECT_NE(what.find(f.string()), std::string::npos) << what;
+            EXPECT_NE(what.find(c.names), std::string::npos) << what;
+            EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+        }
+    }
+    EXPECT_THROW(read_taps_csv(scratch("no-such.csv").string()), InputError);
+}
+
+TEST(CompactionPlot, TapsOnALogAxisFromTapOneTheStartAsAGuideAndTheKnightCurve) {
+    const std::vector<TapRecord> r = knight_records(100);
+    const render::Figure f = render::compaction_figure(r);
+    ASSERT_EQ(f.panels.size(), 2u);
+    EXPECT_TRUE(f.share_x);
+    for (const render::PlotPanel& p : f.panels) {
+        EXPECT_TRUE(p.log_x);
+        EXPECT_NE(p.x_label.find("log scale"), std::string::npos) << p.x_label;
+        EXPECT_NE(p.x_label.find("from tap 1"), std::string::npos) << p.x_label;
+        ASSERT_EQ(p.guides.size(), 1u);
+        EXPECT_FALSE(p.guides[0].vertical);
+        ASSERT_FALSE(p.series.empty());
+        ASSERT_EQ(p.series[0].x.size(), 100u);  // taps 1..100, not the start
+        EXPECT_EQ(p.series[0].x.front(), 1.0);
+        EXPECT_EQ(p.series[0].x.back(), 100.0);
+    }
+    EXPECT_EQ(f.panels[0].guides[0].value, r[0].packing_fraction_interior);
+    EXPECT_EQ(f.panels[1].guides[0].value, r[0].coordination_mean);
+    EXPECT_EQ(f.panels[0].series[0].y[9], r[10].packing_fraction_interior);
+    EXPECT_EQ(f.panels[1].series[0].y[9], r[10].coordination_mean);
+    // The curve is the law fit_knight finds on every record, tap 0 included.
+    std::vector<double> t, rho;
+    for (const TapRecord& x : r) t.push_back(static_cast<double>(x.tap)), rho.push_back(x.packing_fraction_interior);
+    const KnightFit fit = fit_knight(t, rho);
+    ASSERT_TRUE(fit.ok);
+    ASSERT_EQ(f.panels[0].series.size(), 2u);
+    const render::PlotSeries& curve = f.panels[0].series[1];
+    EXPECT_FALSE(curve.markers);
+    EXPECT_TRUE(curve.line);
+    EXPECT_EQ(curve.colour, kFitColour);
+    EXPECT_EQ(curve.x.front(), 1.0);
+    EXPECT_NEAR(curve.x.back(), 100.0, 1e-9);
+    for (std::size_t k = 0; k < curve.x.size(); ++k) EXPECT_NEAR(curve.y[k], knight_law(curve.x[k]), 1e-6);
+    EXPECT_NE(f.panels[0].title.find(fmt_double("rho_f = %.4f", fit.rho_f)), std::string::npos) << f.panels[0].title;
+    EXPECT_NE(f.panels[0].title.find(fmt_double("tau = %.3g", fit.tau)), std::string::npos) << f.panels[0].title;
+    // Fewer than 5 points: no curve, and the title says why; no tap: nothing to plot.
+    const render::Figure few = render::compaction_figure(knight_records(3));
+    EXPECT_EQ(few.panels[0].series.size(), 1u);
+    EXPECT_NE(few.panels[0].title.find("fewer than 5"), std::string::npos);
+    EXPECT_THROW(render::compaction_figure(knight_records(0)), InputError);
+    EXPECT_THROW(render::compaction_figure({}), InputError);
+}
+
+TEST(CompactionPlot, DecodedPixelsShowDecadeTicksAndTheCurveWhereTheLawIs) {
+    const render::Figure f = render::compaction_figure(knight_records(100));
+    const int h = render::figure_height(f, 900);
+    const pourpack::testing::DecodedPng png(render::render_figure(f, render::ImageFormat::Png, 900));
+    ASSERT_TRUE(png.ok());
+    ASSERT_EQ(png.width(), 900);
+    ASSERT_EQ(png.height(), h);
+    const auto g = render::figure_geometry(f, 900, h);
+    ASSERT_EQ(g.size(), 2u);
+    const render::PanelGeometry& top = g[0];
+    ASSERT_TRUE(top.log_x);
+    EXPECT_EQ(top.x_lo, g[1].x_lo);  // shared x
+    ASSERT_LT(top.x_lo, 1.0);
+    ASSERT_GT(top.x_hi, 100.0);
+    ASSERT_LT(top.x_hi, 200.0);
+    const auto X = [&](double t) {
+        return top.area.x + std::log10(t / top.x_lo) / std::log10(top.x_hi / top.x_lo) * top.area.w;
+    };
+    const auto Y = [&](double y) { return top.area.y + top.area.h - (y - top.y_lo) / (top.y_hi - top.y_lo) * top.area.h; };
+    const auto colour_near = [&](double x, double y, std::uint32_t c) {
+        for (int dx = -2; dx <= 2; ++dx)
+            for (int dy = -2; dy <= 2; ++dy)
+                if (png.at(x + dx, y + dy) == c) return true;
+        return false;
+    };
+    // The fitted curve's colour lies on the law, on the log axis, and not
+    // 25 px below it.
+    for (double t : {3.5, 15.5, 40.5, 90.5}) {
+        EXPECT_TRUE(colour_near(X(t), Y(knight_law(t)), kFitColour)) << "t = " << t;
+        EXPECT_FALSE(colour_near(X(t), Y(knight_law(t)) + 25.0, kFitColour)) << "t = " << t;
+    }
+    // Tick marks under the axis, found in the pixels: a row 4 px below the
+    // axis crosses only the decade ticks (5 px long), equally spaced at
+    // t = 1, 10, 100; a row 2 px below also crosses the minor ticks (3 px) at
+    // 2..9 times each decade inside the range.
+    const auto tick_centres = [&](const render::PanelGeometry& p, double below) {
+        std::vector<double> centres;
+        const double row = p.area.y + p.area.h + below;
+        double sum = 0.0, weight = 0.0;
+        for (int x = static_cast<int>(p.area.x) + 2; x < static_cast<int>(p.area.x + p.area.w) + 2; ++x) {
+            const std::uint32_t c = png.at(x, row);
+            const double ink = c == render::kBackground ? 0.0 : 255.0 - static_cast<double>(c & 0xFF);
+            if (ink > 0.0) {
+                sum += ink * (x + 0.5), weight += ink;
+            } else if (weight > 0.0) {
+                centres.push_back(sum / weight);
+                sum = weight = 0.0;
+            }
+        }
+        return centres;
+    };
+    for (const render::PanelGeometry& p : g) {
+        const std::vector<double> major = tick_centres(p, 4.0);
+        ASSERT_EQ(major.size(), 3u);
+        for (std::size_t k = 0; k < 3; ++k) EXPECT_NEAR(major[k], X(std::pow(10.0, k)), 1.0) << k;
+        EXPECT_NEAR(major[1] - major[0], major[2] - major[1], 1.0);
+        std::size_t expected = 0;
+        for (double decade : {0.1, 1.0, 10.0, 100.0})
+            for (int m = 1; m <= 9; ++m) expected += m * decade > p.x_lo && m * decade < p.x_hi ? 1 : 0;
+        EXPECT_EQ(tick_centres(p, 2.0).size(), expected);
+    }
+}
+
+TEST(TapCli, PlotCompactionDrawsTapsCsvWithTheFitOfTheSummary) {
+    const fs::path src = scratch("src-plot"), out = scratch("tapped-plot");
+    ASSERT_EQ(run("generate --width 40 --height 40 --radius 1:2 --seed 3 --quiet --out " + src.string()).status, 0);
+    ASSERT_EQ(run("tap " + src.string() + " --taps 12 --amplitude 0.5 --quiet --out " + out.string()).status, 0);
+    const fs::path png = scratch("compaction.png");
+    const Result r = run("plot " + out.string() + " --what compaction --out " + png.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<TapRecord> records = read_taps_csv((out / "taps.csv").string());
+    ASSERT_EQ(records.size(), 13u);
+    EXPECT_EQ(slurp(png), render::render_figure(render::compaction_figure(records), render::ImageFormat::Png));
+    // One source of truth: the fit of the records read back is summary.json's.
+    std::vector<double> t, rho;
+    for (const TapRecord& x : records) t.push_back(static_cast<double>(x.tap)), rho.push_back(x.packing_fraction_interior);
+    const KnightFit fit = fit_knight(t, rho);
+    const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
+    ASSERT_TRUE(s["tapping"]["knight_fit"].is_object()) << s["tapping"].dump();
+    EXPECT_EQ(s["tapping"]["knight_fit"]["rho_f"].get<double>(), fit.rho_f);
+    EXPECT_EQ(s["tapping"]["knight_fit"]["tau"].get<double>(), fit.tau);
+    // The file itself plots the same; SVG too.
+    const fs::path direct = scratch("direct.png"), svg = scratch("compaction.svg");
+    ASSERT_EQ(run("plot " + (out / "taps.csv").string() + " --what compaction --quiet --out " + direct.string()).status, 0);
+    EXPECT_EQ(slurp(direct), slurp(png));
+    ASSERT_EQ(run("plot " + out.string() + " --what compaction --quiet --out " + svg.string()).status, 0);
+    EXPECT_NE(slurp(svg).find("<svg"), std::string::npos);
+    // No taps.csv, or a bad one: exit 2, one line naming it, nothing written.
+    const fs::path none = scratch("none.png");
+    const Result missing = run("plot " + src.string() + " --what compaction --out " + none.string());
+    EXPECT_EQ(missing.status, 2);
+    EXPECT_EQ(lines(missing.err), 1u) << missing.err;
+    EXPECT_NE(missing.err.find("taps.csv"), std::string::npos) << missing.err;
+    EXPECT_FALSE(fs::exists(none));
+    const fs::path broken = scratch("broken");
+    fs::copy(out, broken);
+    std::string csv = slurp(broken / "taps.csv");
+    csv.replace(csv.find("\n2,") + 3, 3, "x,y");
+    pourpack::io::write_text_file((broken / "taps.csv").string(), csv);
+    const Result bad = run("plot " + broken.string() + " --what compaction --out " + none.string());
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+    EXPECT_NE(bad.err.find("taps.csv line 4"), std::string::npos) << bad.err;
+    EXPECT_FALSE(fs::exists(none));
+}

@@ -19,6 +19,7 @@
 #include "pourpack/io.hpp"
 #include "pourpack/render/format.hpp"
 #include "pourpack/render/plots.hpp"
+#include "pourpack/tapping.hpp"
 
 namespace fs = std::filesystem;
 
@@ -296,7 +297,8 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
                    "(ensemble.json), or a particle file (.csv, .npy, .xyz, LAMMPS .dump)")
         ->required();
     add_packing_input_options(cmd, a.input);
-    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi (default coordination)");
+    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi|compaction (default coordination; compaction: the "
+                   "taps.csv of a folder `pourpack tap` wrote, or the file itself)");
     cmd.add_option("--out", a.out, "FILE.png|.svg|.pdf")->required();
     cmd.add_option("--width-px", a.width_px, "plot width in pixels (default 900; the height follows)");
     cmd.add_option("--bins", a.bins, "bins of the radius histogram (default: sqrt(n), 5..30)");
@@ -319,7 +321,12 @@ int run_plot(const PlotArgs& a) {
     if (!fs::exists(dir)) throw InputError("plot: '" + a.dir + "' is neither a folder nor a file");
     const bool ensemble = fs::is_directory(dir) && fs::exists(dir / "ensemble.json");
     render::Figure figure;
-    if (kind == render::PlotKind::Radius) {
+    if (kind == render::PlotKind::Compaction) {
+        const fs::path csv = fs::is_directory(dir) ? dir / "taps.csv" : dir;
+        if (!fs::is_regular_file(csv))
+            throw InputError("plot --what compaction: '" + a.dir + "' has no taps.csv (written by `pourpack tap`)");
+        figure = render::compaction_figure(read_taps_csv(csv.string()));
+    } else if (kind == render::PlotKind::Radius) {
         figure = radius_plot(dir, ensemble, bins, a);
     } else if (ensemble) {
         const fs::path file = dir / "ensemble.json";

@@ -69,19 +69,6 @@ std::string tapped_summary(const Packing& packing, const ContactGraph& graph, co
     return s.dump();
 }
 
-std::string taps_csv(const std::vector<TapRecord>& records) {
-    std::string out = "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised\n";
-    char line[256];
-    for (const TapRecord& r : records) {
-        std::snprintf(line, sizeof line, "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu\n",
-                      static_cast<unsigned long long>(r.tap), r.amplitude, r.packing_fraction_interior,
-                      r.coordination_mean, r.height, r.moved_mean, r.moved_fraction,
-                      static_cast<unsigned long long>(r.raised));
-        out += line;
-    }
-    return out;
-}
-
 }  // namespace
 
 void add_tap_options(CLI::App& cmd, TapArgs& a) {
@@ -153,7 +140,7 @@ int run_tap(const TapArgs& a) {
     PackingFiles files;
     files.formats = formats;
     files.dense = dense_by_default(graph);
-    io::write_text_file(folder.file("taps.csv"), taps_csv(tapping.records()));
+    write_taps_csv(folder.file("taps.csv"), tapping.records());
     nlohmann::json s = nlohmann::json::parse(tapped_summary(packing, graph, source, a, o, tapping.records(), files.dense));
     s["timings"] = {{"tapping_s", tap_s}};
     write_packing_folder(folder, packing, graph, s.dump(), files);

@@ -35,30 +35,10 @@ int run_validate(const ValidateArgs& a) {
     // checked) and perhaps no contact file (nor is the matrix then).
     options.placement_order = !loaded.foreign;
     options.matrix_from_file = loaded.contacts_from_file;
-    RadiusDistribution radii = RadiusDistribution::mono(1.0);
-    bool have_radii = false;
-    if (loaded.summary.present) try {
-        const auto doc = nlohmann::json::parse(loaded.summary.json);
-        const auto& par = doc.at("parameters");
-        // Random sequential addition: no gravity, nothing rests (validate.hpp).
-        if (par.contains("method") && par.at("method") == "rsa") options.gravity = false;
-        radii = make_distribution(distribution_args_from_json(par.at("distribution")));
-        have_radii = true;
-        // The seed and the attempts make the radii check exact (validate.hpp).
-        if (par.contains("seed") && par.at("seed").is_number_unsigned() && doc.contains("attempts") &&
-            doc.at("attempts").is_number_unsigned()) {
-            options.draws_known = true;
-            options.seed = par.at("seed").get<std::uint64_t>();
-            options.attempts = doc.at("attempts").get<std::uint64_t>();
-        }
-    } catch (const InputError& e) {
-        std::printf("radii: not checked (%s)\n", e.what());
-    } catch (const nlohmann::json::exception& e) {
-        std::printf("radii: not checked (%s)\n", e.what());
-    }
-    if (have_radii) options.radii = &radii;
-    std::string radii_not_checked;
-    if (!loaded.summary.present) radii_not_checked = "no summary.json: no size distribution";
+    // The size distribution, the draws and gravity, as the summary says.
+    const SummaryChecks from_summary = summary_checks(loaded.summary.present ? loaded.summary.json : std::string());
+    from_summary.apply(options);
+    const std::string& radii_not_checked = from_summary.radii_not_checked;
 
     ValidationReport report = validate(packing, matrix, options);
     // The tessellation of `pourpack voronoi`, when the folder holds one: its

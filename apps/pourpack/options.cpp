@@ -8,19 +8,7 @@ double parse_number(std::string_view text, std::string_view option) { return par
 
 nlohmann::json to_json(const DistributionArgs& a) { return nlohmann::json::parse(distribution_json(a)); }
 
-DistributionArgs distribution_args_from_json(const nlohmann::json& j) {
-    DistributionArgs a;
-    auto get = [&](const char* key, std::string& out) {
-        if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
-    };
-    get("radius", a.radius);
-    get("mixture", a.mixture);
-    get("by", a.by);
-    get("normal", a.normal);
-    get("lognormal", a.lognormal);
-    get("sieve", a.sieve);
-    return a;
-}
+DistributionArgs distribution_args_from_json(const nlohmann::json& j) { return distribution_spec_from_json(j.dump()); }
 
 namespace {
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <vector>
 
@@ -23,6 +24,9 @@ struct AnalysisOptions {
     /// statistics repeated many times (the per-tap figures of tapping.hpp):
     /// for spheres they are the costly part (exact volumes cut by each band).
     bool profiles = true;
+    /// The bond-orientational order of the interior particles (bond_order.hpp):
+    /// psi6 of discs, Steinhardt Q6 of spheres, over their contacts.
+    bool bond_order = true;
 };
 
 /// Mean, extremes, spread and histogram of a set of coordination numbers.
@@ -73,6 +77,10 @@ struct AnalysisResult {
     WallCounts wall_contacts{};  ///< discs touching each wall, indexed by the Wall's value
     std::vector<RadiusClass> by_radius;      ///< empty for monodisperse packings
     std::vector<ProfileBin> profiles;
+    /// Mean psi6 (2D) or Q6 (3D) over the interior particles, over their
+    /// particle contacts (bond_order.hpp; 0 for a particle without any); NaN
+    /// with no interior particle or AnalysisOptions::bond_order off.
+    double bond_order_mean = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// The summary of counts f (coordination numbers, cell neighbours) over the

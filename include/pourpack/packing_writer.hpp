@@ -39,6 +39,10 @@ PackingRun packing_run(const Deposition& deposition, const DistributionSpec& dis
 /// The JSON text of the size-distribution options as summary.json keeps them
 /// ("radius" is "7" when no option was given).
 std::string distribution_json(const DistributionSpec& spec);
+/// The inverse: the size-distribution options from that JSON object's text
+/// (fields that are missing or not strings stay empty). InputError when the
+/// text is not a JSON object.
+DistributionSpec distribution_spec_from_json(std::string_view object_json);
 
 /// summary.json of a packing (a JSON object, text), without "files" and
 /// "timings": every parameter, the version, n, attempts, discards, the

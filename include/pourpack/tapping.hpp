@@ -74,6 +74,22 @@ struct KnightFit {
 /// Fits the law to (t, rho), t the tap numbers (0: the start).
 KnightFit fit_knight(const std::vector<double>& t, const std::vector<double>& rho);
 
+/// taps.csv, the compaction curve `pourpack tap` writes beside the tapped
+/// packing: the header
+/// `tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised`
+/// and one line per record (tap 0, the start, first), numbers as
+/// printf("%.17g") (so they read back bit for bit), tap and raised as whole
+/// numbers. TapRecord::locked is not in the file.
+std::string taps_csv_text(const std::vector<TapRecord>& records);
+/// Writes taps_csv_text(records) through a temporary file and a rename.
+void write_taps_csv(const std::string& path, const std::vector<TapRecord>& records);
+/// Reads taps.csv back (locked = 0). Strict: the exact header, 8 columns on
+/// every line, taps numbered 0, 1, 2, ... in order, an amplitude finite and
+/// >= 0, every other column a number (nan allowed: an empty interior) and
+/// raised a whole number, at least the line of tap 0. InputError naming the
+/// file and the line otherwise.
+std::vector<TapRecord> read_taps_csv(const std::string& path);
+
 class Tapping {
 public:
     explicit Tapping(TapOptions options);

@@ -27,6 +27,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <optional>
 #include <vector>
 
 #include "pourpack/contacts.hpp"
@@ -88,6 +90,23 @@ struct ValidationReport {
         return true;
     }
 };
+
+/// What validation takes from a packing's summary.json: the size
+/// distribution to check the radii against, the seed and attempts that make
+/// that check exact, and whether the packing was made with gravity (not for
+/// `--method rsa`). The command line and the Python module both read a
+/// summary this one way.
+struct SummaryChecks {
+    std::optional<RadiusDistribution> radii;
+    std::string radii_not_checked;  ///< why the radii cannot be checked (empty: they can)
+    bool draws_known = false;
+    std::uint64_t seed = 0, attempts = 0;
+    bool gravity = true;
+    /// Sets these in `options` (options.radii then points into this object).
+    void apply(ValidationOptions& options) const;
+};
+/// From summary.json's text; an empty text (no summary): nothing known.
+SummaryChecks summary_checks(std::string_view summary_json);
 
 /// Throws InputError when the packing's dimension is neither 2 nor 3.
 ValidationReport validate(const Packing& packing, const ContactGraph& matrix,

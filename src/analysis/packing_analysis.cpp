@@ -5,6 +5,7 @@
 #include <set>
 
 #include "pourpack/analysis.hpp"
+#include "pourpack/bond_order.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/coordination.hpp"
 
@@ -257,6 +258,11 @@ void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
     if (a.polydisperse)
         a.by_radius = radius_class_means(p, std::vector<double>(f.begin(), f.end()), mask, options_.radius_classes);
     if (options_.profiles) a.profiles = profiles(p, f, options_.profile_bin * a.rmax, y_top);
+    if (options_.bond_order) {
+        BondOrder order(6);
+        order.compute(p, g);
+        a.bond_order_mean = order.mean(mask);
+    }
 }
 
 }  // namespace pourpack

@@ -89,6 +89,8 @@ std::string analysis_json(const AnalysisResult& a) {
         p["mean_coordination"].push_back(b.mean_coordination);
     }
     j["profiles"] = p;
+    // psi6 of discs, Steinhardt Q6 of spheres: the interior mean (null: NaN).
+    j[a.dimension == 3 ? "q6_mean" : "psi6_mean"] = a.bond_order_mean;
     return j.dump();
 }
 

@@ -113,6 +113,17 @@ std::string distribution_json(const DistributionSpec& a) {
     return j.dump();
 }
 
+DistributionSpec distribution_spec_from_json(std::string_view object_json) {
+    const nlohmann::json j = nlohmann::json::parse(object_json, nullptr, false);
+    if (!j.is_object()) throw InputError("the size distribution is not a JSON object");
+    DistributionSpec a;
+    for (auto [key, field] : {std::pair{"radius", &a.radius}, std::pair{"mixture", &a.mixture},
+                              std::pair{"by", &a.by}, std::pair{"normal", &a.normal},
+                              std::pair{"lognormal", &a.lognormal}, std::pair{"sieve", &a.sieve}})
+        if (j.contains(key) && j[key].is_string()) *field = j[key].get<std::string>();
+    return a;
+}
+
 std::string packing_summary(const Packing& packing, const ContactGraph& graph, const PackingRun& run, bool dense) {
     const DepositionOptions& options = run.options;
     const std::vector<std::uint32_t> f = graph.coordination();

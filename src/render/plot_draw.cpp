@@ -39,8 +39,10 @@ struct Range {
 // The data ranges of a panel: x covers bars and points; y starts at 0 under
 // bars, and its ends are rounded out to whole tick steps.
 void data_range(const PlotPanel& p, PanelGeometry& g) {
+    g.log_x = p.log_x;
     Range x{INFINITY, -INFINITY}, y{INFINITY, -INFINITY};
     for (const PlotBar& b : p.bars) {
+        if (p.log_x && !(b.x0 > 0.0)) continue;  // not drawn on a log axis
         x.add(b.x0);
         x.add(b.x1);
         y.add(b.y + b.err);
@@ -48,13 +50,29 @@ void data_range(const PlotPanel& p, PanelGeometry& g) {
     }
     for (const PlotSeries& s : p.series)
         for (std::size_t i = 0; i < s.y.size(); ++i) {
+            if (p.log_x && !(s.x[i] > 0.0)) continue;
             x.add(s.x[i]);
             const double e = i < s.err.size() ? s.err[i] : 0.0;
             y.add(s.y[i] - e);
             y.add(s.y[i] + e);
         }
-    for (const PlotGuide& gd : p.guides) (gd.vertical ? x : y).add(gd.value);
-    if (p.x_max > p.x_min) {
+    for (const PlotGuide& gd : p.guides)
+        if (!(p.log_x && gd.vertical && !(gd.value > 0.0))) (gd.vertical ? x : y).add(gd.value);
+    if (p.log_x) {
+        // Decades: the data's range padded by 4 % of its span in log10; a
+        // fixed range only when it is positive.
+        double a = 0.0, b = 1.0;
+        if (p.x_max > p.x_min && p.x_min > 0.0) {
+            g.x_lo = p.x_min;
+            g.x_hi = p.x_max;
+        } else {
+            if (x.hi >= x.lo) a = std::log10(x.lo), b = std::log10(x.hi);
+            if (b == a) a -= 0.5, b += 0.5;
+            const double pad = 0.04 * (b - a);
+            g.x_lo = std::pow(10.0, a - pad);
+            g.x_hi = std::pow(10.0, b + pad);
+        }
+    } else if (p.x_max > p.x_min) {
         g.x_lo = p.x_min;
         g.x_hi = p.x_max;
     }
@@ -63,7 +81,7 @@ void data_range(const PlotPanel& p, PanelGeometry& g) {
     if (x.hi == x.lo) x = {x.lo - 1.0, x.hi + 1.0};
     if (y.hi == y.lo)
         y = {y.lo - (y.lo == 0.0 ? 0.0 : 0.5 * std::abs(y.lo)), y.hi + (y.hi == 0.0 ? 1.0 : 0.5 * std::abs(y.hi))};
-    if (p.x_max > p.x_min) {
+    if (p.log_x || p.x_max > p.x_min) {
         // fixed above
     } else if (p.integer_x) {
         g.x_lo = x.lo - 0.3;
@@ -85,7 +103,11 @@ void data_range(const PlotPanel& p, PanelGeometry& g) {
 
 struct Mapper {
     const PanelGeometry& g;
-    double X(double x) const { return g.area.x + (x - g.x_lo) / (g.x_hi - g.x_lo) * g.area.w; }
+    double X(double x) const {
+        if (g.log_x)
+            return g.area.x + (std::log10(x) - std::log10(g.x_lo)) / (std::log10(g.x_hi) - std::log10(g.x_lo)) * g.area.w;
+        return g.area.x + (x - g.x_lo) / (g.x_hi - g.x_lo) * g.area.w;
+    }
     double Y(double y) const { return g.area.y + g.area.h - (y - g.y_lo) / (g.y_hi - g.y_lo) * g.area.h; }
 };
 
@@ -157,46 +179,72 @@ void draw_panel(cairo_t* cr, CairoCanvas& c, const PlotPanel& p, const PanelGeom
         c.line(a.x - 5.0 * u, y, a.x, y, 1.0 * u, kInk);
         c.text(a.x - 8.0 * u, y + 0.36 * label, tick_label(t, ystep), label, Align::Right, kInk);
     }
-    // x ticks: every integer under the bars of an integer histogram.
-    const double xstep = p.integer_x ? nice_step(g.x_lo, g.x_hi, 12, true) : nice_step(g.x_lo, g.x_hi, 7);
-    for (double t : ticks_in(g.x_lo, g.x_hi, xstep)) {
-        const double x = m.X(t);
-        c.line(x, a.y + a.h, x, a.y + a.h + 5.0 * u, 1.0 * u, kInk);
-        c.text(x, a.y + a.h + 8.0 * u + label, tick_label(t, xstep), label, Align::Centre, kInk);
+    if (p.log_x) {
+        // Log x ticks: labelled decades (and 1-2-5 on a short axis) with a
+        // grid line, short unlabelled minor ticks between them.
+        const LogTicks ticks = log_ticks(g.x_lo, g.x_hi);
+        for (double t : ticks.major) {
+            const double x = m.X(t);
+            c.line(x, a.y, x, a.y + a.h, 1.0 * u, kGrid);
+            c.line(x, a.y + a.h, x, a.y + a.h + 5.0 * u, 1.0 * u, kInk);
+            c.text(x, a.y + a.h + 8.0 * u + label, log_tick_label(t), label, Align::Centre, kInk);
+        }
+        for (double t : ticks.minor) {
+            const double x = m.X(t);
+            c.line(x, a.y + a.h, x, a.y + a.h + 3.0 * u, 1.0 * u, kInk);
+        }
+    } else {
+        // x ticks: every integer under the bars of an integer histogram.
+        const double xstep = p.integer_x ? nice_step(g.x_lo, g.x_hi, 12, true) : nice_step(g.x_lo, g.x_hi, 7);
+        for (double t : ticks_in(g.x_lo, g.x_hi, xstep)) {
+            const double x = m.X(t);
+            c.line(x, a.y + a.h, x, a.y + a.h + 5.0 * u, 1.0 * u, kInk);
+            c.text(x, a.y + a.h + 8.0 * u + label, tick_label(t, xstep), label, Align::Centre, kInk);
+        }
     }
+    // On a log axis only x > 0 is drawn.
+    const auto shown = [&](double x) { return !p.log_x || x > 0.0; };
     // Bars, with a white edge so that adjacent bins stay apart.
     for (std::size_t i = 0; i < p.bars.size(); ++i) {
+        if (!shown(p.bars[i].x0)) continue;
         const PlotRect& r = g.bars[i];
         c.fill_rect(r.x, r.y, r.w, r.h, p.bar_colour);
         if (r.w > 3.0 * u) c.stroke_rect(r.x, r.y, r.w, r.h, 0.8 * u, 0xFFFFFF);
     }
     for (const PlotBar& b : p.bars)
-        if (b.err > 0.0) {
+        if (b.err > 0.0 && shown(b.x0)) {
             const double x = m.X(0.5 * (b.x0 + b.x1));
             error_bar(c, x, m.Y(b.y - b.err), m.Y(b.y + b.err), 4.0 * u, 1.3 * u, kInk);
         }
     // Guide lines over the bars, under the points; their labels go in the legend.
     for (const PlotGuide& gd : p.guides) {
-        if (gd.vertical)
-            dashed_line(cr, m.X(gd.value), a.y, m.X(gd.value), a.y + a.h, u);
-        else
+        if (gd.vertical) {
+            if (shown(gd.value)) dashed_line(cr, m.X(gd.value), a.y, m.X(gd.value), a.y + a.h, u);
+        } else
             dashed_line(cr, a.x, m.Y(gd.value), a.x + a.w, m.Y(gd.value), u);
     }
     // Series.
     for (const PlotSeries& s : p.series) {
         for (std::size_t i = 0; i < s.y.size() && i < s.err.size(); ++i)
-            if (s.err[i] > 0.0)
+            if (s.err[i] > 0.0 && shown(s.x[i]))
                 error_bar(c, m.X(s.x[i]), m.Y(s.y[i] - s.err[i]), m.Y(s.y[i] + s.err[i]), 3.0 * u, 1.2 * u, s.colour);
         if (s.line && s.y.size() > 1) {
             cairo_new_path(cr);
-            for (std::size_t i = 0; i < s.y.size(); ++i) cairo_line_to(cr, m.X(s.x[i]), m.Y(s.y[i]));
+            for (std::size_t i = 0; i < s.y.size(); ++i) {
+                if (!shown(s.x[i])) {
+                    cairo_new_sub_path(cr);  // the line breaks where x <= 0 on a log axis
+                    continue;
+                }
+                cairo_line_to(cr, m.X(s.x[i]), m.Y(s.y[i]));
+            }
             set_colour(cr, s.colour);
             cairo_set_line_width(cr, 2.0 * u);
             cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
             cairo_stroke(cr);
         }
         if (s.markers)
-            for (std::size_t i = 0; i < s.y.size(); ++i) marker(cr, m.X(s.x[i]), m.Y(s.y[i]), 4.0 * u, s.colour);
+            for (std::size_t i = 0; i < s.y.size(); ++i)
+                if (shown(s.x[i])) marker(cr, m.X(s.x[i]), m.Y(s.y[i]), 4.0 * u, s.colour);
     }
     // Axes.
     c.line(a.x, a.y + a.h, a.x + a.w, a.y + a.h, 1.2 * u, kInk);

@@ -140,7 +140,8 @@ PlotKind parse_plot_kind(std::string_view name) {
     if (name == "coordination") return PlotKind::Coordination;
     if (name == "profile") return PlotKind::Profile;
     if (name == "radius") return PlotKind::Radius;
-    throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius");
+    if (name == "compaction") return PlotKind::Compaction;
+    throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius|compaction");
 }
 
 Figure coordination_figure(const AnalysisResult& a) {

@@ -34,4 +34,32 @@ std::string tick_label(double value, double step) {
     return buf;
 }
 
+LogTicks log_ticks(double lo, double hi) {
+    LogTicks out;
+    if (!(lo > 0.0) || !(hi > lo) || !std::isfinite(hi)) return out;
+    const double slack = 1e-9;
+    const int k0 = static_cast<int>(std::floor(std::log10(lo))), k1 = static_cast<int>(std::ceil(std::log10(hi)));
+    auto inside = [&](double v) { return v >= lo * (1.0 - slack) && v <= hi * (1.0 + slack); };
+    int decades = 0;
+    for (int k = k0; k <= k1; ++k) decades += inside(std::pow(10.0, k)) ? 1 : 0;
+    for (int k = k0; k <= k1 && k - k0 < 400; ++k) {
+        const double p = std::pow(10.0, k);
+        for (int m = 1; m <= 9; ++m) {
+            const double v = m * p;
+            if (!inside(v)) continue;
+            const bool major = m == 1 || (decades < 2 && (m == 2 || m == 5));
+            (major ? out.major : out.minor).push_back(v);
+        }
+    }
+    return out;
+}
+
+std::string log_tick_label(double value) {
+    char buf[48];
+    if (value >= 1e6 || value < 1e-4) std::snprintf(buf, sizeof buf, "%.0e", value);
+    else if (value >= 1.0) std::snprintf(buf, sizeof buf, "%.0f", value);
+    else std::snprintf(buf, sizeof buf, "%.*f", std::clamp(static_cast<int>(std::ceil(-std::log10(value) - 1e-9)), 1, 9), value);
+    return buf;
+}
+
 }  // namespace pourpack::render::detail

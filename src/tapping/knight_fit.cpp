@@ -3,7 +3,10 @@
 // the law is linear in (rho_f, delta): those two come from a 2x2 least-squares
 // solve, and only (ln B, ln tau) are searched: a coarse grid, then a pattern
 // search with halving steps from its best point. Deterministic: no random
-// starts, the same data give the same parameters.
+// starts, the same data give the same parameters. Only (B, tau) giving
+// packing fractions (rho_f in [0, 1], |delta| <= 1) are admitted; on short or
+// noisy curves B and tau are still poorly determined (nearly degenerate along
+// ln tau ~ 1/B): the curve is what the fit gives reliably.
 #include <cmath>
 #include <limits>
 
@@ -34,6 +37,10 @@ Linear solve(const std::vector<double>& t, const std::vector<double>& rho, doubl
         const double e = rho[i] - (a + b / (1.0 + B * std::log1p(t[i] / tau)));
         sse += e * e;
     }
+    // Packing fractions: rho_f in [0, 1] and |delta| <= 1. Outside, the law
+    // has degenerated into a straight line in ln t (B -> 0 with rho_f and
+    // delta growing together), which the data cannot tell from it.
+    if (!(a >= 0.0 && a <= 1.0 && std::abs(b) <= 1.0)) sse = std::numeric_limits<double>::infinity();
     return {a, -b, sse};
 }
 
@@ -60,6 +67,7 @@ KnightFit fit_knight(const std::vector<double>& t, const std::vector<double>& rh
             }
         }
     }
+    if (!std::isfinite(best_sse)) return out;
     const Linear l = solve(t, rho, std::exp(lb), std::exp(lt));
     out.rho_f = l.rho_f;
     out.delta = l.delta;

@@ -131,6 +131,7 @@ void measure(const Packing& p, const TapOptions& o, TapRecord& rec) {
     AnalysisOptions ao;
     ao.zone = o.zone;
     ao.profiles = false;
+    ao.bond_order = false;
     PackingAnalysis analysis(ao);
     analysis.compute(p, graph);
     const AnalysisResult& res = analysis.result();

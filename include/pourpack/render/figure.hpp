@@ -1,6 +1,7 @@
 // Figures: panels of bars, series with error bars and dashed guides, stacked
-// top to bottom, drawn with cairo as PNG, SVG or PDF. The plots of the
-// analysis (plots.hpp) are figures; the drawing knows nothing of packings.
+// top to bottom on linear or logarithmic x axes, drawn with cairo as PNG, SVG
+// or PDF. The plots of the analysis (plots.hpp) are figures; the drawing
+// knows nothing of packings.
 #pragma once
 
 #include <string>
@@ -41,6 +42,11 @@ struct PlotPanel {
     std::vector<PlotGuide> guides;
     bool integer_x = false;           ///< one tick per integer under the bars
     double x_min = 0.0, x_max = 0.0;  ///< fixed x range when x_max > x_min, else from the data
+    /// A logarithmic x axis: decade ticks 1, 10, 100, ... (labelled) with
+    /// minor ticks at 2..9 times each (1-2-5 labels when the range spans less
+    /// than two decades); only x > 0 is drawn (bars, points and vertical
+    /// guides at x <= 0 are left out, and a series' line breaks there).
+    bool log_x = false;
 };
 
 struct Figure {
@@ -57,6 +63,7 @@ struct PanelGeometry {
     PlotRect area;                                          ///< the plotting area inside the axes
     double x_lo = 0.0, x_hi = 1.0, y_lo = 0.0, y_hi = 1.0;  ///< data range of the area
     std::vector<PlotRect> bars;                             ///< one per PlotPanel::bars, in order
+    bool log_x = false;  ///< x maps as log10(x) between log10(x_lo) and log10(x_hi)
 };
 
 /// Default plot size: 900 px wide; each panel 0.55 of the width tall, plus a

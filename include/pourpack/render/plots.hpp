@@ -1,6 +1,7 @@
 // The plots of `pourpack plot`, as figures (figure.hpp) built from the
 // library's results: the analysis of one packing (analysis.hpp), the pooled
-// results of an ensemble (ensemble.hpp), and the placed radii.
+// results of an ensemble (ensemble.hpp), the placed radii, and the
+// compaction curve of `pourpack tap` (tapping.hpp).
 #pragma once
 
 #include <cstddef>
@@ -12,11 +13,13 @@
 #include "pourpack/distribution.hpp"
 #include "pourpack/ensemble.hpp"
 #include "pourpack/render/figure.hpp"
+#include "pourpack/tapping.hpp"
 
 namespace pourpack::render {
 
-enum class PlotKind { Coordination, Profile, Radius };
-/// "coordination", "profile", "radius"; else InputError naming the value.
+enum class PlotKind { Coordination, Profile, Radius, Compaction };
+/// "coordination", "profile", "radius", "compaction"; else InputError naming
+/// the value.
 PlotKind parse_plot_kind(std::string_view name);
 
 /// The interior coordination histogram, as fractions of the discs counted:
@@ -42,5 +45,16 @@ Figure profile_figure(const EnsembleResult& ensemble);
 /// a Poisson error bar of +-1.96 sqrt(count).
 Figure radius_figure(const std::vector<double>& radii, const RadiusDistribution* requested,
                      const std::string& description, int bins = 0, std::size_t runs = 1);
+
+/// The compaction curve of taps.csv (read_taps_csv): two panels against the
+/// tap number t on a log axis, from tap 1 (tap 0, the start, cannot be on a
+/// log axis: it is the dashed horizontal guide of each panel). Top: the
+/// interior packing fraction, one point per tap, and the Knight et al. law
+/// fit_knight() fits to every record (tap 0 included; records with a NaN
+/// packing fraction left out) drawn as a line from tap 1 to the last, its
+/// parameters in the panel's title (no curve with fewer than 5 points: the
+/// title says so). Bottom: the mean coordination of the interior particles.
+/// InputError when there is no tap after the start.
+Figure compaction_figure(const std::vector<TapRecord>& records);
 
 }  // namespace pourpack::render

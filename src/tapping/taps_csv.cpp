@@ -1,0 +1,79 @@
+// taps.csv: the compaction curve of `pourpack tap`, written and read back
+// (tapping.hpp). One writer and one reader, side by side, so the columns
+// cannot drift apart.
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <string_view>
+
+#include "io/atomic_file.hpp"
+#include "pourpack/error.hpp"
+#include "pourpack/io.hpp"
+#include "pourpack/tapping.hpp"
+
+namespace pourpack {
+
+namespace {
+
+constexpr std::string_view kHeader =
+    "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised";
+constexpr std::size_t kColumns = 8;
+
+}  // namespace
+
+std::string taps_csv_text(const std::vector<TapRecord>& records) {
+    std::string out(kHeader);
+    out += '\n';
+    char line[256];
+    for (const TapRecord& r : records) {
+        std::snprintf(line, sizeof line, "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu\n",
+                      static_cast<unsigned long long>(r.tap), r.amplitude, r.packing_fraction_interior,
+                      r.coordination_mean, r.height, r.moved_mean, r.moved_fraction,
+                      static_cast<unsigned long long>(r.raised));
+        out += line;
+    }
+    return out;
+}
+
+void write_taps_csv(const std::string& path, const std::vector<TapRecord>& records) {
+    io::write_text_file(path, taps_csv_text(records));
+}
+
+std::vector<TapRecord> read_taps_csv(const std::string& path) {
+    using io::detail::bad_line;
+    using io::detail::quote;
+    io::detail::LineReader reader(path);
+    std::string_view line;
+    if (!reader.next(line)) throw InputError(path + ": empty file (taps.csv starts with its header)");
+    if (line != kHeader)
+        bad_line(path, 1, "the header is " + quote(line) + ", expected '" + std::string(kHeader) + "'");
+    std::vector<TapRecord> out;
+    std::string_view f[kColumns];
+    while (reader.next(line)) {
+        const std::size_t k = reader.line_number();
+        const std::size_t count = io::detail::split_fields(line, f, kColumns);
+        if (count > kColumns) bad_line(path, k, "more than " + std::to_string(kColumns) + " columns");
+        if (count < kColumns)
+            bad_line(path, k, "expected " + std::to_string(kColumns) + " columns, found " + std::to_string(count));
+        TapRecord r;
+        if (!io::detail::parse_uint(f[0], r.tap)) bad_line(path, k, "tap " + quote(f[0]) + " is not a whole number");
+        if (r.tap != out.size())
+            bad_line(path, k, "tap " + quote(f[0]) + " out of order: expected " + std::to_string(out.size()));
+        if (!io::detail::parse_double(f[1], r.amplitude) || !std::isfinite(r.amplitude) || r.amplitude < 0.0)
+            bad_line(path, k, "amplitude " + quote(f[1]) + " is not a finite number >= 0");
+        static constexpr const char* names[] = {"packing_fraction_interior", "coordination_mean", "height",
+                                                "moved_mean", "moved_fraction"};
+        double* const values[] = {&r.packing_fraction_interior, &r.coordination_mean, &r.height, &r.moved_mean,
+                                  &r.moved_fraction};
+        for (std::size_t j = 0; j < 5; ++j)
+            if (!io::detail::parse_double(f[2 + j], *values[j]))
+                bad_line(path, k, std::string(names[j]) + " " + quote(f[2 + j]) + " is not a number");
+        if (!io::detail::parse_uint(f[7], r.raised))
+            bad_line(path, k, "raised " + quote(f[7]) + " is not a whole number");
+        out.push_back(r);
+    }
+    if (out.empty()) throw InputError(path + ": no line after the header (tap 0, the start, is missing)");
+    return out;
+}
+
+}  // namespace pourpack
