@@ -33,6 +33,7 @@
 #include "geometry/vec3.hpp"
 #include "pourpack/container.hpp"
 #include "pourpack/error.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack {
 
@@ -57,11 +58,7 @@ constexpr std::size_t kMaxNormals3d = 64;
 
 constexpr const char* kAxisName[3] = {"x", "y", "z"};
 
-std::string num(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
+std::string num(double v) { return pourpack::detail::text_10g(v); }
 
 const char* particle_noun(int dimension) { return dimension == 3 ? "sphere" : "disc"; }
 const char* particles_noun(int dimension) { return dimension == 3 ? "spheres" : "discs"; }

@@ -19,17 +19,14 @@
 #include "deposition/sphere_stepped_engine.hpp"
 #include "deposition/stepped_engine.hpp"
 #include "pourpack/error.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack {
 
 namespace {
 
-// Shortest text that reads back as v: values are shown as the user typed them.
-std::string num(double v) {
-    std::array<char, 32> buf{};
-    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return std::string(buf.data(), res.ptr);
-}
+// Values in messages are shown as the user typed them (io/number_text.hpp).
+std::string num(double v) { return pourpack::detail::shortest_text(v); }
 
 // Bytes the deposition and the files of one run keep per disc: x, y, r and
 // the grid link (28), the contact edges (about 3 per disc, 8 bytes each) and

@@ -22,16 +22,14 @@
 
 #include "pourpack/error.hpp"
 #include "pourpack/random.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::detail {
 
 namespace {
 
-std::string num(double v) {
-    std::array<char, 32> buf{};
-    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return std::string(buf.data(), res.ptr);
-}
+// Values in messages are shown as the user typed them (io/number_text.hpp).
+std::string num(double v) { return pourpack::detail::shortest_text(v); }
 
 /// The placed particles of one run and their cell grid.
 template <int D>

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "pourpack/error.hpp"
 #include "pourpack/foreign.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/npy.hpp"
+#include "io/number_text.hpp"
 
 namespace fs = std::filesystem;
 
@@ -21,12 +21,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::string num(double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-}
+std::string num(double v) { return pourpack::detail::text_17g(v); }
 
 /// A number of the summary: present, a number, finite; InputError otherwise.
 double number_at(const nlohmann::json& obj, const char* key, const std::string& name) {

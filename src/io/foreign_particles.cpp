@@ -7,11 +7,11 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
-#include <sstream>
 
 #include "io/atomic_file.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/folder.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::io {
 
@@ -19,12 +19,7 @@ namespace detail {
 
 namespace {
 
-std::string num(double v) {
-    std::ostringstream s;
-    s.precision(17);
-    s << v;
-    return s.str();
-}
+std::string num(double v) { return pourpack::detail::text_17g(v); }
 
 constexpr const char* kAxis[3] = {"x", "y", "z"};
 

@@ -13,16 +13,14 @@
 #include "pourpack/contacts.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/random.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack {
 
 namespace {
 
-std::string num(double v) {
-    char buf[32];
-    const auto res = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, res.ptr);
-}
+// Values in messages are shown as the user typed them (io/number_text.hpp).
+std::string num(double v) { return pourpack::detail::shortest_text(v); }
 
 double parse_amplitude(std::string_view text, const std::string& whole) {
     double v = 0.0;

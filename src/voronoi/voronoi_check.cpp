@@ -13,6 +13,7 @@
 
 #include "io/atomic_file.hpp"
 #include "pourpack/voronoi.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack {
 
@@ -27,11 +28,7 @@ struct Failures {
     }
 };
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.10g", v);
-    return buf;
-}
+std::string num(double v) { return pourpack::detail::text_10g(v); }
 
 struct Face {
     long long neighbour;  // index >= 0, or -1 for a wall
