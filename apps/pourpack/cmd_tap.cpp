@@ -114,6 +114,18 @@ int run_tap(const TapArgs& a) {
     Progress progress(!a.quiet, "taps");
     const std::size_t total = o.amplitudes.size();
     const Tapping* running = nullptr;  // its records so far name a snapshot's summary
+    // One tapped folder: its packing files and summary (a snapshot, or OUT).
+    auto write_tapped = [&](OutputFolder& out, const Packing& p, const std::vector<TapRecord>& records,
+                            const nlohmann::json* timings) {
+        const ContactGraph g = ContactGraph::build(p, o.eps, o.neck);
+        PackingFiles files;
+        files.formats = formats;
+        files.dense = dense_by_default(g);
+        nlohmann::json s = nlohmann::json::parse(tapped_summary(p, g, source, a, o, records, files.dense));
+        if (timings) s["timings"] = *timings;
+        write_packing_folder(out, p, g, s.dump(), files);
+        out.keep();
+    };
     o.after_tap = [&](std::uint64_t tap, const Packing& p) {
         progress.bar(tap, total, "pourpack tap");
         if (a.every == 0 || tap % a.every != 0 || tap == total) return;
@@ -121,12 +133,7 @@ int run_tap(const TapArgs& a) {
         std::snprintf(name, sizeof name, "tap-%06llu", static_cast<unsigned long long>(tap));
         const std::string dir = (std::filesystem::path(a.out) / name).string();
         OutputFolder snap(dir, "--every");
-        const ContactGraph g = ContactGraph::build(p, o.eps, o.neck);
-        PackingFiles files;
-        files.formats = formats;
-        files.dense = dense_by_default(g);
-        write_packing_folder(snap, p, g, tapped_summary(p, g, source, a, o, running->records(), files.dense), files);
-        snap.keep();
+        write_tapped(snap, p, running->records(), nullptr);
     };
     const auto t0 = std::chrono::steady_clock::now();
     Tapping tapping(o);
@@ -136,15 +143,9 @@ int run_tap(const TapArgs& a) {
     const double tap_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
     const Packing& packing = tapping.packing();
-    const ContactGraph graph = ContactGraph::build(packing, o.eps, o.neck);
-    PackingFiles files;
-    files.formats = formats;
-    files.dense = dense_by_default(graph);
     write_taps_csv(folder.file("taps.csv"), tapping.records());
-    nlohmann::json s = nlohmann::json::parse(tapped_summary(packing, graph, source, a, o, tapping.records(), files.dense));
-    s["timings"] = {{"tapping_s", tap_s}};
-    write_packing_folder(folder, packing, graph, s.dump(), files);
-    folder.keep();
+    const nlohmann::json timings = {{"tapping_s", tap_s}};
+    write_tapped(folder, packing, tapping.records(), &timings);
     if (!a.quiet) {
         const TapRecord& first = tapping.records().front();
         const TapRecord& last = tapping.records().back();
