@@ -12,6 +12,13 @@ option(POURPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(POURPACK_TESTS "Build the tests" ON)
 option(POURPACK_BENCH "Build the benchmarks" ON)
 option(POURPACK_FUZZ "Build the libFuzzer harnesses of every reader (clang++ only; tests/fuzz)" OFF)
+# Unity builds (scripts/build turns them on): the files of the program and of
+# the pictures compiled in batches, so CLI11's and nlohmann-json's headers and
+# templates are compiled once a batch instead of once a file (the program's
+# 15 files: 253 s of CPU one by one, 38 s in two batches). The core library
+# is not batched: its files keep private helpers of the same names. Off by
+# default: an edit then recompiles one file, not its batch.
+option(POURPACK_UNITY "Compile the program and the pictures in unity batches (clean builds)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(POURPACK_SANITIZE)
@@ -51,6 +58,7 @@ add_library(pourpack
   src/analysis/coordination.cpp
   src/analysis/packing_analysis.cpp
   src/analysis/bond_order.cpp
+  src/analysis/rdf.cpp
   src/analysis/statistics.cpp
   src/analysis/ensemble.cpp
   src/analysis/validate.cpp
@@ -79,6 +87,8 @@ add_library(pourpack
   src/analysis/percolation_run.cpp
   src/io/analysis_json.cpp
   src/io/ensemble_folders.cpp
+  src/cluster/shards.cpp
+  src/cluster/sweep.cpp
 )
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -97,8 +107,32 @@ target_link_libraries(pourpack PRIVATE ${POURPACK_VORONOI_LIBRARIES})
 # Pictures (cairo) in a library of their own, so the core needs no graphics.
 include(src/render/sources.cmake)
 add_library(pourpack_render ${POURPACK_RENDER_SOURCES})
+if(POURPACK_UNITY)
+  set_target_properties(pourpack_render PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 12)
+endif()
 target_include_directories(pourpack_render PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(pourpack_render PUBLIC pourpack PkgConfig::CAIRO)
+
+# MPI ranks (include/pourpack/cluster.hpp): one translation unit with <mpi.h>,
+# in a small library of its own so that only the program links MPI. Without
+# MPI, --mpi is an error (src/cluster/mpi_none.cpp).
+# (FindMPI's C component needs the C language, enabled only for it.)
+include(CheckLanguage)
+check_language(C)
+if(CMAKE_C_COMPILER)
+  enable_language(C)
+  find_package(MPI COMPONENTS C QUIET)
+endif()
+option(POURPACK_MPI "Build the MPI mode of pourpack (--mpi; needs MPI, e.g. libopenmpi-dev)" ${MPI_FOUND})
+if(POURPACK_MPI)
+  find_package(MPI COMPONENTS C REQUIRED)
+  add_library(pourpack_cluster src/cluster/distributed_runs.cpp src/cluster/mpi_job.cpp)
+  target_link_libraries(pourpack_cluster PUBLIC pourpack PRIVATE MPI::MPI_C)
+  find_program(POURPACK_MPIEXEC NAMES mpirun mpiexec HINTS ${MPI_HOME} ENV MPI_HOME)
+else()
+  add_library(pourpack_cluster src/cluster/distributed_runs.cpp src/cluster/mpi_none.cpp)
+  target_link_libraries(pourpack_cluster PUBLIC pourpack)
+endif()
 
 add_executable(pourpack_cli
   apps/pourpack/main.cpp
@@ -116,13 +150,21 @@ add_executable(pourpack_cli
   apps/pourpack/cmd_export.cpp
   apps/pourpack/cmd_tap.cpp
   apps/pourpack/cmd_voronoi.cpp
+  apps/pourpack/cmd_merge.cpp
+  apps/pourpack/cmd_sweep.cpp
 )
 set_target_properties(pourpack_cli PROPERTIES OUTPUT_NAME pourpack)
 target_include_directories(pourpack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/pourpack)
-target_link_libraries(pourpack_cli PRIVATE pourpack pourpack_render nlohmann_json::nlohmann_json CLI11::CLI11)
-# CLI11 (header-only) and nlohmann-json are parsed once for all the
-# program's files: most of each file's compile time.
-target_precompile_headers(pourpack_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
+target_link_libraries(pourpack_cli PRIVATE pourpack pourpack_render pourpack_cluster nlohmann_json::nlohmann_json CLI11::CLI11)
+# CLI11 2.1 (header-only) and nlohmann-json: their templates and CLI11's
+# global validators are compiled in every file that includes them, most of
+# each file's compile time. A unity build compiles them once a batch; else a
+# precompiled header saves their parsing.
+if(POURPACK_UNITY)
+  set_target_properties(pourpack_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+else()
+  target_precompile_headers(pourpack_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp>)
+endif()
 
 # The Python module `pourpack` (pybind11, numpy): python/, docs/python.md.
 # Debian's interpreter by default: the first python3 on PATH may lack numpy.

@@ -2,17 +2,19 @@
 // R = 1 poured into a 400 x 400 base with an open top, single thread. A plain
 // main (no Google Benchmark):
 //
-//   pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic]
+//   pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic] [--uniform] [--hash]
 //
 // One line per case: n, the best and the first (cold) run's rate in spheres
 // per second (wall clock), the best rate by CPU time, segments per sphere, balances rolled off, locked spheres, the
 // packing fraction below the top surface and peak RSS per sphere. --periodic:
-// periodic side boundaries (SPEC section 7) instead of walls.
+// periodic side boundaries (SPEC section 7) instead of walls; --uniform: R
+// uniform on [0.5, 1]; --hash: an FNV-1a hash of the packing after each case.
 #include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -42,6 +44,8 @@ int main(int argc, char** argv) {
     double base = 400.0;
     std::uint64_t seed = 1;
     bool periodic = false;
+    bool uniform = false;  // R uniform on [0.5, 1] instead of R = 1
+    bool hash = false;     // print an FNV-1a hash of the packing (byte identity checks)
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
@@ -63,11 +67,15 @@ int main(int argc, char** argv) {
             ++i;
         } else if (a == "--periodic") {
             periodic = true;
+        } else if (a == "--uniform") {
+            uniform = true;
+        } else if (a == "--hash") {
+            hash = true;
         } else if (a == "--seed" && v) {
             seed = std::strtoull(v, nullptr, 10);
             ++i;
         } else {
-            std::fprintf(stderr, "usage: pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic]\n");
+            std::fprintf(stderr, "usage: pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic] [--uniform] [--hash]\n");
             return 2;
         }
     }
@@ -76,7 +84,7 @@ int main(int argc, char** argv) {
         DepositionOptions o;
         o.box = Container{base, std::numeric_limits<double>::infinity(), base, 3};
         o.box.periodic = periodic;
-        o.radii = RadiusDistribution::mono(1.0);
+        o.radii = uniform ? RadiusDistribution::uniform(0.5, 1.0) : RadiusDistribution::mono(1.0);
         o.count = n;
         o.seed = seed;
         double best = 0.0, cold = 0.0, best_cpu = 0.0;
@@ -106,6 +114,16 @@ int main(int argc, char** argv) {
                     static_cast<double>(p.events) / static_cast<double>(n), static_cast<unsigned long long>(p.balances),
                     static_cast<unsigned long long>(p.locked), vol / (base * base * zcut),
                     1024.0 * static_cast<double>(u.ru_maxrss) / static_cast<double>(n));
+        if (hash) {
+            // FNV-1a over the %.17g-printed x, y, z, r (as test_sphere_engine's checksums).
+            std::uint64_t h = 1469598103934665603ull;
+            char line[128];
+            for (std::size_t i = 0; i < p.x.size(); ++i) {
+                const int len = std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g\n", p.x[i], p.y[i], p.z[i], p.r[i]);
+                for (int k = 0; k < len; ++k) h = (h ^ static_cast<unsigned char>(line[k])) * 1099511628211ull;
+            }
+            std::printf("hash n=%zu 0x%016llx\n", p.x.size(), static_cast<unsigned long long>(h));
+        }
         std::fflush(stdout);
     }
     return 0;

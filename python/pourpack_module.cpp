@@ -32,6 +32,7 @@
 #include "pourpack/percolation_run.hpp"
 #include "pourpack/validate.hpp"
 #include "pourpack/version.hpp"
+#include "pourpack/voronoi.hpp"
 
 namespace py = pybind11;
 using namespace pourpack;
@@ -220,6 +221,48 @@ py::tuple percolate(const PyPacking& p, const PercolateOptions& texts) {
     return py::make_tuple(percolation_json(*run), curve);
 }
 
+/// `pourpack voronoi` on a packing (pourpack/voronoi.hpp): voronoi.json's
+/// text, the per-particle columns of voronoi.csv and the neighbour lists as
+/// arrays, and with `cells` the cells' faces and vertices (VoronoiCells).
+py::tuple voronoi(const PyPacking& p, const AnalyzeOptions& texts, bool cells) {
+    make_analysis_options(texts);  // checked before anything else, as the program does
+    if (p.packing().size() == 0) throw InputError("'" + p.source + "' holds no particles");
+    VoronoiOptions options;
+    options.zone = make_analysis_options(texts, parameter(p.summary, "zone", 4.0)).zone;
+    options.keep_cells = cells;
+    VoronoiTessellation tessellation(options);
+    {
+        py::gil_scoped_release release;
+        tessellation.compute(p.packing(), p.graph);
+    }
+    const VoronoiResult& r = tessellation.result();
+    py::dict particles;
+    particles["measure"] = array_of(r.measure);
+    particles["local_packing_fraction"] = array_of(r.local_packing_fraction);
+    particles["neighbours"] = array_of(r.neighbours);
+    particles["contacts"] = array_of(r.contacts);
+    particles["contacts_shared"] = array_of(r.contacts_shared);
+    py::array_t<bool> interior(static_cast<py::ssize_t>(r.interior.size()));
+    for (std::size_t i = 0; i < r.interior.size(); ++i) interior.mutable_at(static_cast<py::ssize_t>(i)) = r.interior[i] != 0;
+    particles["interior"] = interior;
+    particles["neighbour_offsets"] = array_of(r.neighbour_offsets);
+    particles["neighbour_ids"] = array_of(r.neighbour_ids);
+    py::object geometry = py::none();
+    if (cells) {
+        py::dict c;
+        c["cell_faces"] = array_of(r.cells.cell_faces);
+        c["face_neighbour"] = array_of(r.cells.face_neighbour);
+        c["face_extent"] = array_of(r.cells.face_extent);
+        c["face_vertices"] = array_of(r.cells.face_vertices);
+        const auto dim = static_cast<std::size_t>(r.dimension);
+        py::array_t<double> vertices({r.cells.vertices.size() / dim, dim});
+        std::copy(r.cells.vertices.begin(), r.cells.vertices.end(), vertices.mutable_data());
+        c["vertices"] = vertices;
+        geometry = c;
+    }
+    return py::make_tuple(voronoi_json(r), particles, geometry);
+}
+
 /// `pourpack ensemble`: ensemble.json's figures as text
 /// (pourpack/analysis_json.hpp) and the columns of runs.csv as arrays; with
 /// `keep`, each run's packing folder in it (`ensemble --keep`).
@@ -381,6 +424,7 @@ PYBIND11_MODULE(_pourpack, m) {
     m.def("analyze", &analyze, py::arg("packing"), py::arg("options"));
     m.def("validate", &validate_packing, py::arg("packing"));
     m.def("percolate", &percolate, py::arg("packing"), py::arg("options"));
+    m.def("voronoi", &voronoi, py::arg("packing"), py::arg("options"), py::arg("cells"));
     m.def("ensemble", &ensemble, py::arg("options"), py::arg("runs"), py::arg("threads"), py::arg("keep") = py::none());
     m.def("packing_formats", &packing_formats);
 }

@@ -36,6 +36,10 @@ set(POURPACK_TEST_FILES
   test_voronoi_cli
   test_rsa
   test_bond_order
+  test_shards
+  test_sweep
+  test_mpi
+  test_rdf
 )
 # Build time (CI runs two builds on two cores): GoogleTest and nlohmann-json
 # are parsed once, into a header precompiled by the first test and reused by
@@ -67,11 +71,15 @@ endforeach()
 # test (its packing files against tests/data/packing-checksums.txt) names its
 # tests from that file: a change there rebuilds it and lists them again.
 foreach(name IN ITEMS test_cli test_cli_3d test_exact_engine test_packing_checksums test_export test_foreign_packings test_voronoi_cli
-                     test_rsa test_tapping)
+                     test_rsa test_tapping test_rdf test_shards test_sweep test_mpi)
   if(TARGET ${name})
     add_dependencies(${name} pourpack_cli)
   endif()
 endforeach()
+# MPI ranks (docs/cluster.md): run under mpirun when the program has --mpi.
+if(TARGET test_mpi AND POURPACK_MPI AND POURPACK_MPIEXEC)
+  target_compile_definitions(test_mpi PRIVATE POURPACK_MPIEXEC="${POURPACK_MPIEXEC}")
+endif()
 set_source_files_properties(test_packing_checksums.cpp PROPERTIES
   OBJECT_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/packing-checksums.txt)
 
@@ -81,7 +89,8 @@ add_executable(test_crash_safety test_crash_safety.cpp)
 target_compile_options(test_crash_safety PRIVATE -O1)
 target_include_directories(test_crash_safety PRIVATE ${PROJECT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(test_crash_safety PRIVATE pourpack GTest::gtest_main nlohmann_json::nlohmann_json)
-target_compile_definitions(test_crash_safety PRIVATE POURPACK_CLI="$<TARGET_FILE:pourpack_cli>")
+target_compile_definitions(test_crash_safety PRIVATE POURPACK_CLI="$<TARGET_FILE:pourpack_cli>"
+  $<$<BOOL:${POURPACK_SANITIZE}>:POURPACK_SANITIZED>)
 add_dependencies(test_crash_safety pourpack_cli)
 gtest_discover_tests(test_crash_safety DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 

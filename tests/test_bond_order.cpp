@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <numbers>
 
@@ -202,4 +203,91 @@ TEST(BondOrderAnalysis, InteriorMeanOfLatticesInAnalysisJson) {
     const auto jc = nlohmann::json::parse(analysis_json(c));
     EXPECT_NEAR(jc["q6_mean"].get<double>(), 1.0 / std::sqrt(8.0), 1e-12);
     EXPECT_FALSE(jc.contains("psi6_mean"));
+}
+
+// ------------------------------------------------------ render --color psi6
+
+#include "decoded_png.hpp"
+#include "pourpack/render/colour.hpp"
+#include "pourpack/render/image.hpp"
+#include "pourpack/render/spheres.hpp"
+
+TEST(BondOrderRender, DiscsAreColouredByPsi6OnTheDecodedPixels) {
+    // A hexagonal patch (left) and a square patch (right) of unit discs: each
+    // hexagonal disc has |psi6| = 1, the top colour of the map; each square
+    // disc with its 4 contacts has 0, the bottom colour; the corner and edge
+    // discs of the square patch 0 and 1/3.
+    Packing p;
+    p.box = Container{60.0, 24.0};
+    std::vector<std::size_t> hex, square_inside;
+    for (int row = 0; row < 8; ++row)
+        for (int col = 0; col < 8; ++col) {
+            hex.push_back(p.size());
+            p.push_back(3.0 + 2.0 * col + (row % 2), 3.0 + std::sqrt(3.0) * row, 1.0);
+        }
+    for (int row = 0; row < 8; ++row)
+        for (int col = 0; col < 8; ++col) {
+            if (row > 0 && row < 7 && col > 0 && col < 7) square_inside.push_back(p.size());
+            p.push_back(36.0 + 2.0 * col, 3.0 + 2.0 * row, 1.0);
+        }
+    const ContactGraph g = contacts(p);
+    render::RenderOptions o;
+    o.coloring = render::Coloring::Psi6;
+    o.scale = 12.0;
+    const render::ImageLayout l = render::image_layout(p, o);
+    EXPECT_GT(l.legend_height, 0);  // the colour bar
+    const pourpack::testing::DecodedPng png(render::render_image(p, g, o, render::ImageFormat::Png));
+    ASSERT_TRUE(png.ok());
+    const render::Colour one = render::colour_map(1.0), zero = render::colour_map(0.0);
+    ASSERT_NE(one, zero);
+    for (const std::size_t i : hex) EXPECT_EQ(png.at(l.px(p.x[i]), l.py(p.y[i])), one) << i;
+    for (const std::size_t i : square_inside) EXPECT_EQ(png.at(l.px(p.x[i]), l.py(p.y[i])), zero) << i;
+    const std::size_t edge = 64 + 1;  // row 0, col 1 of the square patch: bonds at 0, 90, 180 deg
+    EXPECT_EQ(png.at(l.px(p.x[edge]), l.py(p.y[edge])), render::colour_map(1.0 / 3.0));
+    // The legend's bar, below the box, runs from the bottom colour of the map
+    // to the top one (drawn as a gradient: within a few levels of each).
+    const auto near = [](render::Colour a, render::Colour b) {
+        for (int shift : {16, 8, 0})
+            if (std::abs(static_cast<int>((a >> shift) & 0xFF) - static_cast<int>((b >> shift) & 0xFF)) > 12) return false;
+        return true;
+    };
+    std::size_t top_below = 0, bottom_below = 0;
+    const int y_box = static_cast<int>(l.py(0.0) + l.margin);
+    for (int y = y_box; y < png.height(); ++y)
+        for (int x = 0; x < png.width(); ++x) {
+            top_below += near(png.at(x, y), one);
+            bottom_below += near(png.at(x, y), zero);
+        }
+    EXPECT_GT(top_below, 0u);
+    EXPECT_GT(bottom_below, 0u);
+    // The colours are disc_colours' (the same code draws frames).
+    const std::vector<render::Colour> c = render::disc_colours(p, g, render::Coloring::Psi6);
+    EXPECT_EQ(c[hex[20]], one);
+    EXPECT_EQ(render::parse_coloring("psi6"), render::Coloring::Psi6);
+    EXPECT_STREQ(render::coloring_name(render::Coloring::Psi6), "psi6");
+}
+
+TEST(BondOrderRender, SpheresAreColouredByTheirLocalQ6OnABarTo0Point6) {
+    // A simple cubic block: an inside sphere has q6 = 1 / sqrt 8 = 0.354,
+    // drawn at 0.354 / 0.6 of the map; the picture renders with its bar.
+    Packing sc;
+    sc.box = Container{10.0, 10.0, 10.0, 3};
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j)
+            for (int k = 0; k < 5; ++k) sc.push_back(1.0 + 2.0 * i, 1.0 + 2.0 * j, 1.0 + 2.0 * k, 1.0);
+    const ContactGraph g = contacts(sc);
+    const std::vector<render::Colour> c = render::disc_colours(sc, g, render::Coloring::Psi6);
+    const std::size_t inside = (2 * 5 + 2) * 5 + 2;
+    EXPECT_EQ(c[inside], render::colour_map(1.0 / std::sqrt(8.0) / 0.6));
+    // A corner sphere (3 orthogonal bonds) has the inside's q6 (q6 does not
+    // see inversion); an edge one (bonds +-x, +y, +z) has another.
+    EXPECT_EQ(c[0], c[inside]);
+    EXPECT_NE(c[(2 * 5 + 0) * 5 + 0], c[inside]);
+    render::RenderOptions o;
+    o.coloring = render::Coloring::Psi6;
+    const pourpack::testing::DecodedPng png(
+        render::render_spheres(sc, &g, o, render::SphereView{}, render::ImageFormat::Png));
+    EXPECT_TRUE(png.ok());
+    // Without contacts there is no bond order to colour by.
+    EXPECT_THROW(render::render_spheres(sc, nullptr, o, render::SphereView{}, render::ImageFormat::Png), InputError);
 }

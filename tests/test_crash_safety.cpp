@@ -178,9 +178,16 @@ const std::set<std::string> kPackingFiles = {"particles.csv", "contacts.mtx", "p
 
 // A large run: a million discs of R = 1 in an open box 2000 wide, both formats
 // (about 150 MB of files), so that it takes long enough to be hit while writing.
+// Under the sanitizers the program runs several times slower, so a fifth of
+// the discs take as long: the same kills, in a third of the test's time.
+#ifdef POURPACK_SANITIZED
+constexpr std::size_t kBigCount = 200000;
+#else
+constexpr std::size_t kBigCount = 1000000;
+#endif
 std::string big_run(int seed, const fs::path& out) {
-    return "generate --width 2000 --radius 1 --count 1000000 --format both --quiet --seed " + std::to_string(seed) +
-           " --out " + out.string();
+    return "generate --width 2000 --radius 1 --count " + std::to_string(kBigCount) +
+           " --format both --quiet --seed " + std::to_string(seed) + " --out " + out.string();
 }
 
 /// Checks a packing folder after a kill, against the complete runs it may hold
@@ -238,7 +245,7 @@ TEST(CrashSafety, GenerateKilledAtRandomMoments) {
     fs::copy(work, ref8, fs::copy_options::recursive);  // the folder starts as a complete run of seed 8
     const std::map<int, fs::path> references{{7, ref7}, {8, ref8}};
     const nlohmann::json s7 = nlohmann::json::parse(slurp(ref7 / "summary.json"));
-    ASSERT_EQ(s7["n"].get<std::size_t>(), 1000000u);
+    ASSERT_EQ(s7["n"].get<std::size_t>(), kBigCount);
     EXPECT_EQ(listing(ref7), (std::vector<std::string>{"contacts.mtx", "contacts.npy", "particles.csv",
                                                        "particles.npy", "summary.json"}));
     EXPECT_FALSE(same_bytes(ref7 / "particles.csv", ref8 / "particles.csv"));
@@ -309,6 +316,7 @@ TEST(CrashSafety, RerunReplacesTheWholeRun) {
               0);
     ASSERT_EQ(run("analyze " + d.string() + " --json").status, 0);
     spit(d / "percolation.json", "{}");
+    spit(d / "rdf.csv", "r,g\n");
     spit(d / "notes.txt", "mine");
     ASSERT_TRUE(fs::exists(d / "analysis.json"));
     ASSERT_TRUE(fs::exists(d / "trace.csv"));

@@ -1000,3 +1000,33 @@ TEST(SphereEngineChecksums, NonPeriodicPackingsAreByteIdentical) {
         }
 }
 
+
+TEST(SphereEngineChecksums, PeriodicAndPolydispersePackingsAreByteIdentical) {
+    // Recorded with the engine before the grid scan was reworked (issue 11,
+    // performance): FNV-1a of the %.17g-printed packing, as above
+    // (pourpack_bench_sphere --hash prints the same figure).
+    struct Case {
+        double base;
+        std::uint64_t count, seed;
+        bool uniform, periodic;
+        std::uint64_t hash;
+    };
+    const Case cases[] = {
+        {400, 100000, 1, true, false, 0x4fb63cddba8f44e0ull},
+        {400, 100000, 1, false, true, 0x0ad8f0de8cc4b053ull},
+        {400, 100000, 1, true, true, 0x453664a588d3524dull},
+        {37, 30000, 3, false, false, 0x3cc62884c49f7137ull},
+        {23, 30000, 4, true, false, 0xdad744149ed9fb4aull},
+        {29, 30000, 5, true, true, 0x4b3e83271e0964d2ull},
+    };
+    for (const Case& c : cases) {
+        DepositionOptions o;
+        o.box = c.periodic ? periodic3(c.base, c.base) : box3(c.base, c.base);
+        o.count = c.count;
+        o.seed = c.seed;
+        o.radii = c.uniform ? RadiusDistribution::uniform(0.5, 1.0) : RadiusDistribution::mono(1.0);
+        const SpherePour p = pourpack::detail::pour_spheres(o);
+        EXPECT_EQ(packing_hash(p), c.hash) << "base " << c.base << " n " << c.count << " seed " << c.seed
+                                           << (c.uniform ? " uniform" : " mono") << (c.periodic ? " periodic" : "");
+    }
+}

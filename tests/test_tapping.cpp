@@ -12,9 +12,11 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "pourpack/analysis.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/error.hpp"
+#include "pourpack/io.hpp"
 #include "pourpack/random.hpp"
 #include "pourpack/tapping.hpp"
 #include "pourpack/validate.hpp"
@@ -99,7 +101,9 @@ TEST(Tapping, EveryTappedPackingIsValidInItsNewOrder) {
             for (const TapOrder order : {TapOrder::Height, TapOrder::Placement}) {
                 std::vector<std::string> bad;
                 TapOptions o = taps({0.0, 0.5, 1.0, 2.0}, order, seed);
-                o.after_tap = [&](std::uint64_t tap, const Packing& q) {
+                o.after_tap = [&](std::uint64_t tap, const Packing& q, const ContactGraph& g) {
+                    // The graph passed is the packing's, as built from scratch.
+                    EXPECT_EQ(g.edges(), ContactGraph::build(q, o.eps, o.neck).edges());
                     const std::string f = failures(q);
                     if (!f.empty()) bad.push_back("tap " + std::to_string(tap) + ": " + f);
                     EXPECT_EQ(q.size(), p.size());  // the lid is lifted: nothing discarded
@@ -259,7 +263,7 @@ TEST(TapCli, WritesAValidFolderWithTapsCsvAndSnapshots) {
         EXPECT_NE(t.out.find("4 taps of"), std::string::npos) << t.out;
         const std::string csv = slurp(out / "taps.csv");
         EXPECT_EQ(csv.substr(0, csv.find('\n')),
-                  "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised");
+                  "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised,bond_order");
         EXPECT_EQ(lines(csv), 6u);  // header, tap 0 and 4 taps
         EXPECT_NE(csv.find("\n4,0.25,"), std::string::npos) << csv;
         const auto s = nlohmann::json::parse(slurp(out / "summary.json"));
@@ -285,6 +289,67 @@ TEST(TapCli, TheSameSeedGivesByteIdenticalFiles) {
     for (const fs::path& d : {a, b})
         ASSERT_EQ(run("tap " + src.string() + " --taps 3 --amplitude 0.8 --quiet --out " + d.string()).status, 0);
     for (const char* f : {"particles.csv", "contacts.mtx", "taps.csv"}) EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+}
+
+TEST(Tapping, EachRecordHoldsTheBondOrderOfAnalyzeAndTheGraphIsThePackings) {
+    // psi6 (2D) and Q6 (3D) of the interior particles, as analyze computes
+    // them on the tapped packing; the kept graph is the one built from it.
+    for (const Case& c : {kCases[0], kCases[3]}) {
+        const Packing p = pour(c, 2, c.dim == 3 ? 600 : 500);
+        TapOptions o = taps({0.5, 0.5}, TapOrder::Height, 3);
+        std::vector<double> seen;
+        o.after_tap = [&](std::uint64_t, const Packing& q, const ContactGraph& g) {
+            AnalysisOptions ao;
+            ao.zone = o.zone;
+            PackingAnalysis an(ao);
+            an.compute(q, g);
+            seen.push_back(an.result().bond_order_mean);
+        };
+        Tapping t(o);
+        t.compute(p);
+        ASSERT_EQ(t.records().size(), 3u);
+        ASSERT_EQ(seen.size(), 2u);
+        for (std::size_t k = 1; k < 3; ++k) {
+            const double b = t.records()[k].bond_order;
+            EXPECT_EQ(b, seen[k - 1]) << "dim " << c.dim << " tap " << k;
+            // A poured pile is neither a perfect lattice nor without order.
+            EXPECT_GT(b, 0.2) << c.dim;
+            EXPECT_LT(b, 0.95) << c.dim;
+        }
+        const ContactGraph rebuilt = ContactGraph::build(t.packing(), o.eps, o.neck);
+        EXPECT_EQ(t.graph().edges(), rebuilt.edges());
+        EXPECT_EQ(t.graph().discs(), t.packing().size());
+        // Tap 0 measures the start.
+        AnalysisOptions ao;
+        ao.zone = o.zone;
+        PackingAnalysis start(ao);
+        start.compute(p, ContactGraph::build(p, o.eps, o.neck));
+        EXPECT_EQ(t.records()[0].bond_order, start.result().bond_order_mean);
+    }
+}
+
+TEST(TapCli, SnapshotsOfAnEarlierRunAreRemovedAndNothingElse) {
+    const fs::path src = scratch("src-stale"), out = scratch("stale");
+    ASSERT_EQ(run("generate --width 30 --height 30 --radius 1 --seed 5 --quiet --out " + src.string()).status, 0);
+    ASSERT_EQ(run("tap " + src.string() + " --taps 4 --amplitude 0.5 --every 1 --quiet --out " + out.string()).status, 0);
+    for (const char* d : {"tap-000001", "tap-000002", "tap-000003"}) EXPECT_TRUE(fs::is_directory(out / d)) << d;
+    // Things that are not snapshot folders stay.
+    fs::create_directories(out / "tap-12");
+    fs::create_directories(out / "tap-000003x");
+    fs::create_directories(out / "mine");
+    pourpack::io::write_text_file((out / "tap-000009").string(), "a file\n");
+    const std::string kept = slurp(out / "tap-000002" / "particles.csv");
+    ASSERT_EQ(run("tap " + src.string() + " --taps 4 --amplitude 0.5 --every 2 --quiet --out " + out.string()).status, 0);
+    EXPECT_TRUE(fs::is_directory(out / "tap-000002"));
+    EXPECT_EQ(slurp(out / "tap-000002" / "particles.csv"), kept);  // the same seed: the same snapshot
+    EXPECT_FALSE(fs::exists(out / "tap-000001"));
+    EXPECT_FALSE(fs::exists(out / "tap-000003"));
+    for (const char* d : {"tap-12", "tap-000003x", "mine", "tap-000009"}) EXPECT_TRUE(fs::exists(out / d)) << d;
+    EXPECT_TRUE(fs::is_regular_file(out / "tap-000009"));
+    // A run without --every leaves no snapshot folder.
+    ASSERT_EQ(run("tap " + src.string() + " --taps 2 --amplitude 0.5 --quiet --out " + out.string()).status, 0);
+    EXPECT_FALSE(fs::exists(out / "tap-000002"));
+    EXPECT_EQ(run("validate " + out.string()).status, 0);
 }
 
 TEST(TapCli, BadInputExitsTwoNamingTheValueAndWritesNothing) {
@@ -344,6 +409,7 @@ std::vector<TapRecord> knight_records(int taps) {
         r.moved_mean = 0.3;
         r.moved_fraction = 0.9;
         r.raised = static_cast<std::uint64_t>(k % 3);
+        r.bond_order = 0.4 + 0.01 * k;
         out.push_back(r);
     }
     return out;
@@ -367,12 +433,14 @@ TEST(TapsCsv, WritesAndReadsBackBitForBit) {
     r[7].height = 1e-300;
     r[8].raised = 12345678901ull;
     r[9].locked = 4;  // not in the file
+    r[4].bond_order = kNoValue;  // no interior particle
+    r[6].bond_order = 1.0000000000000002;  // a perfect patch, rounded up
     const fs::path f = scratch("round.csv");
     write_taps_csv(f.string(), r);
     const std::string text = slurp(f);
     EXPECT_EQ(text, taps_csv_text(r));
     EXPECT_EQ(text.substr(0, text.find('\n')),
-              "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised");
+              "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised,bond_order");
     EXPECT_EQ(lines(text), r.size() + 1);
     const std::vector<TapRecord> back = read_taps_csv(f.string());
     ASSERT_EQ(back.size(), r.size());
@@ -385,6 +453,7 @@ TEST(TapsCsv, WritesAndReadsBackBitForBit) {
         EXPECT_TRUE(same_value(back[k].moved_mean, r[k].moved_mean)) << k;
         EXPECT_TRUE(same_value(back[k].moved_fraction, r[k].moved_fraction)) << k;
         EXPECT_EQ(back[k].raised, r[k].raised);
+        EXPECT_TRUE(same_value(back[k].bond_order, r[k].bond_order)) << k;
         EXPECT_EQ(back[k].locked, 0u);
     }
     EXPECT_EQ(taps_csv_text(back), text);
@@ -392,8 +461,8 @@ TEST(TapsCsv, WritesAndReadsBackBitForBit) {
 
 TEST(TapsCsv, BadFilesAreOneLineInputErrorsNamingTheFileAndTheLine) {
     const std::string header =
-        "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised\n";
-    const std::string tap0 = "0,0,0.8,4,10,0,0,0\n";
+        "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised,bond_order\n";
+    const std::string tap0 = "0,0,0.8,4,10,0,0,0,0.5\n";
     const struct {
         std::string text;
         std::string names;
@@ -401,17 +470,20 @@ TEST(TapsCsv, BadFilesAreOneLineInputErrorsNamingTheFileAndTheLine) {
         {"", "empty"},
         {"tap,amplitude\n" + tap0, "line 1"},
         {header, "no line after the header"},
-        {header + "0,0,0.8,4,10,0,0\n", "line 2: expected 8 columns, found 7"},
-        {header + "0,0,0.8,4,10,0,0,0,9\n", "line 2: more than 8 columns"},
-        {header + tap0 + "2,0.5,0.8,4,10,0,0,0\n", "line 3: tap '2' out of order"},
-        {header + "1,0,0.8,4,10,0,0,0\n", "line 2: tap '1'"},
-        {header + "0,-1,0.8,4,10,0,0,0\n", "amplitude '-1'"},
-        {header + "0,inf,0.8,4,10,0,0,0\n", "amplitude 'inf'"},
-        {header + "0,0,x,4,10,0,0,0\n", "packing_fraction_interior 'x'"},
-        {header + "0,0,0.8,4,10,0,0.5.1,0\n", "moved_fraction '0.5.1'"},
-        {header + "0,0,0.8,4,10,0,0,1.5\n", "raised '1.5'"},
-        {header + "-0,0,0.8,4,10,0,0,0\n", "tap '-0'"},
+        {header + "0,0,0.8,4,10,0,0,0\n", "line 2: expected 9 columns, found 8"},
+        {header + "0,0,0.8,4,10,0,0,0,0.5,9\n", "line 2: more than 9 columns"},
+        {header + tap0 + "2,0.5,0.8,4,10,0,0,0,0.5\n", "line 3: tap '2' out of order"},
+        {header + "1,0,0.8,4,10,0,0,0,0.5\n", "line 2: tap '1'"},
+        {header + "0,-1,0.8,4,10,0,0,0,0.5\n", "amplitude '-1'"},
+        {header + "0,inf,0.8,4,10,0,0,0,0.5\n", "amplitude 'inf'"},
+        {header + "0,0,x,4,10,0,0,0,0.5\n", "packing_fraction_interior 'x'"},
+        {header + "0,0,0.8,4,10,0,0.5.1,0,0.5\n", "moved_fraction '0.5.1'"},
+        {header + "0,0,0.8,4,10,0,0,1.5,0.5\n", "raised '1.5'"},
+        {header + "-0,0,0.8,4,10,0,0,0,0.5\n", "tap '-0'"},
         {header + tap0 + "\n", "line 3"},
+        {header + "0,0,0.8,4,10,0,0,0,-0.1\n", "bond_order '-0.1'"},
+        {header + "0,0,0.8,4,10,0,0,0,inf\n", "bond_order 'inf'"},
+        {header + "0,0,0.8,4,10,0,0,0,\n", "bond_order ''"},
     };
     for (const auto& c : cases) {
         const fs::path f = scratch("bad-taps.csv");
@@ -432,7 +504,7 @@ TEST(TapsCsv, BadFilesAreOneLineInputErrorsNamingTheFileAndTheLine) {
 TEST(CompactionPlot, TapsOnALogAxisFromTapOneTheStartAsAGuideAndTheKnightCurve) {
     const std::vector<TapRecord> r = knight_records(100);
     const render::Figure f = render::compaction_figure(r);
-    ASSERT_EQ(f.panels.size(), 2u);
+    ASSERT_EQ(f.panels.size(), 3u);  // packing fraction, coordination, bond order
     EXPECT_TRUE(f.share_x);
     for (const render::PlotPanel& p : f.panels) {
         EXPECT_TRUE(p.log_x);
@@ -449,6 +521,12 @@ TEST(CompactionPlot, TapsOnALogAxisFromTapOneTheStartAsAGuideAndTheKnightCurve) 
     EXPECT_EQ(f.panels[1].guides[0].value, r[0].coordination_mean);
     EXPECT_EQ(f.panels[0].series[0].y[9], r[10].packing_fraction_interior);
     EXPECT_EQ(f.panels[1].series[0].y[9], r[10].coordination_mean);
+    EXPECT_EQ(f.panels[2].guides[0].value, r[0].bond_order);
+    EXPECT_EQ(f.panels[2].series[0].y[9], r[10].bond_order);
+    // Without bond order (NaN everywhere) the third panel is left out.
+    std::vector<TapRecord> no_order = r;
+    for (TapRecord& x : no_order) x.bond_order = kNoValue;
+    EXPECT_EQ(render::compaction_figure(no_order).panels.size(), 2u);
     // The curve is the law fit_knight finds on every record, tap 0 included.
     std::vector<double> t, rho;
     for (const TapRecord& x : r) t.push_back(static_cast<double>(x.tap)), rho.push_back(x.packing_fraction_interior);
@@ -480,10 +558,11 @@ TEST(CompactionPlot, DecodedPixelsShowDecadeTicksAndTheCurveWhereTheLawIs) {
     ASSERT_EQ(png.width(), 900);
     ASSERT_EQ(png.height(), h);
     const auto g = render::figure_geometry(f, 900, h);
-    ASSERT_EQ(g.size(), 2u);
+    ASSERT_EQ(g.size(), 3u);  // packing fraction, coordination, bond order
     const render::PanelGeometry& top = g[0];
     ASSERT_TRUE(top.log_x);
     EXPECT_EQ(top.x_lo, g[1].x_lo);  // shared x
+    EXPECT_EQ(top.x_lo, g[2].x_lo);
     ASSERT_LT(top.x_lo, 1.0);
     ASSERT_GT(top.x_hi, 100.0);
     ASSERT_LT(top.x_hi, 200.0);

@@ -18,6 +18,7 @@
 #include "pourpack/folder.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/render/format.hpp"
+#include "pourpack/rdf.hpp"
 #include "pourpack/render/plots.hpp"
 #include "pourpack/tapping.hpp"
 
@@ -297,8 +298,9 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
                    "(ensemble.json), or a particle file (.csv, .npy, .xyz, LAMMPS .dump)")
         ->required();
     add_packing_input_options(cmd, a.input);
-    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi|compaction (default coordination; compaction: the "
-                   "taps.csv of a folder `pourpack tap` wrote, or the file itself)");
+    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi|compaction|rdf (default coordination; compaction: the "
+                   "taps.csv of a folder `pourpack tap` wrote, or the file itself; rdf: the rdf.csv of "
+                   "`analyze --rdf`)");
     cmd.add_option("--out", a.out, "FILE.png|.svg|.pdf")->required();
     cmd.add_option("--width-px", a.width_px, "plot width in pixels (default 900; the height follows)");
     cmd.add_option("--bins", a.bins, "bins of the radius histogram (default: sqrt(n), 5..30)");
@@ -321,7 +323,33 @@ int run_plot(const PlotArgs& a) {
     if (!fs::exists(dir)) throw InputError("plot: '" + a.dir + "' is neither a folder nor a file");
     const bool ensemble = fs::is_directory(dir) && fs::exists(dir / "ensemble.json");
     render::Figure figure;
-    if (kind == render::PlotKind::Compaction) {
+    if (kind == render::PlotKind::Rdf) {
+        // DIR/rdf.csv of `analyze --rdf` (or the file itself); the shells of
+        // equal particles from DIR/analysis.json, written beside it.
+        const fs::path csv = fs::is_directory(dir) ? dir / "rdf.csv" : dir;
+        if (!fs::is_regular_file(csv))
+            throw InputError("plot --what rdf: '" + a.dir + "' has no rdf.csv (written by `pourpack analyze --rdf`)");
+        std::vector<double> r, g;
+        read_rdf_csv(csv.string(), r, g);
+        double diameter = 0.0;
+        int dimension = 2;
+        std::string title = "g(r) of " + csv.parent_path().filename().string();
+        const fs::path json_file = csv.parent_path() / "analysis.json";
+        if (fs::is_directory(dir) && fs::exists(json_file)) {
+            const AnalysisResult an = analysis_from_json(read_json(json_file), json_file.string());
+            dimension = an.dimension;
+            if (an.rmin == an.rmax) diameter = 2.0 * an.rmax;
+            char buf[160];
+            std::snprintf(buf, sizeof buf, "g(r): %zu %s, R %s%g", an.n, dimension == 3 ? "spheres" : "discs",
+                          an.rmin == an.rmax ? "= " : "", an.rmin);
+            title = buf;
+            if (an.rmin != an.rmax) {
+                std::snprintf(buf, sizeof buf, "..%g", an.rmax);
+                title += buf;
+            }
+        }
+        figure = render::rdf_figure(r, g, diameter, dimension, title);
+    } else if (kind == render::PlotKind::Compaction) {
         const fs::path csv = fs::is_directory(dir) ? dir / "taps.csv" : dir;
         if (!fs::is_regular_file(csv))
             throw InputError("plot --what compaction: '" + a.dir + "' has no taps.csv (written by `pourpack tap`)");

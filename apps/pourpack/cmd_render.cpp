@@ -28,7 +28,8 @@ void add_render_options(CLI::App& cmd, RenderArgs& a) {
         ->required();
     add_packing_input_options(cmd, a.input);
     cmd.add_option("--out", a.out, "picture FILE.png|.svg|.pdf; with --frames, a folder")->required();
-    cmd.add_option("--color", a.color, "none|radius|coordination|order|cluster, 3D also height (default none)");
+    cmd.add_option("--color", a.color, "none|radius|coordination|order|cluster|psi6 (bond order: |psi6| of discs, q6 of spheres), 3D "
+                   "also height (default none)");
     cmd.add_option("--slice", a.slice,
                    "3D: the circles a plane cuts, AXIS=VALUE (z=20: horizontal; x=... or y=...: vertical) "
                    "(default: a perspective view from above at an angle)");

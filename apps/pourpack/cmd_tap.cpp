@@ -1,11 +1,14 @@
 #include "cmd_tap.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "options.hpp"
@@ -69,6 +72,29 @@ std::string tapped_summary(const Packing& packing, const ContactGraph& graph, co
     return s.dump();
 }
 
+// Whether `name` is a snapshot folder's name: "tap-" and 6 or more digits.
+bool snapshot_name(const std::string& name) {
+    if (name.size() < 10 || name.compare(0, 4, "tap-") != 0) return false;
+    return std::all_of(name.begin() + 4, name.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// Removes the snapshot folders of earlier runs from OUT, those not in
+// `written`, so that OUT describes one run. Only folders named tap-NNNNNN.
+void remove_stale_snapshots(const std::string& out, const std::set<std::string>& written) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    std::vector<fs::path> stale;
+    for (fs::directory_iterator it(out, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (snapshot_name(name) && !written.count(name) && it->is_directory(ec) && !it->is_symlink(ec))
+            stale.push_back(it->path());
+    }
+    for (const fs::path& dir : stale) {
+        fs::remove_all(dir, ec);
+        if (ec) throw InputError("--out: cannot remove the earlier snapshot '" + dir.string() + "': " + ec.message());
+    }
+}
+
 }  // namespace
 
 void add_tap_options(CLI::App& cmd, TapArgs& a) {
@@ -114,10 +140,10 @@ int run_tap(const TapArgs& a) {
     Progress progress(!a.quiet, "taps");
     const std::size_t total = o.amplitudes.size();
     const Tapping* running = nullptr;  // its records so far name a snapshot's summary
-    // One tapped folder: its packing files and summary (a snapshot, or OUT).
-    auto write_tapped = [&](OutputFolder& out, const Packing& p, const std::vector<TapRecord>& records,
-                            const nlohmann::json* timings) {
-        const ContactGraph g = ContactGraph::build(p, o.eps, o.neck);
+    // One tapped folder: its packing files and summary (a snapshot, or OUT),
+    // with the contact graph the tap's statistics were computed on.
+    auto write_tapped = [&](OutputFolder& out, const Packing& p, const ContactGraph& g,
+                            const std::vector<TapRecord>& records, const nlohmann::json* timings) {
         PackingFiles files;
         files.formats = formats;
         files.dense = dense_by_default(g);
@@ -126,14 +152,16 @@ int run_tap(const TapArgs& a) {
         write_packing_folder(out, p, g, s.dump(), files);
         out.keep();
     };
-    o.after_tap = [&](std::uint64_t tap, const Packing& p) {
+    std::set<std::string> snapshots;  // the tap-NNNNNN folders of this run
+    o.after_tap = [&](std::uint64_t tap, const Packing& p, const ContactGraph& g) {
         progress.bar(tap, total, "pourpack tap");
         if (a.every == 0 || tap % a.every != 0 || tap == total) return;
         char name[32];
         std::snprintf(name, sizeof name, "tap-%06llu", static_cast<unsigned long long>(tap));
+        snapshots.insert(name);
         const std::string dir = (std::filesystem::path(a.out) / name).string();
         OutputFolder snap(dir, "--every");
-        write_tapped(snap, p, running->records(), nullptr);
+        write_tapped(snap, p, g, running->records(), nullptr);
     };
     const auto t0 = std::chrono::steady_clock::now();
     Tapping tapping(o);
@@ -141,11 +169,12 @@ int run_tap(const TapArgs& a) {
     tapping.compute(loaded.packing);
     progress.done();
     const double tap_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    remove_stale_snapshots(a.out, snapshots);
 
     const Packing& packing = tapping.packing();
     write_taps_csv(folder.file("taps.csv"), tapping.records());
     const nlohmann::json timings = {{"tapping_s", tap_s}};
-    write_tapped(folder, packing, tapping.records(), &timings);
+    write_tapped(folder, packing, tapping.graph(), tapping.records(), &timings);
     if (!a.quiet) {
         const TapRecord& first = tapping.records().front();
         const TapRecord& last = tapping.records().back();

@@ -26,6 +26,9 @@ struct AnalyzeArgs {
     std::string profile_bin = "0.5";
     PackingInputArgs input;  // a packing from elsewhere: box, dimension, frame, eps
     bool json = false;
+    bool rdf = false;     // also rdf.csv (rdf.hpp)
+    std::string rdf_max;  // length units; default 5 Rmax
+    std::string rdf_bin;  // length units; default 6 Rmin / 121
 };
 void add_analyze_options(CLI::App& cmd, AnalyzeArgs& args);
 int run_analyze(const AnalyzeArgs& args);
@@ -49,6 +52,9 @@ struct EnsembleArgs {
     std::int64_t runs = 20;
     std::int64_t threads = 1;
     bool keep = false;
+    std::string shard;  // "I/K": only shard I of K's runs, into a shard folder (cmd_ensemble.hpp)
+    bool mpi = false;   // spread the runs over the ranks of an MPI job
+    bool verbose = false;  // a line per shard or rank on stderr
 };
 void add_ensemble_options(CLI::App& cmd, EnsembleArgs& args);
 int run_ensemble(const EnsembleArgs& args);

@@ -12,6 +12,7 @@
 #include "cmd_percolate.hpp"
 #include "cmd_plot.hpp"
 #include "cmd_render.hpp"
+#include "cmd_sweep.hpp"
 #include "cmd_tap.hpp"
 #include "commands.hpp"
 #include "pourpack/error.hpp"
@@ -41,6 +42,8 @@ int main(int argc, char** argv) {
     ExportArgs export_args;
     VoronoiArgs voronoi;
     TapArgs tap;
+    SweepArgs sweep;
+    MergeArgs merge;
     add("generate", "pour discs into a box and write the packing and its contacts", generate, add_generate_options,
         run_generate);
     add("validate", "check every invariant of a packing folder (exit 0 when all hold)", validate, add_validate_options,
@@ -49,6 +52,10 @@ int main(int argc, char** argv) {
         add_analyze_options, run_analyze);
     add("ensemble", "many independent packings in parallel, with pooled statistics", ensemble, add_ensemble_options,
         run_ensemble);
+    add("sweep", "ensembles over a grid of parameter values: sweep.csv (mean and ci95 of every metric per point)", sweep,
+        add_sweep_options, run_sweep);
+    add("merge", "join the shard folders of `ensemble --shard I/K` (or `sweep --shard`) into one result", merge,
+        add_merge_options, run_merge);
     add("paper", "reproduce the paper's table (20 structures of its three cases)", paper, add_paper_options, run_paper);
     add("render", "picture of a packing folder (PNG, SVG, PDF), or the filling process", render, add_render_options,
         run_render);

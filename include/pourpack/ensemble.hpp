@@ -32,6 +32,10 @@ struct EnsembleOptions {
     std::function<void(std::size_t, std::size_t)> progress;
 };
 
+/// One run of an ensemble. A record read back from a shard or received from
+/// an MPI rank (shards.hpp) carries only what runs.csv and the pooling read:
+/// n, the packing fractions, the interior coordination (count, mean, min,
+/// max, histogram) and the profiles.
 struct RunRecord {
     std::size_t run;
     std::uint64_t seed;
@@ -69,10 +73,26 @@ struct EnsembleResult {
     double boundary_width_coordination = -1.0;
 };
 
+/// Runs the runs `indices` (each < options.runs; run k with seed
+/// derive_seed(base.seed, k)) on options.threads threads; the records come
+/// back in the order of `indices`, whatever the thread schedule. What
+/// Ensemble::compute runs for all of them, a shard or an MPI rank for its own.
+std::vector<RunRecord> compute_runs(const EnsembleOptions& options, const std::vector<std::size_t>& indices);
+
+/// The pooled figures of the runs 0..runs-1 (records in run order): the one
+/// pooling of an ensemble, whether its runs were computed here
+/// (Ensemble::compute), merged from shards or gathered from MPI ranks.
+EnsembleResult pool_runs(const std::vector<RunRecord>& runs, const EnsembleOptions& options);
+
 class Ensemble {
 public:
     explicit Ensemble(EnsembleOptions options);
     void compute();
+    /// Adopts runs computed elsewhere (shards, MPI ranks) and pools them:
+    /// exactly the runs 0..options.runs-1, in order (std::invalid_argument
+    /// otherwise).
+    void adopt(std::vector<RunRecord> runs);
+    const EnsembleOptions& options() const noexcept { return options_; }
 
     const std::vector<RunRecord>& runs() const noexcept { return runs_; }
     /// The pooled results; the accessors below are parts of it.

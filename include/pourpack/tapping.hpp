@@ -10,15 +10,23 @@
 // packing whose placement order is the re-settling order, so every
 // invariant of SPEC section 5 holds for it as for a poured one.
 //
-// Tapping t; t.compute(packing); then t.packing() and t.records(). One code
-// for discs and spheres: the engine is the only thing that differs.
+// Tapping t; t.compute(packing); then t.packing(), t.graph() and t.records().
+// One code for discs and spheres: the engine is the only thing that differs.
+//
+// Each record holds the statistics of the packing after its tap: interior
+// packing fraction and mean coordination (as analyze), and the bond order:
+// the mean |psi6| of the interior discs in 2D, the mean Steinhardt Q6 of the
+// interior spheres in 3D (bond_order.hpp, over the contact bonds; analyze's
+// psi6_mean / q6_mean).
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "pourpack/contacts.hpp"
 #include "pourpack/packing.hpp"
 
 namespace pourpack {
@@ -36,9 +44,10 @@ struct TapOptions {
     double eps = 0.0;        ///< contact gap of the per-tap statistics
     double neck = 0.0;       ///< set overlap of the packing (0: hard particles)
     double zone = 4.0;       ///< boundary zone of the per-tap interior statistics, in Rmax
-    /// Called after every tap with its number (1-based) and the packing (e.g.
-    /// snapshots, progress); may be empty.
-    std::function<void(std::uint64_t tap, const Packing& packing)> after_tap;
+    /// Called after every tap with its number (1-based), the packing and its
+    /// contact graph (gap eps, the neck), the one the tap's statistics used
+    /// (e.g. snapshots, progress); may be empty.
+    std::function<void(std::uint64_t tap, const Packing& packing, const ContactGraph& graph)> after_tap;
 };
 
 /// One line of taps.csv: the packing after tap `tap` (tap 0: the start).
@@ -51,6 +60,10 @@ struct TapRecord {
     double moved_mean = 0.0;                 ///< mean displacement of the particles by this tap, in Rmax
     double moved_fraction = 0.0;             ///< fraction of particles that moved (by more than 1e-9 Rmax)
     std::uint64_t raised = 0;                ///< particles whose start overlapped and were raised until free
+    /// Mean bond order of the interior particles: |psi6| of discs (2D),
+    /// Steinhardt Q6 of spheres (3D), over their contacts; NaN with no
+    /// interior particle.
+    double bond_order = std::numeric_limits<double>::quiet_NaN();
     std::uint64_t locked = 0;                ///< particles at rest only because no motion was possible
 };
 
@@ -76,16 +89,18 @@ KnightFit fit_knight(const std::vector<double>& t, const std::vector<double>& rh
 
 /// taps.csv, the compaction curve `pourpack tap` writes beside the tapped
 /// packing: the header
-/// `tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised`
-/// and one line per record (tap 0, the start, first), numbers as
+/// `tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised,bond_order`
+/// (bond_order: mean |psi6| of the interior discs in 2D, mean Q6 of the
+/// interior spheres in 3D) and one line per record (tap 0, the start, first), numbers as
 /// printf("%.17g") (so they read back bit for bit), tap and raised as whole
 /// numbers. TapRecord::locked is not in the file.
 std::string taps_csv_text(const std::vector<TapRecord>& records);
 /// Writes taps_csv_text(records) through a temporary file and a rename.
 void write_taps_csv(const std::string& path, const std::vector<TapRecord>& records);
-/// Reads taps.csv back (locked = 0). Strict: the exact header, 8 columns on
+/// Reads taps.csv back (locked = 0). Strict: the exact header, 9 columns on
 /// every line, taps numbered 0, 1, 2, ... in order, an amplitude finite and
-/// >= 0, every other column a number (nan allowed: an empty interior) and
+/// >= 0, every other column a number (nan allowed: an empty interior; bond_order
+/// finite and >= 0 or nan) and
 /// raised a whole number, at least the line of tap 0. InputError naming the
 /// file and the line otherwise.
 std::vector<TapRecord> read_taps_csv(const std::string& path);
@@ -98,12 +113,16 @@ public:
     void compute(const Packing& start);
     /// The packing after the last tap, in its re-settling order.
     const Packing& packing() const noexcept { return packing_; }
+    /// The contact graph of packing() (gap eps, the neck): built once per
+    /// tap, for the statistics, and kept for whoever writes the packing.
+    const ContactGraph& graph() const noexcept { return graph_; }
     /// Tap 0 (the start) and one record per tap.
     const std::vector<TapRecord>& records() const noexcept { return records_; }
 
 private:
     TapOptions options_;
     Packing packing_;
+    ContactGraph graph_;
     std::vector<TapRecord> records_;
 };
 

@@ -19,7 +19,7 @@ import numbers as _numbers
 from . import _pourpack
 
 __version__ = _pourpack.__version__
-__all__ = ["Packing", "generate", "load", "analyze", "validate", "percolate", "ensemble"]
+__all__ = ["Packing", "generate", "load", "analyze", "validate", "percolate", "voronoi", "ensemble"]
 
 
 def _number(value, name):
@@ -257,6 +257,31 @@ def percolate(packing, mode="site", runs=100, seed=1, direction="vertical", top_
     text, curve = _pourpack.percolate(packing._data, o)
     result = _arrays(_json.loads(text))
     result["curve"] = curve
+    return result
+
+
+def voronoi(packing, zone=None, cells=False):
+    """`pourpack voronoi`: the Laguerre (radical) tessellation of the packing
+    (CGAL in 2D, voro++ in 3D; docs/voronoi.md). A dict with the keys of
+    voronoi.json (tiling, interior neighbour and local packing fraction
+    statistics, contacts that are cell neighbours; lists of numbers as numpy
+    arrays), and "particles": the columns of voronoi.csv as arrays (measure,
+    local_packing_fraction, neighbours, contacts, contacts_shared, interior)
+    with the sorted neighbour lists, 0-based: particle i's are
+    neighbour_ids[neighbour_offsets[i]:neighbour_offsets[i + 1]]. cells=True
+    adds "cells": cell i's faces (2D: edges) are cell_faces[i]:cell_faces[i + 1],
+    face f's neighbour face_neighbour[f] (a particle, or -1 - wall index),
+    its length (area) face_extent[f] and its vertices
+    vertices[face_vertices[f]:face_vertices[f + 1]] (rows of coordinates).
+    zone: the interior's boundary zone in Rmax (default the run's, else 4)."""
+    o = _pourpack.AnalyzeOptions()
+    o.zone = _text(zone, "zone")
+    o.profile_bin = "0.5"
+    text, particles, geometry = _pourpack.voronoi(packing._data, o, bool(cells))
+    result = _arrays(_json.loads(text))
+    result["particles"] = particles
+    if geometry is not None:
+        result["cells"] = geometry
     return result
 
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <exception>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 #include "pourpack/random.hpp"
@@ -55,29 +57,34 @@ Ensemble::Ensemble(EnsembleOptions options) : options_(std::move(options)) {
     options_.threads = std::max(1u, options_.threads);
 }
 
-void Ensemble::compute() {
-    const std::size_t m = options_.runs;
-    runs_.assign(m, RunRecord{});
+std::vector<RunRecord> compute_runs(const EnsembleOptions& options, const std::vector<std::size_t>& indices) {
+    const std::size_t m = indices.size();
+    std::vector<RunRecord> runs(m, RunRecord{});
     std::atomic<std::size_t> next{0};
     std::size_t finished = 0;
     std::mutex mutex;
     std::exception_ptr failure;
     auto worker = [&] {
-        for (std::size_t k; (k = next.fetch_add(1)) < m;) {
+        for (std::size_t i; (i = next.fetch_add(1)) < m;) {
             try {
-                DepositionOptions o = options_.base;
-                o.seed = derive_seed(options_.base.seed, k);
+                const std::size_t k = indices[i];
+                if (k >= options.runs)
+                    throw std::invalid_argument("compute_runs: run " + std::to_string(k) + " of " +
+                                                std::to_string(options.runs));
+                DepositionOptions o = options.base;
+                o.progress = nullptr;
+                o.seed = derive_seed(options.base.seed, k);
                 Deposition d(o);
                 d.compute();
-                const double eps = options_.eps > 0.0 ? options_.eps : 1e-6 * o.radii.rmin();
+                const double eps = options.eps > 0.0 ? options.eps : 1e-6 * o.radii.rmin();
                 const ContactGraph g = ContactGraph::build(d.packing(), eps, o.neck);
-                PackingAnalysis analysis(options_.analysis);
+                PackingAnalysis analysis(options.analysis);
                 analysis.compute(d.packing(), g);
-                runs_[k] = {k, o.seed, d.stats().attempts, analysis.result()};
-                if (options_.on_run) options_.on_run(k, o.seed, d, g, analysis.result());
+                runs[i] = {k, o.seed, d.stats().attempts, analysis.result()};
+                if (options.on_run) options.on_run(k, o.seed, d, g, analysis.result());
                 std::lock_guard<std::mutex> lock(mutex);
                 ++finished;
-                if (options_.progress) options_.progress(finished, m);
+                if (options.progress) options.progress(finished, m);
             } catch (...) {
                 std::lock_guard<std::mutex> lock(mutex);
                 if (!failure) failure = std::current_exception();
@@ -86,36 +93,40 @@ void Ensemble::compute() {
         }
     };
     std::vector<std::thread> pool;
-    const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(options_.threads, std::max<std::size_t>(1, m)));
+    const unsigned threads =
+        static_cast<unsigned>(std::min<std::size_t>(std::max(1u, options.threads), std::max<std::size_t>(1, m)));
     for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
     worker();
     for (auto& t : pool) t.join();
     if (failure) std::rethrow_exception(failure);
+    return runs;
+}
 
+EnsembleResult pool_runs(const std::vector<RunRecord>& runs, const EnsembleOptions& options) {
     // Pool in run order: independent of the thread schedule.
+    EnsembleResult result;
     const auto& names = ensemble_metric_names();
     std::vector<std::vector<double>> values(names.size());
-    result_ = EnsembleResult{};
-    result_.runs = m;
-    result_.dimension = options_.base.box.dimension;
-    result_.periodic = options_.base.box.periodic;
-    result_.rmax = options_.base.radii.rmax();
-    result_.zone = options_.analysis.zone;
-    auto& histogram = result_.coordination_histogram;
-    auto& profiles = result_.profiles;
+    result.runs = runs.size();
+    result.dimension = options.base.box.dimension;
+    result.periodic = options.base.box.periodic;
+    result.rmax = options.base.radii.rmax();
+    result.zone = options.analysis.zone;
+    auto& histogram = result.coordination_histogram;
+    auto& profiles = result.profiles;
     std::size_t bins = 0;
-    for (const RunRecord& r : runs_) {
+    for (const RunRecord& r : runs) {
         const std::vector<double> v = metric_values(r.analysis);
         for (std::size_t j = 0; j < v.size(); ++j) values[j].push_back(v[j]);
         for (const auto& [f, c] : r.analysis.coordination.histogram) histogram[f] += c;
         bins = std::max(bins, r.analysis.profiles.size());
     }
-    for (std::size_t j = 0; j < names.size(); ++j) result_.metrics[names[j]] = estimate(values[j]);
+    for (std::size_t j = 0; j < names.size(); ++j) result.metrics[names[j]] = estimate(values[j]);
 
     profiles.assign(bins, PooledProfileBin{});
     for (std::size_t b = 0; b < bins; ++b) {
         std::vector<double> eta, f;
-        for (const RunRecord& r : runs_) {
+        for (const RunRecord& r : runs) {
             if (b >= r.analysis.profiles.size()) continue;
             const ProfileBin& pb = r.analysis.profiles[b];
             profiles[b].d_lo = pb.d_lo;
@@ -126,12 +137,30 @@ void Ensemble::compute() {
         profiles[b].packing_fraction = estimate(eta);
         profiles[b].mean_coordination = estimate(f);
     }
-    const double rmax = result_.rmax;
-    const double bulk_from = 2.0 * options_.analysis.zone * rmax;
-    result_.boundary_width_packing_fraction =
+    const double rmax = result.rmax;
+    const double bulk_from = 2.0 * options.analysis.zone * rmax;
+    result.boundary_width_packing_fraction =
         boundary_width(profiles, rmax, bulk_from, &PooledProfileBin::packing_fraction, 0.01);
-    result_.boundary_width_coordination =
+    result.boundary_width_coordination =
         boundary_width(profiles, rmax, bulk_from, &PooledProfileBin::mean_coordination, 0.05);
+    return result;
+}
+
+void Ensemble::compute() {
+    std::vector<std::size_t> all(options_.runs);
+    for (std::size_t k = 0; k < all.size(); ++k) all[k] = k;
+    runs_ = compute_runs(options_, all);
+    result_ = pool_runs(runs_, options_);
+}
+
+void Ensemble::adopt(std::vector<RunRecord> runs) {
+    if (runs.size() != options_.runs)
+        throw std::invalid_argument("Ensemble::adopt: " + std::to_string(runs.size()) + " runs, expected " +
+                                    std::to_string(options_.runs));
+    for (std::size_t k = 0; k < runs.size(); ++k)
+        if (runs[k].run != k) throw std::invalid_argument("Ensemble::adopt: run " + std::to_string(k) + " missing");
+    runs_ = std::move(runs);
+    result_ = pool_runs(runs_, options_);
 }
 
 }  // namespace pourpack

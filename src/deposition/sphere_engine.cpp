@@ -101,30 +101,18 @@ SphereEngine::FallHit SphereEngine::fall(Vec3 p, double r, double rho, Near& nea
     const Sphere* const s = spheres_.data();
     // (sx, sy): the image shift of a periodic box (zero otherwise). Only one
     // image can be within reach horizontally (reach <= 2 Rmax < L / 2).
-    // Each row's candidates are gathered, filtered without branches by the
-    // test that does not depend on the scan's progress (within reach
-    // horizontally), and the survivors taken in order: the same set in the
-    // same order as one pass testing everything in turn.
-    Batch<Periodic> batch;
+    // Each candidate met by the scan is filtered at once, without branches,
+    // by the test that does not depend on the scan's progress (within reach
+    // horizontally); the survivors are kept and taken in order at the end of
+    // each row (or when the buffer is full): the same set in the same order
+    // as one pass testing everything in turn.
     struct Kept {
         std::int32_t id;
         double d, d2, z;
     };
     Kept kept[kBatch];
+    int m = 0;
     auto flush = [&] {
-        int m = 0;
-        for (int k = 0; k < batch.n; ++k) {
-            const std::int32_t id = batch.id[k];
-            const Sphere& q = s[id];
-            double dx = q.x - p.x, dy = q.y - p.y;
-            if constexpr (Periodic) dx = (q.x + batch.sx[k]) - p.x, dy = (q.y + batch.sy[k]) - p.y;
-            const double d = rho + q.rho;
-            const double d2 = dx * dx + dy * dy;
-            const double dt = d + tol_;
-            kept[m] = {id, d, d2, q.z};
-            m += d2 > dt * dt ? 0 : 1;
-        }
-        batch.n = 0;
         for (int k = 0; k < m; ++k) {
             const Kept& c = kept[k];
             if (c.z + (c.d + tol_) < best.z) continue;
@@ -134,10 +122,23 @@ SphereEngine::FallHit SphereEngine::fall(Vec3 p, double r, double rho, Near& nea
             best.z = hit ? top : best.z;
             best.id = hit ? c.id : best.id;
         }
+        m = 0;
+    };
+    auto visit = [&](std::int32_t id, [[maybe_unused]] double sx, [[maybe_unused]] double sy) {
+        const Sphere& q = s[id];
+        double dx = q.x - p.x, dy = q.y - p.y;
+        if constexpr (Periodic) dx = (q.x + sx) - p.x, dy = (q.y + sy) - p.y;
+        const double d = rho + q.rho;
+        const double d2 = dx * dx + dy * dy;
+        const double dt = d + tol_;
+        kept[m] = {id, d, d2, q.z};
+        m += d2 > dt * dt ? 0 : 1;
+        if (m == kBatch) flush();
     };
     for (; row >= 0; --row) {
         if (rows_below_cannot_matter(best.z, row, reach)) break;
-        scan_row(x0, x1, y0, y1, row, batch, flush);
+        scan_row<Periodic>(x0, x1, y0, y1, row, visit);
+        flush();
     }
     return best;
 }
@@ -311,32 +312,21 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
     // zero along the arc (K = A = B = 0), never an entry (a periodic box
     // sees them through the same image shift as make_arc). A periodic box
     // may see a sphere through two images along one arc: each is a candidate.
-    // As in fall: per row, gather, filter without branches by the box (most
-    // candidates fail it; its loads then overlap instead of waiting behind
-    // mispredicted branches), then test the survivors in order, exactly as
-    // before: the same set, the same order, the same arithmetic. (Filtering
-    // by K - R as well, for all of them, was slower: a division and a root.)
-    Batch<Periodic> batch;
+    // As in fall: each candidate is filtered at once, without branches, by
+    // the box (most candidates fail it; its loads then overlap instead of
+    // waiting behind mispredicted branches), and the survivors are tested in
+    // order at the end of each row: the same set, the same order, the same
+    // arithmetic as one pass over everything. (Filtering by K - R as well,
+    // for all of them, was slower: a division and a root.)
     std::int32_t kept[kBatch];
-    double kept_x[kBatch], kept_y[kBatch];
+    [[maybe_unused]] double kept_x[Periodic ? kBatch : 1], kept_y[Periodic ? kBatch : 1];
+    int n = 0;
     auto flush = [&] {
-        int m = 0;
-        for (int k = 0; k < batch.n; ++k) {
-            const Sphere& q = s[batch.id[k]];
-            double qx = q.x, qy = q.y;
-            if constexpr (Periodic) qx += batch.sx[k], qy += batch.sy[k];
-            // int, not bool: | on purpose (no branches), as clang wants it spelt.
-            const int outside = int(std::abs(qx - mx) > hx) | int(std::abs(qy - my) > hy) | int(std::abs(q.z - mz) > hz);
-            kept[m] = batch.id[k];
-            kept_x[m] = qx;
-            kept_y[m] = qy;
-            m += outside ? 0 : 1;
-        }
-        batch.n = 0;
-        for (int k = 0; k < m; ++k) {
+        for (int k = 0; k < n; ++k) {
             const std::int32_t id = kept[k];
             const Sphere& q = s[id];
-            const double qx = kept_x[k], qy = kept_y[k];
+            double qx = q.x, qy = q.y;
+            if constexpr (Periodic) qx = kept_x[k], qy = kept_y[k];
             const double dq = rho + q.rho;
             if (q.z + dq + tol_ < z_best) continue;
             const Vec3 w{C.x - qx, C.y - qy, C.z - q.z};
@@ -354,10 +344,23 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
                 z_best = arc.at(t).z;
             }
         }
+        n = 0;
+    };
+    auto visit = [&](std::int32_t id, [[maybe_unused]] double sx, [[maybe_unused]] double sy) {
+        const Sphere& q = s[id];
+        double qx = q.x, qy = q.y;
+        if constexpr (Periodic) qx += sx, qy += sy;
+        // int, not bool: | on purpose (no branches), as clang wants it spelt.
+        const int outside = int(std::abs(qx - mx) > hx) | int(std::abs(qy - my) > hy) | int(std::abs(q.z - mz) > hz);
+        kept[n] = id;
+        if constexpr (Periodic) kept_x[n] = qx, kept_y[n] = qy;
+        n += outside ? 0 : 1;
+        if (n == kBatch) flush();
     };
     for (std::int64_t row = r1; row >= r0; --row) {
         if (rows_below_cannot_matter(z_best, row, reach)) break;
-        scan_row(x0, x1, y0, y1, row, batch, flush);
+        scan_row<Periodic>(x0, x1, y0, y1, row, visit);
+        flush();
     }
     return best;
 }

@@ -161,38 +161,21 @@ private:
     };
     /// The spheres a segment looked at that could touch its end point (engine.hpp).
     using Near = NearList<kMaxNear>;
-    /// Candidates gathered from the grid before they are tested (and, in a
-    /// periodic box, the image shift each was seen through).
+    /// Candidates that passed a scan's first filter (the test that does not
+    /// depend on the scan's progress), held until they are tested in order.
     static constexpr int kBatch = 64;
-    template <bool Periodic>
-    struct Batch {
-        int n = 0;
-        std::int32_t id[kBatch];
-        double sx[Periodic ? kBatch : 1], sy[Periodic ? kBatch : 1];
-        void push(std::int32_t i, [[maybe_unused]] double x, [[maybe_unused]] double y) noexcept {
-            if constexpr (Periodic) sx[n] = x, sy[n] = y;
-            id[n++] = i;
-        }
-    };
-    /// Gathers the spheres of one row of cells over [x0, x1] x [y0, y1] into
-    /// `batch` (through their images in a periodic box), calling flush()
-    /// whenever it is full and once at the end: the scan both the fall and
-    /// the rolls make.
-    template <bool Periodic, class Flush>
-    void scan_row(double x0, double x1, double y0, double y1, std::int64_t row, Batch<Periodic>& batch,
-                  Flush& flush) const {
+    /// Calls visit(id, sx, sy) for every sphere of one row of cells over
+    /// [x0, x1] x [y0, y1], in the grid's order, with (sx, sy) the shift of
+    /// the image it is seen through in a periodic box (zero otherwise): the
+    /// scan both the fall and the rolls make.
+    template <bool Periodic, class Visit>
+    void scan_row(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
+                  Visit& visit) const {
         if constexpr (Periodic)
-            grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth,
-                                   [&](std::int32_t id, double sx, double sy) {
-                                       batch.push(id, sx, sy);
-                                       if (batch.n == kBatch) flush();
-                                   });
+            grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth, visit);
         else
-            grid_.for_each_prefetched(x0, x1, y0, y1, row, spheres_.data(), sizeof(Sphere), [&](std::int32_t id) {
-                batch.push(id, 0.0, 0.0);
-                if (batch.n == kBatch) flush();
-            });
-        flush();
+            grid_.for_each_prefetched(x0, x1, y0, y1, row, spheres_.data(),
+                                      [&](std::int32_t id) { visit(id, 0.0, 0.0); });
     }
     struct Motion {
         enum Kind { Fall, Meridian, Circle, Rest, Locked } kind = Fall;

@@ -137,23 +137,28 @@ public:
     }
 
     /// The same, the lists' heads read first and the first record of each
-    /// (`records`, `stride` bytes apart) and its link prefetched, so that the
-    /// cache misses of a row of cells overlap instead of queueing.
-    template <class F>
+    /// (in `records`) and its link prefetched, so that the cache misses of a
+    /// row of cells overlap instead of queueing.
+    template <class Record, class F>
     void for_each_prefetched(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
-                             const void* records, std::size_t stride, F&& f) const {
+                             const Record* records, F&& f) const {
         constexpr std::int64_t kBatch = 64;
+        if ((y1 - y0 + 1) * (x1 - x0 + 1) > kBatch) return for_each(x0, x1, y0, y1, row, f);
         std::int32_t first[kBatch];
         const std::int32_t* const next = next_.data();
-        const char* const base = static_cast<const char*>(records);
+        // Addresses as integers: an empty cell (id -1) prefetches the slot
+        // just before each array, which is harmless (a prefetch never faults)
+        // and cheaper than selecting a valid one; no pointer is formed.
+        const auto base = reinterpret_cast<std::uintptr_t>(records);
+        const auto link = reinterpret_cast<std::uintptr_t>(next);
         const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
-        if ((y1 - y0 + 1) * (x1 - x0 + 1) > kBatch) return for_each(x0, x1, y0, y1, row, f);
         int n = 0;
         for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_)
             for (std::int64_t cx = x0; cx <= x1; ++cx) {
                 const std::int32_t id = line[cx];
-                __builtin_prefetch(base + static_cast<std::size_t>(id < 0 ? 0 : id) * stride);
-                __builtin_prefetch(next + (id < 0 ? 0 : id));
+                const auto off = static_cast<std::uintptr_t>(static_cast<std::intptr_t>(id));
+                __builtin_prefetch(reinterpret_cast<const void*>(base + off * sizeof(Record)));
+                __builtin_prefetch(reinterpret_cast<const void*>(link + off * sizeof(std::int32_t)));
                 first[n] = id;
                 n += id >= 0;
             }

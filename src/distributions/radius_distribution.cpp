@@ -7,14 +7,13 @@
 #include "pourpack/distribution.hpp"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <numeric>
 
 #include "distributions/normal_quantile.hpp"
 #include "pourpack/error.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack {
 
@@ -29,24 +28,17 @@ using detail::normal_quantile;
 // parameters, and the radii would pile up at one end of the range.
 constexpr double kMinTruncatedMass = 1e-12;
 
-// Shortest representation that reads back to the same double.
-std::string fmt(double v) {
-    std::array<char, 32> buf{};
-    const auto res = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-    return std::string(buf.data(), res.ptr);
-}
-
 void require_finite(const char* what, double v) {
-    if (!std::isfinite(v)) throw InputError(std::string(what) + " must be finite, got " + fmt(v));
+    if (!std::isfinite(v)) throw InputError(std::string(what) + " must be finite, got " + detail::shortest_text(v));
 }
 
 void require_positive(const char* what, double v) {
     require_finite(what, v);
-    if (!(v > 0.0)) throw InputError(std::string(what) + " must be > 0, got " + fmt(v));
+    if (!(v > 0.0)) throw InputError(std::string(what) + " must be > 0, got " + detail::shortest_text(v));
 }
 
 void require_ordered(double rmin, double rmax) {
-    if (rmin > rmax) throw InputError("Rmin > Rmax: " + fmt(rmin) + " > " + fmt(rmax));
+    if (rmin > rmax) throw InputError("Rmin > Rmax: " + detail::shortest_text(rmin) + " > " + detail::shortest_text(rmax));
 }
 
 // u is documented to lie in [0, 1); anything else (NaN included) is pulled to
@@ -171,8 +163,8 @@ void require_truncation_mass(const char* name, double a, double b, double rmin, 
                              const std::string& params) {
     const double mass = normal_mass(a, b);
     if (!(mass >= kMinTruncatedMass))
-        throw InputError(std::string(name) + " truncated to [" + fmt(rmin) + ", " + fmt(rmax) +
-                         "] keeps almost no probability (" + fmt(mass) + ") for " + params);
+        throw InputError(std::string(name) + " truncated to [" + detail::shortest_text(rmin) + ", " + detail::shortest_text(rmax) +
+                         "] keeps almost no probability (" + detail::shortest_text(mass) + ") for " + params);
 }
 
 // ---- Tabulated bins -----------------------------------------------------------
@@ -254,7 +246,7 @@ RadiusDistribution RadiusDistribution::mixture(std::vector<double> radii, std::v
     for (const double r : radii) require_positive("mixture radius", r);
     for (const double f : fractions) {
         require_finite("mixture fraction", f);
-        if (f < 0.0) throw InputError("mixture fraction must be >= 0, got " + fmt(f));
+        if (f < 0.0) throw InputError("mixture fraction must be >= 0, got " + detail::shortest_text(f));
     }
 
     std::vector<std::size_t> order(radii.size());
@@ -268,7 +260,7 @@ RadiusDistribution RadiusDistribution::mixture(std::vector<double> radii, std::v
     bool any_positive = false;
     for (const std::size_t i : order) {
         if (!d.radii_.empty() && d.radii_.back() == radii[i])
-            throw InputError("mixture radius " + fmt(radii[i]) + " given twice");
+            throw InputError("mixture radius " + detail::shortest_text(radii[i]) + " given twice");
         const double r = radii[i];
         const double f = fractions[i];
         if (f > 0.0) {
@@ -291,7 +283,7 @@ RadiusDistribution RadiusDistribution::mixture(std::vector<double> radii, std::v
                              ? std::string("mixture: the number shares (") +
                                    (basis == FractionBasis::Area ? "area fraction / R^2" : "volume fraction / R^3") +
                                    ") overflow or underflow for radii " +
-                                   fmt(d.radii_.front()) + ".." + fmt(d.radii_.back())
+                                   detail::shortest_text(d.radii_.front()) + ".." + detail::shortest_text(d.radii_.back())
                              : "mixture: the fractions add up to more than the largest number");
     for (double& c : d.cum_) c /= total;
     // Exactly 1 from the last sampled radius on, so that every u < 1 finds a
@@ -308,7 +300,7 @@ RadiusDistribution RadiusDistribution::normal(double mean, double sd, double rmi
     require_ordered(rmin, rmax);
     const double a = (rmin - mean) / sd;
     const double b = (rmax - mean) / sd;
-    require_truncation_mass("normal", a, b, rmin, rmax, "mean " + fmt(mean) + ", sd " + fmt(sd));
+    require_truncation_mass("normal", a, b, rmin, rmax, "mean " + detail::shortest_text(mean) + ", sd " + detail::shortest_text(sd));
     RadiusDistribution d;
     d.kind_ = Kind::Normal;
     d.rmin_ = rmin;
@@ -327,7 +319,7 @@ RadiusDistribution RadiusDistribution::lognormal(double median, double sigma, do
     const double a = log_of_ratio(rmin, median) / sigma;
     const double b = log_of_ratio(rmax, median) / sigma;
     require_truncation_mass("lognormal", a, b, rmin, rmax,
-                            "median " + fmt(median) + ", sigma " + fmt(sigma));
+                            "median " + detail::shortest_text(median) + ", sigma " + detail::shortest_text(sigma));
     RadiusDistribution d;
     d.kind_ = Kind::LogNormal;
     d.rmin_ = rmin;
@@ -348,19 +340,19 @@ RadiusDistribution RadiusDistribution::tabulated(std::vector<double> radii, std:
         require_positive("tabulated radius", radii[k]);
         require_finite("tabulated cumulative", cumulative[k]);
         if (cumulative[k] < 0.0)
-            throw InputError("tabulated cumulative must be >= 0, got " + fmt(cumulative[k]));
+            throw InputError("tabulated cumulative must be >= 0, got " + detail::shortest_text(cumulative[k]));
         if (k == 0) continue;
         if (!(radii[k] > radii[k - 1]))
-            throw InputError("tabulated radius not increasing (" + fmt(radii[k]) + " after " +
-                             fmt(radii[k - 1]) + ")");
+            throw InputError("tabulated radius not increasing (" + detail::shortest_text(radii[k]) + " after " +
+                             detail::shortest_text(radii[k - 1]) + ")");
         if (cumulative[k] < cumulative[k - 1])
-            throw InputError("tabulated cumulative decreasing (" + fmt(cumulative[k]) + " after " +
-                             fmt(cumulative[k - 1]) + ")");
+            throw InputError("tabulated cumulative decreasing (" + detail::shortest_text(cumulative[k]) + " after " +
+                             detail::shortest_text(cumulative[k - 1]) + ")");
     }
     const double c0 = cumulative.front();
     const double c1 = cumulative.back();
     if (!(c1 > c0))
-        throw InputError("tabulated cumulative must end above its start (" + fmt(c0) + " to " + fmt(c1) + ")");
+        throw InputError("tabulated cumulative must end above its start (" + detail::shortest_text(c0) + " to " + detail::shortest_text(c1) + ")");
 
     // Flat stretches at either end carry no discs: keep the support tight so
     // that rmin() and rmax() are radii that can actually be drawn.
@@ -391,7 +383,7 @@ RadiusDistribution RadiusDistribution::tabulated(std::vector<double> radii, std:
         throw InputError(basis != FractionBasis::Number
                              ? std::string("tabulated curve: the number shares (") +
                                    (basis == FractionBasis::Area ? "area fraction / R^2" : "volume fraction / R^3") +
-                                   ") overflow or underflow for radii " + fmt(d.rmin_) + ".." + fmt(d.rmax_)
+                                   ") overflow or underflow for radii " + detail::shortest_text(d.rmin_) + ".." + detail::shortest_text(d.rmax_)
                                       : "tabulated curve: its total does not fit a double");
     for (double& c : d.cum_) c = std::min(c / total, 1.0);
     d.cum_.back() = 1.0;
@@ -545,22 +537,22 @@ std::string RadiusDistribution::describe() const {
     };
     switch (kind_) {
         case Kind::Mono:
-            return "mono:" + fmt(rmin_);
+            return "mono:" + detail::shortest_text(rmin_);
         case Kind::Uniform:
-            return "uniform:" + fmt(rmin_) + ":" + fmt(rmax_);
+            return "uniform:" + detail::shortest_text(rmin_) + ":" + detail::shortest_text(rmax_);
         case Kind::Mixture: {
             // Sorted by radius, with the fractions as given (unnormalised).
             std::string s = "mixture:";
             for (std::size_t k = 0; k < radii_.size(); ++k) {
                 if (k) s += ",";
-                s += fmt(radii_[k]) + ":" + fmt(input_fractions_[k]);
+                s += detail::shortest_text(radii_[k]) + ":" + detail::shortest_text(input_fractions_[k]);
             }
             return s + ":" + basis_name();
         }
         case Kind::Normal:
-            return "normal:" + fmt(p1_) + ":" + fmt(p2_) + ":" + fmt(rmin_) + ":" + fmt(rmax_);
+            return "normal:" + detail::shortest_text(p1_) + ":" + detail::shortest_text(p2_) + ":" + detail::shortest_text(rmin_) + ":" + detail::shortest_text(rmax_);
         case Kind::LogNormal:
-            return "lognormal:" + fmt(p1_) + ":" + fmt(p2_) + ":" + fmt(rmin_) + ":" + fmt(rmax_);
+            return "lognormal:" + detail::shortest_text(p1_) + ":" + detail::shortest_text(p2_) + ":" + detail::shortest_text(rmin_) + ":" + detail::shortest_text(rmax_);
         case Kind::Tabulated:
             return "tabulated:" + std::to_string(input_fractions_.size()) + ":" + basis_name();
     }

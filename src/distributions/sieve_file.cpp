@@ -20,16 +20,11 @@
 #include "io/atomic_file.hpp"
 #include "pourpack/distribution.hpp"
 #include "pourpack/error.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack {
 
 namespace {
-
-std::string fmt(double v) {
-    char buf[32];
-    const auto res = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, res.ptr);
-}
 
 std::string_view trim(std::string_view s) {
     const auto first = s.find_first_not_of(" \t\r\n\v\f");
@@ -95,14 +90,14 @@ RadiusDistribution RadiusDistribution::from_sieve_file(const std::string& path, 
         double c = 0.0;
         if (!parse_number(fields[0], r)) throw at_line("radius is not a number: " + io::detail::quote(fields[0]));
         if (!parse_number(fields[1], c)) throw at_line("cumulative is not a number: " + io::detail::quote(fields[1]));
-        if (!std::isfinite(r)) throw at_line("radius must be finite, got " + fmt(r));
-        if (!(r > 0.0)) throw at_line("radius must be > 0, got " + fmt(r));
-        if (!std::isfinite(c)) throw at_line("cumulative must be finite, got " + fmt(c));
-        if (c < 0.0) throw at_line("cumulative must be >= 0, got " + fmt(c));
+        if (!std::isfinite(r)) throw at_line("radius must be finite, got " + detail::shortest_text(r));
+        if (!(r > 0.0)) throw at_line("radius must be > 0, got " + detail::shortest_text(r));
+        if (!std::isfinite(c)) throw at_line("cumulative must be finite, got " + detail::shortest_text(c));
+        if (c < 0.0) throw at_line("cumulative must be >= 0, got " + detail::shortest_text(c));
         if (!radii.empty() && !(r > radii.back()))
-            throw at_line("radius not increasing (" + fmt(r) + " after " + fmt(radii.back()) + ")");
+            throw at_line("radius not increasing (" + detail::shortest_text(r) + " after " + detail::shortest_text(radii.back()) + ")");
         if (!cumulative.empty() && c < cumulative.back())
-            throw at_line("cumulative decreasing (" + fmt(c) + " after " + fmt(cumulative.back()) + ")");
+            throw at_line("cumulative decreasing (" + detail::shortest_text(c) + " after " + detail::shortest_text(cumulative.back()) + ")");
         radii.push_back(r);
         cumulative.push_back(c);
     }
@@ -112,7 +107,7 @@ RadiusDistribution RadiusDistribution::from_sieve_file(const std::string& path, 
     // curve must not pass 100.
     if (!cumulative.empty() && cumulative.back() > 1.0) {
         if (cumulative.back() > 100.0)
-            throw InputError(where + ": cumulative percent above 100, got " + fmt(cumulative.back()));
+            throw InputError(where + ": cumulative percent above 100, got " + detail::shortest_text(cumulative.back()));
         for (double& c : cumulative) c /= 100.0;
     }
     try {

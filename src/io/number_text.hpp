@@ -29,4 +29,19 @@ inline std::string text_10g(double v) {
     return buf;
 }
 
+/// %g: a length in a picture's message or label, short.
+inline std::string text_g(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+
+/// One number in a printf format of the caller's ("%.3f", "%g"): a figure's
+/// labels and legends.
+inline std::string printf_text(const char* format, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
 }  // namespace pourpack::detail

@@ -22,13 +22,13 @@ namespace {
 struct Mark {
     std::string_view name;
     std::array<std::string_view, 7> covers;  // empty entries unused
-    std::array<std::string_view, 6> derived;  // made from those files by other commands
+    std::array<std::string_view, 7> derived;  // made from those files by other commands
 };
 
 constexpr std::array<Mark, 2> kMarks{{
     {"summary.json",
      {"particles.csv", "contacts.mtx", "particles.npy", "contacts.npy", "connectivity.txt", "trace.csv", "taps.csv"},
-     {"analysis.json", "percolation.csv", "percolation.json", "voronoi.csv", "cells.csv", "voronoi.json"}},
+     {"analysis.json", "rdf.csv", "percolation.csv", "percolation.json", "voronoi.csv", "cells.csv", "voronoi.json"}},
     {"ensemble.json", {"runs.csv"}, {}},
 }};
 

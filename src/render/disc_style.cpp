@@ -5,6 +5,8 @@
 #include <map>
 #include <string>
 
+#include "pourpack/bond_order.hpp"
+
 namespace pourpack::render::detail {
 
 namespace {
@@ -16,6 +18,7 @@ std::string format_number(double v) {
 }
 
 constexpr std::size_t kClusterSwatches = 6;
+constexpr double kQ6Top = 0.6;  // the top of the q6 colour bar (fcc 0.575)
 
 DiscStyle clusters(const ContactGraph& graph) {
     DiscStyle s;
@@ -105,6 +108,20 @@ DiscStyle style_discs(const Packing& shown, const ContactGraph& graph, const Col
             break;
         }
         case Coloring::Cluster: s = clusters(graph); break;
+        case Coloring::Psi6: {
+            // |psi6| of discs on [0, 1]; q6 of spheres on [0, 0.6].
+            BondOrder order(6);
+            order.compute(shown, graph);
+            const bool spheres = shown.dimension() == 3;
+            const double top = spheres ? kQ6Top : 1.0;
+            s.colours.resize(n);
+            for (std::size_t i = 0; i < n; ++i) s.colours[i] = colour_map(order.values()[i] / top);
+            s.legend.kind = Legend::Kind::Bar;
+            s.legend.title = spheres ? "local bond order q6 (fcc 0.575)" : "bond order |psi6|";
+            s.legend.lo = 0.0;
+            s.legend.hi = top;
+            break;
+        }
     }
     return s;
 }

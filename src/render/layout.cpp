@@ -7,6 +7,7 @@
 
 #include "pourpack/error.hpp"
 #include "pourpack/render/image.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::render {
 
@@ -26,12 +27,6 @@ std::string lower_extension(std::string_view path) {
     return ext;
 }
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-
 }  // namespace
 
 ImageFormat image_format(std::string_view path) {
@@ -45,7 +40,7 @@ ImageFormat image_format(std::string_view path) {
 ImageLayout image_layout(const Packing& packing, const RenderOptions& o) {
     if (o.scale != 0.0 && o.width_px != 0) throw InputError("--scale and --width-px exclude each other: give one");
     if (o.scale != 0.0 && !(o.scale > 0.0 && std::isfinite(o.scale)))
-        throw InputError("--scale: '" + number(o.scale) + "' is not a positive number");
+        throw InputError("--scale: '" + pourpack::detail::text_g(o.scale) + "' is not a positive number");
     if (o.width_px != 0 && o.width_px < 64)
         throw InputError("--width-px: '" + std::to_string(o.width_px) + "' is below 64");
     ImageLayout l;
@@ -53,7 +48,7 @@ ImageLayout image_layout(const Packing& packing, const RenderOptions& o) {
     double height = packing.box.has_lid() ? packing.box.height : packing.top();
     if (!(height > 0.0)) height = width;  // an empty open box: draw it square
     if (!(width > 0.0 && std::isfinite(width) && std::isfinite(height)))
-        throw InputError("render: the box " + number(width) + " x " + number(height) + " cannot be drawn");
+        throw InputError("render: the box " + pourpack::detail::text_g(width) + " x " + pourpack::detail::text_g(height) + " cannot be drawn");
     l.box_width = width;
     l.box_height = height;
     const double longer = std::max(width, height);
@@ -75,7 +70,7 @@ ImageLayout image_layout(const Packing& packing, const RenderOptions& o) {
     const double w = std::round(width * l.scale + 2.0 * l.margin);
     const double h = std::round(height * l.scale + 2.0 * l.margin) + l.legend_height;
     if (!(w >= 1.0 && h >= 1.0 && w <= kMaxSide && h <= kMaxSide))
-        throw InputError("render: the picture would be " + number(w) + " x " + number(h) +
+        throw InputError("render: the picture would be " + pourpack::detail::text_g(w) + " x " + pourpack::detail::text_g(h) +
                          " px; each side must be 1.." + std::to_string(kMaxSide) + " (lower --scale or --width-px)");
     l.width = static_cast<int>(w);
     l.height = static_cast<int>(h);

@@ -37,7 +37,8 @@ Coloring parse_coloring(std::string_view name) {
     if (name == "coordination") return Coloring::Coordination;
     if (name == "order") return Coloring::Order;
     if (name == "cluster") return Coloring::Cluster;
-    throw InputError("--color: '" + std::string(name) + "' is not one of none|radius|coordination|order|cluster");
+    if (name == "psi6") return Coloring::Psi6;
+    throw InputError("--color: '" + std::string(name) + "' is not one of none|radius|coordination|order|cluster|psi6");
 }
 
 const char* coloring_name(Coloring c) noexcept {
@@ -47,6 +48,7 @@ const char* coloring_name(Coloring c) noexcept {
         case Coloring::Coordination: return "coordination";
         case Coloring::Order: return "order";
         case Coloring::Cluster: return "cluster";
+        case Coloring::Psi6: return "psi6";
     }
     return "?";
 }

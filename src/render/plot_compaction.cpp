@@ -1,13 +1,16 @@
 // The compaction plot of `pourpack plot --what compaction`: the records of
 // taps.csv against the tap number on a log axis, with the Knight et al. law
-// fitted to them (fit_knight, the fit summary.json's knight_fit holds).
+// fitted to them (fit_knight, the fit summary.json's knight_fit holds), the
+// mean coordination and, when the records have it, the mean bond order.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 #include "pourpack/error.hpp"
 #include "pourpack/render/plots.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::render {
 
@@ -16,11 +19,7 @@ namespace {
 constexpr Colour kPoints = 0x31688E;
 constexpr Colour kFit = 0xD1495B;
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+using pourpack::detail::printf_text;
 
 const char* kXLabel = "tap number t (log scale, from tap 1; the start, t = 0, is the dashed line)";
 
@@ -39,8 +38,8 @@ Figure compaction_figure(const std::vector<TapRecord>& records) {
     Figure fig;
     fig.share_x = true;
     fig.title = "Compaction by tapping: " + std::to_string(records.size() - 1) + " taps of amplitude " +
-                (constant ? fmt("%g", records[1].amplitude) + " Rmax"
-                          : fmt("%g", records[1].amplitude) + fmt(" -> %g Rmax", records.back().amplitude));
+                (constant ? printf_text("%g", records[1].amplitude) + " Rmax"
+                          : printf_text("%g", records[1].amplitude) + printf_text(" -> %g Rmax", records.back().amplitude));
 
     // Top: the interior packing fraction and the Knight law.
     std::vector<double> t, rho;
@@ -52,8 +51,8 @@ Figure compaction_figure(const std::vector<TapRecord>& records) {
     eta.log_x = true;
     eta.x_label = kXLabel;
     eta.y_label = "interior packing fraction";
-    eta.title = fit.ok ? fmt("Knight fit: rho_f = %.4f", fit.rho_f) + fmt(", delta = %.4f", fit.delta) +
-                             fmt(", B = %.3g", fit.B) + fmt(", tau = %.3g", fit.tau) + fmt(", rms %.2g", fit.rms)
+    eta.title = fit.ok ? printf_text("Knight fit: rho_f = %.4f", fit.rho_f) + printf_text(", delta = %.4f", fit.delta) +
+                             printf_text(", B = %.3g", fit.B) + printf_text(", tau = %.3g", fit.tau) + printf_text(", rms %.2g", fit.rms)
                        : std::string("packing fraction (no Knight fit: fewer than 5 points)");
     PlotSeries points;
     points.label = "per tap";
@@ -80,28 +79,38 @@ Figure compaction_figure(const std::vector<TapRecord>& records) {
         eta.series.push_back(std::move(curve));
     }
     if (!std::isnan(start.packing_fraction_interior))
-        eta.guides.push_back({false, start.packing_fraction_interior, fmt("start %.4f", start.packing_fraction_interior)});
+        eta.guides.push_back({false, start.packing_fraction_interior, printf_text("start %.4f", start.packing_fraction_interior)});
     fig.panels.push_back(std::move(eta));
 
-    // Bottom: the mean coordination.
-    PlotPanel z;
-    z.log_x = true;
-    z.x_label = kXLabel;
-    z.y_label = "mean contacts per particle";
-    z.title = "mean coordination of the interior particles";
-    PlotSeries zs;
-    zs.label = "per tap";
-    zs.line = false;
-    zs.colour = kPoints;
-    for (std::size_t k = 1; k < records.size(); ++k)
-        if (!std::isnan(records[k].coordination_mean)) {
-            zs.x.push_back(static_cast<double>(records[k].tap));
-            zs.y.push_back(records[k].coordination_mean);
-        }
-    z.series.push_back(std::move(zs));
-    if (!std::isnan(start.coordination_mean))
-        z.guides.push_back({false, start.coordination_mean, fmt("start %.3f", start.coordination_mean)});
-    fig.panels.push_back(std::move(z));
+    // Below: one panel per statistic of the records, its start the guide.
+    const auto per_tap = [&](double TapRecord::*field, const char* y_label, const char* title) {
+        PlotPanel panel;
+        panel.log_x = true;
+        panel.x_label = kXLabel;
+        panel.y_label = y_label;
+        panel.title = title;
+        PlotSeries s;
+        s.label = "per tap";
+        s.line = false;
+        s.colour = kPoints;
+        for (std::size_t k = 1; k < records.size(); ++k)
+            if (!std::isnan(records[k].*field)) {
+                s.x.push_back(static_cast<double>(records[k].tap));
+                s.y.push_back(records[k].*field);
+            }
+        const bool any = !s.x.empty();
+        panel.series.push_back(std::move(s));
+        if (!std::isnan(start.*field)) panel.guides.push_back({false, start.*field, printf_text("start %.3f", start.*field)});
+        return std::pair{std::move(panel), any};
+    };
+    // The mean coordination, always; the mean bond order when the records
+    // have it (|psi6| of discs, Q6 of spheres: the file does not say which).
+    fig.panels.push_back(
+        per_tap(&TapRecord::coordination_mean, "mean contacts per particle", "mean coordination of the interior particles")
+            .first);
+    auto [order, any] = per_tap(&TapRecord::bond_order, "mean bond order",
+                                "mean bond order of the interior particles: |psi6| (discs), Q6 (spheres)");
+    if (any) fig.panels.push_back(std::move(order));
     return fig;
 }
 

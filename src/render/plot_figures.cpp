@@ -11,6 +11,7 @@
 
 #include "pourpack/error.hpp"
 #include "pourpack/render/plots.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::render {
 
@@ -20,11 +21,7 @@ constexpr Colour kExpected = 0xD1495B;
 constexpr Colour kSeries = 0x31688E;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+using pourpack::detail::printf_text;
 
 /// The mean of an ensemble metric, or NaN when the ensemble lacks it.
 double metric(const EnsembleResult& e, const char* name, double Estimate::*field) {
@@ -61,7 +58,7 @@ Histogram histogram_panel(const std::map<std::uint32_t, std::size_t>& h, bool er
         p.bars.push_back({static_cast<double>(f) - 0.4, static_cast<double>(f) + 0.4, q, err});
     }
     out.mean = sum / out.total;
-    p.guides.push_back({true, out.mean, fmt("mean %.2f", out.mean)});
+    p.guides.push_back({true, out.mean, printf_text("mean %.2f", out.mean)});
     return out;
 }
 
@@ -98,7 +95,7 @@ Figure profile_plot(const ProfileData& d) {
                         : d.dimension == 3 ? "(floor, left, right, front, back)"
                                            : "(floor, left, right)";
     const std::string x_label = std::string("distance of the centre from the nearest wall ") + walls +
-                                (std::isnan(d.rmax) ? std::string() : fmt(";  Rmax = %g", d.rmax));
+                                (std::isnan(d.rmax) ? std::string() : printf_text(";  Rmax = %g", d.rmax));
     struct Panel {
         const char* title;
         const char* y_label;
@@ -126,9 +123,9 @@ Figure profile_plot(const ProfileData& d) {
             if (!q.err.empty()) s.err.push_back(i < q.err.size() && !std::isnan(q.err[i]) ? q.err[i] : 0.0);
         }
         p.series.push_back(std::move(s));
-        if (!std::isnan(q.interior)) p.guides.push_back({false, q.interior, fmt("interior %.3f", q.interior)});
+        if (!std::isnan(q.interior)) p.guides.push_back({false, q.interior, printf_text("interior %.3f", q.interior)});
         if (!std::isnan(d.rmax) && !std::isnan(d.zone) && d.zone > 0.0)
-            p.guides.push_back({true, d.zone * d.rmax, fmt("zone %g Rmax", d.zone)});
+            p.guides.push_back({true, d.zone * d.rmax, printf_text("zone %g Rmax", d.zone)});
         fig.panels.push_back(std::move(p));
     }
     return fig;
@@ -141,24 +138,25 @@ PlotKind parse_plot_kind(std::string_view name) {
     if (name == "profile") return PlotKind::Profile;
     if (name == "radius") return PlotKind::Radius;
     if (name == "compaction") return PlotKind::Compaction;
-    throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius|compaction");
+    if (name == "rdf") return PlotKind::Rdf;
+    throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius|compaction|rdf");
 }
 
 Figure coordination_figure(const AnalysisResult& a) {
     Histogram h = histogram_panel(a.coordination.histogram, false, a.dimension);
-    h.panel.title = fmt("%.0f ", h.total) + particles(a.dimension) + fmt(", mean %.3f", h.mean) +
-                    fmt(", std %.3f", a.coordination.std);
+    h.panel.title = printf_text("%.0f ", h.total) + particles(a.dimension) + printf_text(", mean %.3f", h.mean) +
+                    printf_text(", std %.3f", a.coordination.std);
     h.panel.bars_label = std::string("interior ") + particles(a.dimension);
     return coordination_plot(std::move(h), a.dimension);
 }
 
 Figure coordination_figure(const EnsembleResult& e) {
     Histogram h = histogram_panel(e.coordination_histogram, true, e.dimension);
-    h.panel.title = fmt("%.0f ", h.total) + particles(e.dimension) +
-                    (e.runs > 0 ? fmt(" pooled over %.0f runs", static_cast<double>(e.runs)) : std::string()) +
-                    fmt(", mean %.3f", h.mean);
+    h.panel.title = printf_text("%.0f ", h.total) + particles(e.dimension) +
+                    (e.runs > 0 ? printf_text(" pooled over %.0f runs", static_cast<double>(e.runs)) : std::string()) +
+                    printf_text(", mean %.3f", h.mean);
     const double ci = metric(e, "f_mean", &Estimate::ci95);
-    if (!std::isnan(ci)) h.panel.title += fmt(" +- %.3f", ci);
+    if (!std::isnan(ci)) h.panel.title += printf_text(" +- %.3f", ci);
     h.panel.bars_label = "pooled fraction (95 % error bars)";
     return coordination_plot(std::move(h), e.dimension);
 }

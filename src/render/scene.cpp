@@ -59,7 +59,8 @@ Packing with_seam_copies(const Packing& p, std::vector<Colour>& colours) {
 }  // namespace
 
 void check_graph(const Packing& packing, const ContactGraph& graph, const RenderOptions& o) {
-    const bool needed = o.contacts || o.coloring == Coloring::Coordination || o.coloring == Coloring::Cluster;
+    const bool needed = o.contacts || o.coloring == Coloring::Coordination || o.coloring == Coloring::Cluster ||
+                        o.coloring == Coloring::Psi6;
     if (needed && graph.discs() != packing.size())
         throw InputError("render: the contact graph has " + std::to_string(graph.discs()) + " discs, the packing " +
                          std::to_string(packing.size()) + " (is contacts.mtx from another packing?)");

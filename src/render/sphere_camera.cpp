@@ -8,6 +8,7 @@
 #include <string>
 
 #include "pourpack/error.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::render::detail {
 
@@ -20,12 +21,6 @@ constexpr int kMaxSide = 32767;
 constexpr double kAzimuth = 30.0;   // degrees from the -y axis towards -x: the front and a little of the left side
 constexpr double kDistance = 3.0;   // box diagonals from the centre: a mild perspective
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-
 }  // namespace
 
 PerspectiveLayout perspective_layout(const Packing& p, const RenderOptions& o, double elevation_deg, bool legend) {
@@ -33,17 +28,17 @@ PerspectiveLayout perspective_layout(const Packing& p, const RenderOptions& o, d
     using pourpack::detail::dot;
     using pourpack::detail::normalized;
     if (!(elevation_deg >= 5.0 && elevation_deg <= 85.0))
-        throw InputError("render: the elevation '" + number(elevation_deg) + "' is not in 5..85 degrees");
+        throw InputError("render: the elevation '" + pourpack::detail::text_g(elevation_deg) + "' is not in 5..85 degrees");
     if (o.scale != 0.0 && o.width_px != 0) throw InputError("--scale and --width-px exclude each other: give one");
     if (o.scale != 0.0 && !(o.scale > 0.0 && std::isfinite(o.scale)))
-        throw InputError("--scale: '" + number(o.scale) + "' is not a positive number");
+        throw InputError("--scale: '" + pourpack::detail::text_g(o.scale) + "' is not a positive number");
     if (o.width_px != 0 && o.width_px < 64)
         throw InputError("--width-px: '" + std::to_string(o.width_px) + "' is below 64");
     const double L = p.box.width, W = p.box.depth;
     double H = p.box.has_lid() ? p.box.height : p.top();
     if (!(H > 0.0)) H = std::max(L, W);  // an empty open box: a cube
     if (!(L > 0.0 && W > 0.0 && std::isfinite(L) && std::isfinite(W) && std::isfinite(H)))
-        throw InputError("render: the box " + number(L) + " x " + number(W) + " x " + number(H) + " cannot be drawn");
+        throw InputError("render: the box " + pourpack::detail::text_g(L) + " x " + pourpack::detail::text_g(W) + " x " + pourpack::detail::text_g(H) + " cannot be drawn");
 
     PerspectiveLayout l;
     l.box_height = H;
@@ -92,7 +87,7 @@ PerspectiveLayout perspective_layout(const Packing& p, const RenderOptions& o, d
     const double w = std::round(ex * f + 2.0 * l.margin);
     const double h = std::round(ey * f + 2.0 * l.margin) + l.legend_height;
     if (!(w >= 1.0 && h >= 1.0 && w <= kMaxSide && h <= kMaxSide))
-        throw InputError("render: the picture would be " + number(w) + " x " + number(h) +
+        throw InputError("render: the picture would be " + pourpack::detail::text_g(w) + " x " + pourpack::detail::text_g(h) +
                          " px; each side must be 1.." + std::to_string(kMaxSide) + " (lower --scale or --width-px)");
     l.width = static_cast<int>(w);
     l.height = static_cast<int>(h);

@@ -21,7 +21,7 @@ void parse_sphere_coloring(std::string_view name, RenderOptions& options, Sphere
         view.by_height = false;
     } catch (const InputError&) {
         throw InputError("--color: '" + std::string(name) +
-                         "' is not one of none|radius|coordination|order|cluster|height");
+                         "' is not one of none|radius|coordination|order|cluster|psi6|height");
     }
 }
 

@@ -16,16 +16,11 @@
 #include "sphere_style.hpp"
 #include "svg_canvas.hpp"
 #include "trace_paths.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::render {
 
 namespace {
-
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
 
 std::string_view trim(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
@@ -212,8 +207,8 @@ SliceScene slice_scene(const Packing& p, const RenderOptions& o, const SphereVie
     const double extent = axis == 2 ? height : p.box.extent(axis);
     static constexpr const char* kName[3] = {"x", "y", "z"};
     if (!(view.slice_at >= 0.0 && view.slice_at <= extent))
-        throw InputError(std::string("--slice: '") + kName[axis] + "=" + number(view.slice_at) +
-                         "' is outside the box (" + kName[axis] + " in 0.." + number(extent) + ")");
+        throw InputError(std::string("--slice: '") + kName[axis] + "=" + pourpack::detail::text_g(view.slice_at) +
+                         "' is outside the box (" + kName[axis] + " in 0.." + pourpack::detail::text_g(extent) + ")");
     SliceScene scene;
     cut(p, axis, view.slice_at, height, scene);
     RenderOptions layout_options = o;

@@ -54,7 +54,8 @@ void replace_all(std::string& s, const std::string& from, const std::string& to)
 
 DiscStyle style_spheres(const Packing& p, const ContactGraph* graph, const RenderOptions& o, bool height) {
     if (height) return by_height(p);
-    const bool needed = o.coloring == Coloring::Coordination || o.coloring == Coloring::Cluster;
+    const bool needed =
+        o.coloring == Coloring::Coordination || o.coloring == Coloring::Cluster || o.coloring == Coloring::Psi6;
     if (needed && graph == nullptr)
         throw InputError(std::string("render: --color ") + coloring_name(o.coloring) + " needs the contacts");
     const ContactGraph none;

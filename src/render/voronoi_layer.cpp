@@ -16,6 +16,7 @@
 #include "pourpack/io.hpp"
 #include "pourpack/render/colour.hpp"
 #include "pourpack/render/voronoi.hpp"
+#include "io/number_text.hpp"
 
 namespace pourpack::render {
 
@@ -67,11 +68,7 @@ Polygon cell_slice_3d(const VoronoiCells& c, std::size_t i, int axis, double at,
     return pts;
 }
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+using pourpack::detail::printf_text;
 
 }  // namespace
 
@@ -86,8 +83,8 @@ std::string render_voronoi_image(const Packing& p, const VoronoiResult& r, const
     const std::array<int, 2> uv = plane_axes(dim, o.slice_axis);
     auto extent = [&](int axis) { return axis == dim - 1 ? r.height : axis == 0 ? r.width : r.depth; };
     if (dim == 3 && !(o.slice_at >= 0.0 && o.slice_at <= extent(o.slice_axis)))
-        throw InputError("--slice: " + fmt("%g", o.slice_at) + " is outside the box [0, " +
-                         fmt("%g", extent(o.slice_axis)) + "]");
+        throw InputError("--slice: " + printf_text("%g", o.slice_at) + " is outside the box [0, " +
+                         printf_text("%g", extent(o.slice_axis)) + "]");
     const double W = extent(uv[0]), H = extent(uv[1]);
     const double margin = 16.0, s = (o.width_px - 2 * margin) / W;
     const int band = o.legend ? 64 : 0;
@@ -204,14 +201,14 @@ std::string render_voronoi_image(const Packing& p, const VoronoiResult& r, const
             detail::set_colour(cr, 0x000000);
             for (int k = 0; k <= 4; ++k) {
                 const double t = k / 4.0;
-                const std::string label = fmt("%.3f", lo + t * (hi - lo));
+                const std::string label = printf_text("%.3f", lo + t * (hi - lo));
                 cairo_move_to(cr, x0 + t * bar_w - (k == 4 ? 30 : k == 0 ? 0 : 15), y0 + bar_h + 14);
                 cairo_show_text(cr, label.c_str());
             }
         }
         if (dim == 3) {
             const char axes[] = {'x', 'y', 'z'};
-            const std::string label = std::string("slice ") + axes[o.slice_axis] + " = " + fmt("%g", o.slice_at);
+            const std::string label = std::string("slice ") + axes[o.slice_axis] + " = " + printf_text("%g", o.slice_at);
             detail::set_colour(cr, 0x000000);
             cairo_move_to(cr, margin, y0 + bar_h + 14);
             cairo_show_text(cr, label.c_str());
@@ -252,7 +249,7 @@ Figure voronoi_figure(const VoronoiHistograms& h) {
     nb.integer_x = true;
     for (const auto& [k, c] : h.neighbours)
         nb.bars.push_back({k - 0.4, k + 0.4, static_cast<double>(c) / static_cast<double>(total), 0.0});
-    nb.guides.push_back({true, h.neighbours_mean, "mean " + fmt("%.3f", h.neighbours_mean)});
+    nb.guides.push_back({true, h.neighbours_mean, "mean " + printf_text("%.3f", h.neighbours_mean)});
     if (h.dimension == 2) nb.guides.push_back({true, 6.0, "6 (Euler)"});
     PlotPanel phi;
     phi.title = "local packing fraction";
@@ -268,7 +265,7 @@ Figure voronoi_figure(const VoronoiHistograms& h) {
         }
     for (std::size_t k = first; k <= last && k < h.counts.size(); ++k)
         phi.bars.push_back({h.edges[k], h.edges[k + 1], static_cast<double>(h.counts[k]) / static_cast<double>(total), 0.0});
-    phi.guides.push_back({true, h.fraction_mean, "mean " + fmt("%.4f", h.fraction_mean)});
+    phi.guides.push_back({true, h.fraction_mean, "mean " + printf_text("%.4f", h.fraction_mean)});
     fig.panels = {nb, phi};
     return fig;
 }

@@ -3,7 +3,8 @@
 // the law is linear in (rho_f, delta): those two come from a 2x2 least-squares
 // solve, and only (ln B, ln tau) are searched: a coarse grid, then a pattern
 // search with halving steps from its best point. Deterministic: no random
-// starts, the same data give the same parameters. Only (B, tau) giving
+// starts, the same data give the same parameters; at most 64 moves per
+// step size keep a fit of a noisy curve to milliseconds. Only (B, tau) giving
 // packing fractions (rho_f in [0, 1], |delta| <= 1) are admitted; on short or
 // noisy curves B and tau are still poorly determined (nearly degenerate along
 // ln tau ~ 1/B): the curve is what the fit gives reliably.
@@ -55,8 +56,13 @@ KnightFit fit_knight(const std::vector<double>& t, const std::vector<double>& rh
             const Linear l = solve(t, rho, std::exp(x), std::exp(y));
             if (l.sse < best_sse) best_sse = l.sse, lb = x, lt = y;
         }
+    // At most kMoves moves per step size: along the nearly flat valley of a
+    // noisy curve the walk would otherwise creep on for millions of steps
+    // (seconds per fit), for no visible change of the curve.
+    constexpr int kMoves = 64;
     for (double step = std::log(10.0) / 8; step > 1e-7; step *= 0.5) {
-        for (bool moved = true; moved;) {
+        int moves = 0;
+        for (bool moved = true; moved && moves < kMoves; ++moves) {
             moved = false;
             const double cand[4][2] = {{lb + step, lt}, {lb - step, lt}, {lb, lt + step}, {lb, lt - step}};
             for (const auto& c : cand) {

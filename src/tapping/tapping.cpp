@@ -124,21 +124,25 @@ void tap_once(const Packing& from, Packing& to, double a, const TapOptions& o, s
     rec.moved_fraction = n ? static_cast<double>(moved_count) / static_cast<double>(n) : 0.0;
 }
 
-void measure(const Packing& p, const TapOptions& o, TapRecord& rec) {
-    const ContactGraph graph = ContactGraph::build(p, o.eps, o.neck);
+// The statistics of a packing into its record; returns the contact graph
+// they were computed on.
+ContactGraph measure(const Packing& p, const TapOptions& o, TapRecord& rec) {
+    ContactGraph graph = ContactGraph::build(p, o.eps, o.neck);
     AnalysisOptions ao;
     ao.zone = o.zone;
     ao.profiles = false;
-    ao.bond_order = false;
+    ao.bond_order = true;
     PackingAnalysis analysis(ao);
     analysis.compute(p, graph);
     const AnalysisResult& res = analysis.result();
     rec.packing_fraction_interior = res.packing_fraction_interior;
     rec.coordination_mean = res.coordination.mean;
+    rec.bond_order = res.bond_order_mean;
     double top = 0.0;
     const auto& h = p.height();
     for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, h[i] + p.r[i]);
     rec.height = top;
+    return graph;
 }
 
 }  // namespace
@@ -184,7 +188,7 @@ void Tapping::compute(const Packing& start) {
         throw InputError("a sphere packing needs z for every particle");
     records_.clear();
     TapRecord first;
-    measure(start, options_, first);
+    graph_ = measure(start, options_, first);
     records_.push_back(first);
     packing_ = start;
     Packing next;
@@ -197,9 +201,9 @@ void Tapping::compute(const Packing& start) {
         else
             tap_once<detail::ExactEngine>(packing_, next, rec.amplitude, options_, rec.tap, rec);
         std::swap(packing_, next);
-        measure(packing_, options_, rec);
+        graph_ = measure(packing_, options_, rec);
         records_.push_back(rec);
-        if (options_.after_tap) options_.after_tap(rec.tap, packing_);
+        if (options_.after_tap) options_.after_tap(rec.tap, packing_, graph_);
     }
 }
 

@@ -16,8 +16,8 @@ namespace pourpack {
 namespace {
 
 constexpr std::string_view kHeader =
-    "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised";
-constexpr std::size_t kColumns = 8;
+    "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised,bond_order";
+constexpr std::size_t kColumns = 9;
 
 }  // namespace
 
@@ -26,10 +26,10 @@ std::string taps_csv_text(const std::vector<TapRecord>& records) {
     out += '\n';
     char line[256];
     for (const TapRecord& r : records) {
-        std::snprintf(line, sizeof line, "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu\n",
+        std::snprintf(line, sizeof line, "%llu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%.17g\n",
                       static_cast<unsigned long long>(r.tap), r.amplitude, r.packing_fraction_interior,
                       r.coordination_mean, r.height, r.moved_mean, r.moved_fraction,
-                      static_cast<unsigned long long>(r.raised));
+                      static_cast<unsigned long long>(r.raised), r.bond_order);
         out += line;
     }
     return out;
@@ -70,6 +70,10 @@ std::vector<TapRecord> read_taps_csv(const std::string& path) {
                 bad_line(path, k, std::string(names[j]) + " " + quote(f[2 + j]) + " is not a number");
         if (!io::detail::parse_uint(f[7], r.raised))
             bad_line(path, k, "raised " + quote(f[7]) + " is not a whole number");
+        // NaN allowed (no interior particle); else finite and >= 0.
+        if (!io::detail::parse_double(f[8], r.bond_order) ||
+            (!std::isnan(r.bond_order) && !(std::isfinite(r.bond_order) && r.bond_order >= 0.0)))
+            bad_line(path, k, "bond_order " + quote(f[8]) + " is not a finite number >= 0 (or nan)");
         out.push_back(r);
     }
     if (out.empty()) throw InputError(path + ": no line after the header (tap 0, the start, is missing)");

@@ -106,6 +106,13 @@ void neighbour_sites(const std::vector<Site>& sites, std::size_t n, std::vector<
             if (b < n) ids[fill[b]++] = a;
         });
     }
+    // Each cell is clipped by its neighbours in this order, and the last bits
+    // of its vertices depend on it. CGAL's edge order can follow the heap's
+    // addresses (handles compared by address), which differ between
+    // processes (the program and the Python module did): sorted by site,
+    // the cells are the same in every process.
+    for (std::size_t i = 0; i < n; ++i)
+        std::sort(ids.begin() + static_cast<std::ptrdiff_t>(offsets[i]), ids.begin() + static_cast<std::ptrdiff_t>(offsets[i + 1]));
 }
 
 }  // namespace

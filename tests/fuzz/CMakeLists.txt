@@ -36,6 +36,9 @@ set(POURPACK_FUZZERS
   conducting_option
   extxyz
   lammps_dump
+  shard_files
+  taps_csv
+  voronoi_files
 )
 add_custom_target(fuzzers)
 foreach(name IN LISTS POURPACK_FUZZERS)

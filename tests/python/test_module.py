@@ -441,3 +441,52 @@ def test_rsa_as_cli_and_valid(cli, tmp_path, dim):
     assert v["ok"], v
     with pytest.raises(ValueError, match="target"):
         pourpack.generate(**{**kw, "target_fraction": 1.5})
+
+
+@pytest.mark.parametrize("args", [
+    ["--width", 150, "--height", 150, "--radius", "3:7", "--seed", 5],
+    ["--width", 120, "--radius", 5, "--periodic", "--count", 150, "--seed", 3],
+    ["--dim", 3, "--width", 8, "--depth", 8, "--height", 8, "--radius", 1, "--seed", 2, "--zone", 1],
+    ["--dim", 3, "--width", 8, "--depth", 6, "--radius", "0.5:1", "--periodic", "--count", 80, "--seed", 7,
+     "--zone", 1],
+])
+def test_voronoi_is_cli(cli, tmp_path, args):
+    # The module's tessellation is the program's: voronoi.json's figures and
+    # voronoi.csv's columns bit for bit; the cells tile the box and every
+    # contact pair is a pair of cell neighbours.
+    folder = cli_folder(cli, tmp_path, "v", *args)
+    run_cli(cli, "voronoi", folder)
+    p = pourpack.load(folder)
+    v = pourpack.voronoi(p, cells=True)
+    j = json.loads((folder / "voronoi.json").read_text())
+    assert plain({k: x for k, x in v.items() if k not in ("particles", "cells")}) == j
+    q = v["particles"]
+    csv = np.loadtxt(folder / "voronoi.csv", delimiter=",", skiprows=1)
+    assert csv.shape == (p.n, 7)
+    assert (csv[:, 0] == np.arange(1, p.n + 1)).all()
+    for k, name in enumerate(("measure", "local_packing_fraction", "neighbours", "contacts", "contacts_shared",
+                              "interior"), start=1):
+        assert (csv[:, k] == q[name]).all(), name
+    assert q["interior"].dtype == bool and q["interior"].any()
+    box = j["tiling"]["box_measure"]
+    assert abs(q["measure"].sum() - box) <= 1e-9 * box
+    off, ids = q["neighbour_offsets"], q["neighbour_ids"]
+    assert off[0] == 0 and off[-1] == len(ids) and (np.diff(off) == q["neighbours"]).all()
+    neighbours = [set(ids[off[i]:off[i + 1]].tolist()) for i in range(p.n)]
+    assert all(i in neighbours[k] for i in range(p.n) for k in neighbours[i])
+    assert all(int(b) in neighbours[int(a)] for a, b in p.contacts)
+    c = v["cells"]
+    assert c["cell_faces"][0] == 0 and len(c["cell_faces"]) == p.n + 1
+    assert len(c["face_neighbour"]) == len(c["face_extent"]) == c["cell_faces"][-1]
+    assert c["vertices"].shape == (c["face_vertices"][-1], p.dimension)
+    # Without cells: the same figures, no geometry.
+    w = pourpack.voronoi(p)
+    assert "cells" not in w and (w["particles"]["measure"] == q["measure"]).all()
+
+
+def test_voronoi_bad_zone_is_the_cli_message(cli, small_folder):
+    r = run_cli(cli, "voronoi", small_folder, "--zone", -2, check=False)
+    assert r.returncode == 2 and r.stderr.count("\n") == 1
+    with pytest.raises(ValueError) as e:
+        pourpack.voronoi(pourpack.load(small_folder), zone=-2)
+    assert r.stderr.strip() == "pourpack: " + str(e.value)

@@ -26,10 +26,14 @@ enum class Coloring {
     Coordination,  ///< disc-disc contacts: blue below 4, yellow at 4, red above
     Order,         ///< placement index 1..n (the filling history), colour bar
     Cluster,       ///< connected component of the disc-disc contact graph
+    /// Bond order over the contacts (bond_order.hpp), colour bar: |psi6| of
+    /// discs on [0, 1]; local Steinhardt q6 of spheres on [0, 0.6] (fcc
+    /// 0.575, hcp 0.485; above 0.6 the top colour).
+    Psi6,
 };
 
-/// "none", "radius", "coordination", "order", "cluster"; otherwise
-/// InputError("--color: 'X' is not one of none|radius|coordination|order|cluster").
+/// "none", "radius", "coordination", "order", "cluster", "psi6"; otherwise
+/// InputError("--color: 'X' is not one of none|radius|coordination|order|cluster|psi6").
 Coloring parse_coloring(std::string_view name);
 const char* coloring_name(Coloring c) noexcept;
 

@@ -17,8 +17,8 @@
 
 namespace pourpack::render {
 
-enum class PlotKind { Coordination, Profile, Radius, Compaction };
-/// "coordination", "profile", "radius", "compaction"; else InputError naming
+enum class PlotKind { Coordination, Profile, Radius, Compaction, Rdf };
+/// "coordination", "profile", "radius", "compaction", "rdf"; else InputError naming
 /// the value.
 PlotKind parse_plot_kind(std::string_view name);
 
@@ -53,8 +53,19 @@ Figure radius_figure(const std::vector<double>& radii, const RadiusDistribution*
 /// fit_knight() fits to every record (tap 0 included; records with a NaN
 /// packing fraction left out) drawn as a line from tap 1 to the last, its
 /// parameters in the panel's title (no curve with fewer than 5 points: the
-/// title says so). Bottom: the mean coordination of the interior particles.
+/// title says so). Middle: the mean coordination of the interior particles.
+/// Bottom, when some tap has a bond_order that is not NaN: the mean bond
+/// order (|psi6| of discs, Q6 of spheres), its start as the dashed guide.
 /// InputError when there is no tap after the start.
 Figure compaction_figure(const std::vector<TapRecord>& records);
+
+/// The radial distribution function of rdf.csv (read_rdf_csv, rdf.hpp): g
+/// against r (length units), one bar per bin (the y axis from 0), g = 1 as a
+/// dashed guide and, when `diameter` > 0 (equal particles), dashed guides at
+/// the neighbour distances of the densest lattice of touching particles of
+/// that diameter: d, sqrt 3 d, 2 d (hexagonal, 2D); d, sqrt 2 d, sqrt 3 d,
+/// 2 d (fcc, 3D). InputError when r is empty or r and g differ in length.
+Figure rdf_figure(const std::vector<double>& r, const std::vector<double>& g, double diameter, int dimension,
+                  const std::string& title);
 
 }  // namespace pourpack::render

@@ -76,7 +76,7 @@ SphereView parse_slice(std::string_view spec);
 
 /// --color for spheres: "height" sets view.by_height, anything else goes
 /// through parse_coloring into options.coloring; InputError naming the value
-/// and the choices none|radius|coordination|order|cluster|height.
+/// and the choices none|radius|coordination|order|cluster|psi6|height.
 void parse_sphere_coloring(std::string_view name, RenderOptions& options, SphereView& view);
 
 struct PictureSize {
