@@ -89,6 +89,7 @@ add_library(pourpack
   src/io/ensemble_folders.cpp
   src/cluster/shards.cpp
   src/cluster/sweep.cpp
+  src/cluster/sweep_csv.cpp
 )
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

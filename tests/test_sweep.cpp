@@ -1,7 +1,7 @@
 // Parameter sweeps: the product grid in order, each point's figures those of
 // `pourpack ensemble` with its options (its folder byte-identical), values
 // with commas, unknown parameter names, and a sweep in shards merged to the
-// same sweep.csv.
+// same sweep.csv; sweep.csv read back and drawn (plot --what sweep).
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "decoded_png.hpp"
+#include "pourpack/render/plots.hpp"
 #include "pourpack/sweep.hpp"
 #include "test_support.hpp"
 
@@ -177,4 +179,114 @@ TEST(Sweep, ShardedSweepMergesToTheSameTable) {
     const CliResult bad = cli("merge " + e.string() + dirs.substr(dirs.find(' ', 1)) + " --out " + (tmp.path() / "m").string());
     EXPECT_EQ(bad.status, 2);
     EXPECT_NE(bad.err.find("mixed studies"), std::string::npos) << bad.err;
+}
+
+// sweep.csv read back: the values of the program's file, field for field
+// (quoted mixtures included), and plot --what sweep draws a series per
+// combination of the other parameters with the points' colours.
+TEST(SweepCsv, ReadsBackTheProgramsTableAndPlotsIt) {
+    const TempDir tmp("sweep");
+    const fs::path out = tmp.path() / "s";
+    const CliResult r = cli("sweep " + kBase + " --param mixture=2:0.5,3:0.5 --param mixture=2:0.3,4:0.7 " +
+                            "--param neck=0 --param neck=0.5 --param neck=1 --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    const SweepTable t = read_sweep_csv((out / "sweep.csv").string());
+    const auto rows = read_csv(out / "sweep.csv");
+    ASSERT_EQ(t.parameters, (std::vector<std::string>{"mixture", "neck"}));
+    ASSERT_EQ(t.values.size(), 6u);
+    ASSERT_EQ(t.metrics, ensemble_metric_names());
+    for (std::size_t i = 0; i < 6; ++i) {
+        EXPECT_EQ(t.values[i][0], rows[i + 1][0]);
+        EXPECT_EQ(t.values[i][1], rows[i + 1][1]);
+        EXPECT_EQ(t.runs[i], 3u);
+        for (std::size_t m = 0; m < t.metrics.size(); ++m) {
+            EXPECT_EQ(t.mean[m][i], std::strtod(rows[i + 1][3 + 2 * m].c_str(), nullptr)) << i << " " << m;
+            EXPECT_EQ(t.ci95[m][i], std::strtod(rows[i + 1][4 + 2 * m].c_str(), nullptr)) << i << " " << m;
+        }
+    }
+    EXPECT_EQ(t.values[3][0], "2:0.3,4:0.7");
+
+    // Numbers on x (neck): one series per mixture, three points each, in x order,
+    // the interval as error bars.
+    const render::Figure f = render::sweep_figure(t, "neck", "packing_fraction");
+    ASSERT_EQ(f.panels.size(), 1u);
+    const auto& series = f.panels[0].series;
+    ASSERT_EQ(series.size(), 2u);
+    EXPECT_EQ(series[1].label, "mixture = 2:0.3,4:0.7");
+    EXPECT_EQ(series[1].x, (std::vector<double>{0.0, 0.5, 1.0}));
+    EXPECT_EQ(series[1].y[2], t.mean[1][5]);
+    EXPECT_EQ(series[1].err[2], t.ci95[1][5]);
+    // Text on x (mixture): positions 1 and 2, named in the axis label.
+    const render::Figure g = render::sweep_figure(t, "mixture", "f_mean");
+    ASSERT_EQ(g.panels[0].series.size(), 3u);
+    EXPECT_EQ(g.panels[0].series[0].x, (std::vector<double>{1.0, 2.0}));
+    EXPECT_NE(g.panels[0].x_label.find("1 = 2:0.5,3:0.5, 2 = 2:0.3,4:0.7"), std::string::npos) << g.panels[0].x_label;
+    pourpack::testing::expect_input_error([&] { render::sweep_figure(t, "radius", "f_mean"); },
+                                          {"--x: 'radius'", "mixture, neck"});
+    pourpack::testing::expect_input_error([&] { render::sweep_figure(t, "neck", "density"); }, {"--y: 'density'"});
+
+    const fs::path png = tmp.path() / "sweep.png";
+    const CliResult p = cli("plot " + out.string() + " --what sweep --x neck --y f_mean --out " + png.string());
+    ASSERT_EQ(p.status, 0) << p.err;
+    const pourpack::testing::DecodedPng img(slurp(png));
+    ASSERT_TRUE(img.ok());
+    std::size_t first = 0, second = 0;
+    for (int y = 0; y < img.height(); ++y)
+        for (int x = 0; x < img.width(); ++x) {
+            first += img.at(x, y) == 0x31688E;
+            second += img.at(x, y) == 0xD1495B;
+        }
+    EXPECT_GT(first, 100u);
+    EXPECT_GT(second, 100u);
+    // Bad input: one line, exit 2, no picture.
+    for (const std::string bad : {"--what sweep --x radius", "--what sweep --y density", "--what coordination --x neck"}) {
+        const fs::path never = tmp.path() / "never.png";
+        const CliResult b = cli("plot " + out.string() + " " + bad + " --out " + never.string());
+        EXPECT_EQ(b.status, 2) << bad;
+        EXPECT_EQ(std::count(b.err.begin(), b.err.end(), '\n'), 1) << b.err;
+        EXPECT_FALSE(fs::exists(never)) << bad;
+    }
+    const CliResult none = cli("plot " + tmp.path().string() + " --what sweep --out " + (tmp.path() / "n.png").string());
+    EXPECT_EQ(none.status, 2);
+    EXPECT_NE(none.err.find("sweep.csv"), std::string::npos) << none.err;
+}
+
+// The reader is strict: each malformed file is an InputError naming the file
+// and the line.
+TEST(SweepCsv, MalformedFilesAreRejectedNamingTheLine) {
+    const TempDir tmp("sweep");
+    std::string header = "neck,runs";
+    for (const auto& m : ensemble_metric_names()) header += "," + m + "_mean," + m + "_ci95";
+    std::string row = "0.5,3";
+    for (std::size_t m = 0; m < ensemble_metric_names().size(); ++m) row += ",1.5,0.25";
+    const fs::path good = tmp.path() / "good.csv";
+    pourpack::testing::spit(good, header + "\n" + row + "\n\"a \"\"b\"\", c\"" + row.substr(3) + "\n");
+    const SweepTable t = read_sweep_csv(good.string());
+    ASSERT_EQ(t.values.size(), 2u);
+    EXPECT_EQ(t.values[1][0], "a \"b\", c");
+    struct Case {
+        const char* name;
+        std::string text;
+        const char* what;
+    };
+    const std::string bad_metric = header.substr(0, header.size() - 4) + "_ci96";
+    const std::vector<Case> cases = {
+        {"empty", "", "empty file"},
+        {"header-only", header + "\n", "no point"},
+        {"no-parameter", header.substr(5) + "\n" + row.substr(4) + "\n", "line 1"},
+        {"bad-metric", bad_metric + "\n" + row + "\n", "line 1"},
+        {"runs-twice", "runs," + header + "\n3," + row + "\n", "line 1"},
+        {"short-row", header + "\n" + row.substr(0, row.size() - 5) + "\n", "line 2"},
+        {"runs-zero", header + "\n0.5,0" + row.substr(5) + "\n", "line 2"},
+        {"runs-real", header + "\n0.5,2.5" + row.substr(5) + "\n", "line 2"},
+        {"text-figure", header + "\n" + row.substr(0, row.size() - 4) + "high\n", "line 2"},
+        {"open-quote", header + "\n\"0.5" + row.substr(3) + "\n", "line 2"},
+        {"stray-quote", header + "\n0\"5" + row.substr(3) + "\n", "line 2"},
+        {"after-quote", header + "\n\"0\"5" + row.substr(3) + "\n", "line 2"},
+    };
+    for (const Case& c : cases) {
+        const fs::path f = tmp.path() / (std::string(c.name) + ".csv");
+        pourpack::testing::spit(f, c.text);
+        pourpack::testing::expect_input_error([&] { read_sweep_csv(f.string()); }, {f.string(), c.what});
+    }
 }

@@ -298,9 +298,11 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
                    "(ensemble.json), or a particle file (.csv, .npy, .xyz, LAMMPS .dump)")
         ->required();
     add_packing_input_options(cmd, a.input);
-    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi|compaction|rdf (default coordination; compaction: the "
+    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi|compaction|rdf|sweep (default coordination; compaction: the "
                    "taps.csv of a folder `pourpack tap` wrote, or the file itself; rdf: the rdf.csv of "
-                   "`analyze --rdf`)");
+                   "`analyze --rdf`; sweep: the sweep.csv of `pourpack sweep`)");
+    cmd.add_option("--x", a.x, "--what sweep: the parameter on the x axis (default: the sweep's first)");
+    cmd.add_option("--y", a.y, "--what sweep: the metric, e.g. packing_fraction_interior, f_mean (default packing_fraction)");
     cmd.add_option("--out", a.out, "FILE.png|.svg|.pdf")->required();
     cmd.add_option("--width-px", a.width_px, "plot width in pixels (default 900; the height follows)");
     cmd.add_option("--bins", a.bins, "bins of the radius histogram (default: sqrt(n), 5..30)");
@@ -319,11 +321,20 @@ int run_plot(const PlotArgs& a) {
         if (b < 1 || b > 1000) throw InputError("--bins: '" + a.bins + "' is not in 1..1000");
         bins = static_cast<int>(b);
     }
+    if (kind != render::PlotKind::Sweep && !(a.x.empty() && a.y.empty()))
+        throw InputError(std::string(a.x.empty() ? "--y " + a.y : "--x " + a.x) + ": only with --what sweep");
     const fs::path dir(a.dir);
     if (!fs::exists(dir)) throw InputError("plot: '" + a.dir + "' is neither a folder nor a file");
     const bool ensemble = fs::is_directory(dir) && fs::exists(dir / "ensemble.json");
     render::Figure figure;
-    if (kind == render::PlotKind::Rdf) {
+    if (kind == render::PlotKind::Sweep) {
+        const fs::path csv = fs::is_directory(dir) ? dir / "sweep.csv" : dir;
+        if (!fs::is_regular_file(csv))
+            throw InputError("plot --what sweep: '" + a.dir + "' has no sweep.csv (written by `pourpack sweep`)");
+        const SweepTable table = read_sweep_csv(csv.string());
+        figure = render::sweep_figure(table, a.x.empty() ? table.parameters.front() : a.x,
+                                      a.y.empty() ? std::string("packing_fraction") : a.y);
+    } else if (kind == render::PlotKind::Rdf) {
         // DIR/rdf.csv of `analyze --rdf` (or the file itself); the shells of
         // equal particles from DIR/analysis.json, written beside it.
         const fs::path csv = fs::is_directory(dir) ? dir / "rdf.csv" : dir;

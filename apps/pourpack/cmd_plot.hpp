@@ -19,6 +19,7 @@ struct PlotArgs {
     std::string what = "coordination";
     std::string width_px = "900";
     std::string bins;  // radius histogram; empty: automatic
+    std::string x, y;  // --what sweep: the parameter and the metric; empty: the first parameter, packing_fraction
     bool quiet = false;
 };
 void add_plot_options(CLI::App& cmd, PlotArgs& args);

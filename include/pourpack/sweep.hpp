@@ -7,6 +7,7 @@
 // options).
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -50,5 +51,24 @@ void sweep_from_key(const std::string& key, const std::string& file, GenerateOpt
 /// ensemble metric (ensemble_metric_names), numbers as %.17g.
 std::string sweep_csv(const std::vector<SweepParameter>& parameters, const std::vector<SweepPoint>& points,
                       const std::vector<EnsembleResult>& results);
+
+/// sweep.csv read back (`plot --what sweep`): the parameter columns (their
+/// names and each point's values as text), the runs, and per metric the mean
+/// and ci95 of every point.
+struct SweepTable {
+    std::vector<std::string> parameters;           ///< the columns before `runs`
+    std::vector<std::vector<std::string>> values;  ///< values[point][parameter]
+    std::vector<std::uint64_t> runs;               ///< per point
+    std::vector<std::string> metrics;              ///< ensemble_metric_names()
+    std::vector<std::vector<double>> mean, ci95;   ///< [metric][point]
+};
+
+/// Reads sweep.csv. Strict: the header is at least one parameter (distinct
+/// names, none of them `runs`), then `runs` and METRIC_mean,METRIC_ci95 for
+/// every metric of ensemble_metric_names() in order; every row has the
+/// header's number of fields, a field quoted only as sweep_csv quotes it;
+/// runs a whole number >= 1, the other figures numbers (nan allowed); at
+/// least one row. InputError naming the file and the line otherwise.
+SweepTable read_sweep_csv(const std::string& path);
 
 }  // namespace pourpack

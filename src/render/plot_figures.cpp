@@ -139,7 +139,8 @@ PlotKind parse_plot_kind(std::string_view name) {
     if (name == "radius") return PlotKind::Radius;
     if (name == "compaction") return PlotKind::Compaction;
     if (name == "rdf") return PlotKind::Rdf;
-    throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius|compaction|rdf");
+    if (name == "sweep") return PlotKind::Sweep;
+    throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius|voronoi|compaction|rdf|sweep");
 }
 
 Figure coordination_figure(const AnalysisResult& a) {

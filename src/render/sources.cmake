@@ -18,6 +18,7 @@ set(POURPACK_RENDER_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/plot_draw.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plot_compaction.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plot_rdf.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/plot_sweep.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sphere_style.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sphere_camera.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sphere_paint.cpp

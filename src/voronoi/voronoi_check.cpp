@@ -223,7 +223,9 @@ VoronoiCheck check_voronoi_files(const std::string& voronoi_csv, const std::stri
                 cell = i;
                 face_no = 0;
             }
-            if (dim == 2 || k != face_no) faces.push_back({neighbour, {}});
+            // A new face at a new face number, and at the first row of a cell
+            // whatever its number (a file may start a cell at face 0).
+            if (dim == 2 || faces.empty() || k != face_no) faces.push_back({neighbour, {}});
             face_no = k;
             faces.back().vertices.push_back(v);
         }

@@ -37,6 +37,7 @@ set(POURPACK_FUZZERS
   extxyz
   lammps_dump
   shard_files
+  sweep_csv
   taps_csv
   voronoi_files
 )

@@ -13,11 +13,12 @@
 #include "pourpack/distribution.hpp"
 #include "pourpack/ensemble.hpp"
 #include "pourpack/render/figure.hpp"
+#include "pourpack/sweep.hpp"
 #include "pourpack/tapping.hpp"
 
 namespace pourpack::render {
 
-enum class PlotKind { Coordination, Profile, Radius, Compaction, Rdf };
+enum class PlotKind { Coordination, Profile, Radius, Compaction, Rdf, Sweep };
 /// "coordination", "profile", "radius", "compaction", "rdf"; else InputError naming
 /// the value.
 PlotKind parse_plot_kind(std::string_view name);
@@ -67,5 +68,13 @@ Figure compaction_figure(const std::vector<TapRecord>& records);
 /// 2 d (fcc, 3D). InputError when r is empty or r and g differ in length.
 Figure rdf_figure(const std::vector<double>& r, const std::vector<double>& g, double diameter, int dimension,
                   const std::string& title);
+
+/// A metric of a sweep (sweep.csv, read_sweep_csv) against one parameter:
+/// the points' means with their 95 % intervals as error bars, one series per
+/// combination of the other parameters' values. The parameter's values are
+/// the x axis when they are all numbers, else they sit at 1, 2, ... in the
+/// order of the table, named in the axis label. InputError naming `x` or
+/// `metric` when the table has no such parameter or metric.
+Figure sweep_figure(const SweepTable& table, const std::string& x, const std::string& metric);
 
 }  // namespace pourpack::render
