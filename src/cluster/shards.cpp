@@ -1,6 +1,5 @@
 #include "pourpack/shards.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include <utility>
 #include <stdexcept>
 
+#include "io/atomic_file.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/output_folder.hpp"
@@ -23,11 +23,6 @@ using nlohmann::json;
 namespace pourpack {
 
 namespace {
-
-bool whole_number(std::string_view s, std::size_t& v) {
-    const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    return !s.empty() && ec == std::errc() && ptr == s.data() + s.size();
-}
 
 // A text from a file, quoted and escaped for a one-line message.
 std::string quoted_text(const std::string& s) { return json(s).dump(); }
@@ -138,9 +133,12 @@ Shard parse_shard(std::string_view text, std::string_view option) {
     const auto bad = [&](const std::string& why) {
         return InputError(std::string(option) + ": '" + std::string(text) + "' " + why);
     };
-    if (slash == std::string_view::npos || !whole_number(text.substr(0, slash), s.index) ||
-        !whole_number(text.substr(slash + 1), s.count))
+    std::uint64_t index = 0, count = 0;
+    if (slash == std::string_view::npos || !io::detail::parse_uint(text.substr(0, slash), index) ||
+        !io::detail::parse_uint(text.substr(slash + 1), count))
         throw bad("is not I/K (shard I of K, whole numbers, e.g. 2/8)");
+    s.index = static_cast<std::size_t>(index);
+    s.count = static_cast<std::size_t>(count);
     if (s.count < 1) throw bad("has K = 0: K must be >= 1");
     if (s.index < 1 || s.index > s.count) throw bad("has I out of 1..K");
     if (s.count > (std::size_t{1} << 24)) throw bad("has K > 2^24");

@@ -1,11 +1,11 @@
 // The plot of `pourpack plot --what sweep`: one metric of sweep.csv against
 // one parameter, a series per combination of the other parameters.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "io/atomic_file.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/render/plots.hpp"
 
@@ -13,10 +13,7 @@ namespace pourpack::render {
 
 namespace {
 
-bool finite_number(const std::string& text, double& v) {
-    const auto res = std::from_chars(text.data(), text.data() + text.size(), v);
-    return !text.empty() && res.ec == std::errc() && res.ptr == text.data() + text.size() && std::isfinite(v);
-}
+bool finite_number(const std::string& text, double& v) { return io::detail::parse_double(text, v) && std::isfinite(v); }
 
 std::string joined(const std::vector<std::string>& names) {
     std::string s;
