@@ -15,10 +15,11 @@ option(POURPACK_FUZZ "Build the libFuzzer harnesses of every reader (clang++ onl
 # Unity builds (scripts/build turns them on): the files of the program and of
 # the pictures compiled in batches, so CLI11's and nlohmann-json's headers and
 # templates are compiled once a batch instead of once a file (the program's
-# 15 files: 253 s of CPU one by one, 38 s in two batches). The core library
-# is not batched: its files keep private helpers of the same names. Off by
-# default: an edit then recompiles one file, not its batch.
-option(POURPACK_UNITY "Compile the program and the pictures in unity batches (clean builds)" OFF)
+# 15 files: 253 s of CPU one by one, 38 s in two batches), and the core
+# library's (release: 251 s one by one, 161 s in four batches; its private
+# helpers have names of their own, shared ones live in private headers). Off
+# by default: an edit then recompiles one file, not its batch.
+option(POURPACK_UNITY "Compile the library, the program and the pictures in unity batches (clean builds)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(POURPACK_SANITIZE)
@@ -104,6 +105,9 @@ target_sources(pourpack PRIVATE ${POURPACK_PERCOLATION_SOURCES})
 include(src/voronoi/sources.cmake)
 target_sources(pourpack PRIVATE ${POURPACK_VORONOI_SOURCES})
 target_link_libraries(pourpack PRIVATE ${POURPACK_VORONOI_LIBRARIES})
+if(POURPACK_UNITY)
+  set_target_properties(pourpack PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+endif()
 
 # Pictures (cairo) in a library of their own, so the core needs no graphics.
 include(src/render/sources.cmake)

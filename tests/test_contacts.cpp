@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <utility>
 
+#include "geometry/neighbour_grid.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/random.hpp"
 #include "test_support.hpp"
@@ -144,6 +147,162 @@ TEST(ContactGraph, ACellOfManySmallTouchingDiscsIsNoCrowd) {
     std::size_t disc_pairs = 0;
     for (const Edge& e : g.edges()) disc_pairs += e.row < g.discs();
     EXPECT_EQ(disc_pairs, 2u * 20u * 19u);  // the lattice's neighbours
+}
+
+// ---------------------------------------------------------- NeighbourGrid
+
+using detail::NeighbourGrid;
+using PairSet = std::set<std::pair<std::uint32_t, std::uint32_t>>;
+
+struct GridCase {
+    int dim = 2;
+    std::array<NeighbourGrid::Axis, 3> axes{};
+    std::vector<double> c[3];
+    std::size_t size() const { return c[0].size(); }
+    void add(double x, double y, double z = 0.0) {
+        c[0].push_back(x);
+        c[1].push_back(y);
+        c[2].push_back(z);
+    }
+};
+
+// The squared distance written out on its own: std::remainder for the
+// minimum image.
+double plain_distance2(const GridCase& t, std::size_t i, std::size_t j) {
+    double d2 = 0.0;
+    for (int a = 0; a < t.dim; ++a) {
+        double d = t.c[a][i] - t.c[a][j];
+        const double L = t.axes[static_cast<std::size_t>(a)].period;
+        if (L > 0.0) d = std::remainder(d, L);
+        d2 += d * d;
+    }
+    return d2;
+}
+
+// The grid's pairs (i > j) within `cutoff` against every pair's; the cutoff
+// is at most a cell side along every axis.
+void expect_grid_finds_every_pair(const GridCase& t, double cutoff) {
+    NeighbourGrid grid;
+    grid.build(t.dim, t.size(), {t.c[0].data(), t.c[1].data(), t.c[2].data()}, t.axes);
+    PairSet found, expected;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        std::vector<std::uint32_t> near;
+        grid.for_each_near(i, [&](std::uint32_t j) { near.push_back(j); });
+        std::sort(near.begin(), near.end());
+        EXPECT_TRUE(std::adjacent_find(near.begin(), near.end()) == near.end()) << "particle " << i << " met twice";
+        EXPECT_TRUE(std::binary_search(near.begin(), near.end(), static_cast<std::uint32_t>(i)));
+        grid.for_each_earlier(i, [&](std::uint32_t j) {
+            ASSERT_LT(j, i);
+            if (grid.distance2(i, j) <= cutoff * cutoff) found.insert({static_cast<std::uint32_t>(i), j});
+        });
+        for (std::size_t j = 0; j < i; ++j) {
+            const double d2 = grid.distance2(i, j);
+            EXPECT_NEAR(d2, plain_distance2(t, i, j), 1e-9 * (1.0 + d2));
+            if (d2 <= cutoff * cutoff) expected.insert({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)});
+        }
+    }
+    EXPECT_EQ(found, expected);
+    EXPECT_FALSE(expected.empty());
+    std::size_t members = 0;
+    for (std::size_t k = 0; k < grid.cell_count(); ++k) {
+        for (const std::uint32_t i : grid.cell(k)) EXPECT_EQ(grid.cell_of(i), k);
+        members += grid.cell(k).size();
+    }
+    EXPECT_EQ(members, t.size());
+}
+
+NeighbourGrid::Axis open_axis(double origin, double side, std::size_t cells) { return {origin, side, cells, 0.0}; }
+NeighbourGrid::Axis wrapped_axis(double L, std::size_t cells) {
+    return {0.0, L / static_cast<double>(cells), cells, L};
+}
+
+GridCase random_case(std::uint64_t seed, int dim, std::size_t n, const std::array<NeighbourGrid::Axis, 3>& axes) {
+    GridCase t;
+    t.dim = dim;
+    t.axes = axes;
+    SplitMix64 g(seed);
+    for (std::size_t i = 0; i < n; ++i) {
+        double v[3] = {0.0, 0.0, 0.0};
+        for (int a = 0; a < dim; ++a) {
+            const auto& ax = axes[static_cast<std::size_t>(a)];
+            const double span = ax.side * static_cast<double>(ax.cells);
+            // Open axes: some points before the first cell and past the last.
+            v[a] = ax.period > 0.0 ? span * g.uniform() : ax.origin - 0.5 * ax.side + (span + ax.side) * g.uniform();
+        }
+        t.add(v[0], v[1], v[2]);
+    }
+    return t;
+}
+
+TEST(NeighbourGrid, FindsThePairsOfBruteForce2D) {
+    // Open on both axes; the last axis as ContactGraph grows it (origin 0,
+    // cells past the highest point clamp into the last).
+    expect_grid_finds_every_pair(random_case(1, 2, 600, {open_axis(-2.0, 1.0, 12), open_axis(0.0, 1.0, 9), {}}), 1.0);
+    // Periodic along x, cells larger than the cutoff.
+    expect_grid_finds_every_pair(random_case(2, 2, 600, {wrapped_axis(10.0, 7), open_axis(0.0, 1.5, 6), {}}), 1.2);
+    expect_grid_finds_every_pair(random_case(3, 2, 400, {wrapped_axis(10.0, 10), open_axis(0.0, 1.0, 10), {}}), 1.0);
+}
+
+TEST(NeighbourGrid, FindsThePairsOfBruteForce3D) {
+    expect_grid_finds_every_pair(random_case(4, 3, 800, {open_axis(0.0, 1.0, 6), open_axis(1.0, 1.0, 5), open_axis(0.0, 1.0, 7)}),
+                                 1.0);
+    expect_grid_finds_every_pair(
+        random_case(5, 3, 800, {wrapped_axis(6.0, 6), wrapped_axis(5.0, 4), open_axis(0.0, 1.25, 5)}), 1.0);
+}
+
+TEST(NeighbourGrid, PeriodicAxesOfOneTwoAndThreeCells) {
+    for (const std::size_t m : {1u, 2u, 3u}) {
+        SCOPED_TRACE("cells along the periodic axes: " + std::to_string(m));
+        const double L = 3.0 * static_cast<double>(m);  // cells of side 3, exactly as wide as the box when m = 1
+        const double cutoff = std::min(0.5 * L, 3.0);
+        expect_grid_finds_every_pair(random_case(10 + m, 2, 200, {wrapped_axis(L, m), open_axis(0.0, 3.0, 4), {}}),
+                                     cutoff);
+        expect_grid_finds_every_pair(
+            random_case(20 + m, 3, 200, {wrapped_axis(L, m), wrapped_axis(L, m), open_axis(0.0, 3.0, 3)}), cutoff);
+    }
+    // A box exactly one cell wide and open: every particle meets every other.
+    expect_grid_finds_every_pair(random_case(30, 2, 100, {open_axis(0.0, 4.0, 1), open_axis(0.0, 4.0, 1), {}}), 4.0);
+}
+
+TEST(NeighbourGrid, PointsOnCellBoundaries) {
+    // A lattice of spacing 1 on cells of side 1: every point on a cell
+    // boundary, neighbours exactly a cutoff apart (found: distance <= cutoff).
+    // An open axis also has points on its far edge (x = 5 of 5 cells: the
+    // last cell's); a periodic axis has its centres in [0, L), x = 0 and
+    // x = L - 1 neighbours across the boundary.
+    for (const bool periodic : {false, true}) {
+        SCOPED_TRACE(periodic ? "periodic x" : "open x");
+        GridCase t;
+        t.dim = 2;
+        t.axes = {periodic ? wrapped_axis(5.0, 5) : open_axis(0.0, 1.0, 5), open_axis(0.0, 1.0, 4), {}};
+        for (int i = 0; i < (periodic ? 5 : 6); ++i)
+            for (int j = 0; j <= 4; ++j) t.add(i, j);
+        expect_grid_finds_every_pair(t, 1.0);
+        GridCase t3;
+        t3.dim = 3;
+        t3.axes = {periodic ? wrapped_axis(4.0, 4) : open_axis(0.0, 1.0, 4), periodic ? wrapped_axis(3.0, 3) : open_axis(0.0, 1.0, 3),
+                   open_axis(0.0, 1.0, 3)};
+        for (int i = 0; i < (periodic ? 4 : 5); ++i)
+            for (int j = 0; j < (periodic ? 3 : 4); ++j)
+                for (int k = 0; k <= 3; ++k) t3.add(i, j, k);
+        expect_grid_finds_every_pair(t3, 1.0);
+    }
+}
+
+TEST(NeighbourGrid, EmptyAndReused) {
+    NeighbourGrid grid;
+    const double none = 0.0;
+    grid.build(2, 0, {&none, &none, &none}, {open_axis(0.0, 1.0, 3), open_axis(0.0, 1.0, 3), {}});
+    EXPECT_EQ(grid.cell_count(), 9u);
+    for (std::size_t k = 0; k < grid.cell_count(); ++k) EXPECT_TRUE(grid.cell(k).empty());
+    const std::vector<double> x{0.5, 2.5}, y{0.5, 0.5};
+    grid.build(2, 2, {x.data(), y.data(), nullptr}, {open_axis(0.0, 1.0, 3), open_axis(0.0, 1.0, 1), {}});
+    EXPECT_EQ(grid.cell_count(), 3u);
+    EXPECT_EQ(grid.cell(0).size(), 1u);
+    EXPECT_EQ(grid.cell(2).size(), 1u);
+    std::size_t met = 0;
+    grid.for_each_near(0, [&](std::uint32_t) { ++met; });
+    EXPECT_EQ(met, 1u);  // particle 1 is two cells away
 }
 
 }  // namespace

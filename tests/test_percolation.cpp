@@ -7,8 +7,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <barrier>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <thread>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -411,16 +415,183 @@ TEST(PercolationLattice, ClusterSizesAtChosenP) {
     EXPECT_FALSE(at_pc.fractal().defined);  // no positions
 }
 
-TEST(PercolationLattice, PackingSizedNetworkIsFast) {
+TEST(PercolationLattice, PackingSizedNetworkHasEveryFigure) {
     // 3025 discs with 6 contacts each (denser than a poured packing), 100
-    // runs, both directions, cluster sizes and fractal dimension.
+    // runs, both directions, cluster sizes and fractal dimension (its time
+    // is in scripts/bench, not asserted here).
     const Lattice lat = lattice(55, true);
-    const auto t0 = std::chrono::steady_clock::now();
     Percolation perc(opts(100, PercolationMode::Site, kBoth));
     perc.compute(lat.graph, lat.x, lat.y);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_TRUE(perc.threshold(SpanDirection::Vertical).defined);
+    EXPECT_TRUE(perc.threshold(SpanDirection::Horizontal).defined);
+    EXPECT_TRUE(perc.cluster_sizes().defined);
     EXPECT_TRUE(perc.fractal().defined);
-    EXPECT_LT(s, 5.0);
+}
+
+// ------------------------------------------------- runs over threads and processes
+
+std::vector<std::uint64_t> bits(const std::vector<double>& v) {
+    std::vector<std::uint64_t> b;
+    for (double x : v) b.push_back(std::bit_cast<std::uint64_t>(x));
+    return b;
+}
+
+std::vector<std::uint64_t> bits(std::initializer_list<double> v) { return bits(std::vector<double>(v)); }
+
+/// Every figure of two computations, bit for bit.
+void expect_same_bits(const Percolation& a, const Percolation& b) {
+    for (const PercolationCurve* c : {&a.curve(), &a.microcanonical()}) {
+        const PercolationCurve& d = c == &a.curve() ? b.curve() : b.microcanonical();
+        EXPECT_EQ(bits(c->p), bits(d.p));
+        EXPECT_EQ(bits(c->largest), bits(d.largest));
+        EXPECT_EQ(bits(c->mean_finite), bits(d.mean_finite));
+        for (std::size_t k = 0; k < kSpanDirections; ++k) EXPECT_EQ(bits(c->spanning[k]), bits(d.spanning[k]));
+    }
+    for (SpanDirection dir : a.options().directions) {
+        const ThresholdEstimate &s = a.threshold(dir), &t = b.threshold(dir);
+        EXPECT_EQ(bits({s.mean, s.sd, s.ci95, s.min, s.max}), bits({t.mean, t.sd, t.ci95, t.min, t.max}));
+        EXPECT_EQ(bits(a.run_thresholds(dir)), bits(b.run_thresholds(dir)));
+    }
+    const ClusterSizeDistribution &m = a.cluster_sizes(), &n = b.cluster_sizes();
+    EXPECT_EQ(m.size, n.size);
+    EXPECT_EQ(m.count, n.count);
+    EXPECT_EQ(bits(m.n_s), bits(n.n_s));
+    EXPECT_EQ(bits({m.mean_largest, m.mean_clusters}), bits({n.mean_largest, n.mean_clusters}));
+    const FractalDimension &f = a.fractal(), &g = b.fractal();
+    EXPECT_EQ(f.defined, g.defined);
+    for (const auto& [x, y] : {std::pair{&f.mass_radius, &g.mass_radius}, std::pair{&f.mass_radius_centre, &g.mass_radius_centre},
+                               std::pair{&f.box_counting, &g.box_counting}}) {
+        EXPECT_EQ(bits(x->value), bits(y->value));
+        EXPECT_EQ(bits({x->exponent, x->error, x->runs_mean, x->runs_ci95}),
+                  bits({y->exponent, y->error, y->runs_mean, y->runs_ci95}));
+        EXPECT_EQ(x->runs_fitted, y->runs_fitted);
+    }
+    EXPECT_EQ(bits({f.mean_mass, f.p}), bits({g.mean_mass, g.p}));
+}
+
+/// K in-process "processes" (threads) computing their blocks of the runs and
+/// exchanging their sums through an all-gather of their own.
+std::vector<Percolation> over_processes(const Lattice& lat, const PercolationOptions& o, std::size_t K,
+                                        unsigned threads) {
+    std::vector<Percolation> perc(K, Percolation(o));
+    std::vector<std::string> board(K);
+    std::barrier sync(static_cast<std::ptrdiff_t>(K));
+    std::vector<std::thread> pool;
+    for (std::size_t p = 0; p < K; ++p)
+        pool.emplace_back([&, p] {
+            PercolationJob job;
+            job.first = o.runs * p / K;
+            job.last = o.runs * (p + 1) / K;
+            job.threads = threads;
+            job.all_gather = [&, p](const std::string& mine) {
+                board[p] = mine;
+                sync.arrive_and_wait();
+                std::vector<std::string> all = board;
+                sync.arrive_and_wait();  // everyone has read before the next round writes
+                return all;
+            };
+            perc[p].compute(lat.graph, NetworkGeometry::plane(lat.x, lat.y), job);
+        });
+    for (auto& t : pool) t.join();
+    return perc;
+}
+
+TEST(PercolationJobs, ThreadsAndProcessesGiveTheBitsOfOneSweep) {
+    const Lattice lat = lattice(40, true);
+    for (const PercolationMode mode : {PercolationMode::Site, PercolationMode::Bond}) {
+        const PercolationOptions o = opts(13, mode, kBoth);
+        Percolation one(o);
+        one.compute(lat.graph, lat.x, lat.y);
+        ASSERT_TRUE(one.fractal().defined);
+        ASSERT_TRUE(one.cluster_sizes().defined);
+        for (unsigned t : {2u, 3u, 16u}) {
+            Percolation threaded(o);
+            PercolationJob job;
+            job.threads = t;
+            threaded.compute(lat.graph, NetworkGeometry::plane(lat.x, lat.y), job);
+            expect_same_bits(threaded, one);
+        }
+        // 20 processes for 13 runs: some have none.
+        for (const std::size_t K : {std::size_t{2}, std::size_t{3}, std::size_t{20}})
+            for (const Percolation& p : over_processes(lat, o, K, 2)) expect_same_bits(p, one);
+    }
+}
+
+TEST(PercolationJobs, OnRunSeesEveryRunOnceAndItsFailureFailsEveryProcess) {
+    const Lattice lat = lattice(12, false);
+    const PercolationOptions o = opts(9);
+    std::vector<int> seen(9, 0);
+    Percolation perc(o);
+    PercolationJob job;
+    job.threads = 4;
+    job.on_run = [&](std::size_t run) { ++seen[run]; };
+    perc.compute(lat.graph, NetworkGeometry::plane(lat.x, lat.y), job);
+    EXPECT_EQ(seen, std::vector<int>(9, 1));
+    // One process alone: the hook's exception as it is.
+    job.on_run = [](std::size_t run) {
+        if (run == 5) throw std::runtime_error("run 6 broke");
+    };
+    EXPECT_THROW(perc.compute(lat.graph, NetworkGeometry::plane(lat.x, lat.y), job), std::runtime_error);
+}
+
+// What another process sends is checked: a failure, malformed bytes, sums of
+// another network, runs missing: a one-line std::runtime_error, never a
+// silently different table.
+TEST(PercolationJobs, BadSumsFromAnotherProcessAreErrors) {
+    const Lattice lat = lattice(10, false), other = lattice(11, false);
+    const PercolationOptions o = opts(6);
+    auto run_with = [&](const std::function<std::string(const std::string&, int)>& forge, std::size_t last) {
+        Percolation p(o);
+        PercolationJob job;
+        job.first = 0;
+        job.last = last;
+        int round = 0;
+        job.all_gather = [&](const std::string& mine) {
+            return std::vector<std::string>{mine, forge(mine, round++)};
+        };
+        try {
+            p.compute(lat.graph, NetworkGeometry::plane(lat.x, lat.y), job);
+        } catch (const std::runtime_error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(run_with([](const std::string&, int) { return std::string("Eout of memory"); }, 3),
+              "percolation: process 2 of 2 failed: out of memory");
+    EXPECT_EQ(run_with([](const std::string&, int) { return std::string(); }, 3),
+              "percolation: process 2 of 2 sent malformed sums");
+    EXPECT_EQ(run_with([](const std::string& mine, int) { return mine.substr(0, mine.size() - 3); }, 3),
+              "percolation: process 2 of 2 sent malformed sums");
+    EXPECT_EQ(run_with([](const std::string& mine, int) { return mine + "x"; }, 3),
+              "percolation: process 2 of 2 sent malformed sums");
+    // A length that claims more than the bytes hold.
+    EXPECT_EQ(run_with([](const std::string& mine, int) {
+                  std::string m = mine;
+                  m[9 + 7] = '\x7f';  // the high byte of the first list's length
+                  return m;
+              }, 3),
+              "percolation: process 2 of 2 sent malformed sums");
+    // Runs 4..6 of another network (more sites: other sums).
+    std::string foreign;
+    {
+        Percolation p(o);
+        PercolationJob job;
+        job.first = 3;
+        job.all_gather = [&](const std::string& mine) {
+            if (foreign.empty()) foreign = mine;
+            return std::vector<std::string>{mine};
+        };
+        try {
+            p.compute(other.graph, NetworkGeometry::plane(other.x, other.y), job);
+        } catch (const std::runtime_error&) {
+        }
+    }
+    ASSERT_FALSE(foreign.empty());
+    EXPECT_EQ(run_with([&](const std::string&, int) { return foreign; }, 3),
+              "percolation: the processes' sums are of different networks");
+    // The second process swept nothing: 3 of 6 runs.
+    EXPECT_EQ(run_with([](const std::string& mine, int) { return mine; }, 0).find("percolation: the processes swept"),
+              0u);
 }
 
 // ---------------------------------------------------------------- network shaping

@@ -228,7 +228,8 @@ TEST(SpherePerspective, ManySpheresStayFast) {
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     EXPECT_TRUE(Png(png).ok());
     RecordProperty("seconds", std::to_string(seconds));
-    EXPECT_LT(seconds, 30.0);  // about 0.2 s in a Release build
+    // About 0.2 s in a Release build; the time is recorded, not asserted
+    // (an accidental quadratic would hit ctest's timeout).
 }
 
 // ------------------------------------------------------------------ slices

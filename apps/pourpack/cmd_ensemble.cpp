@@ -69,14 +69,12 @@ std::string task_range(const std::vector<std::size_t>& tasks) {
            std::to_string(tasks.size()) + ")";
 }
 
-// Test hook (tests/test_shards.cpp, test_mpi.cpp): POURPACK_FAIL_TASK=N makes
-// task N (1-based) fail, as a crashed run would.
-std::size_t failing_task() {
+}  // namespace
+
+std::size_t injected_failure() {
     const char* v = std::getenv("POURPACK_FAIL_TASK");
     return v && *v ? static_cast<std::size_t>(std::strtoull(v, nullptr, 10)) : 0;
 }
-
-}  // namespace
 
 StudyRunner::StudyRunner(const std::string& shard, bool mpi, bool verbose) : verbose_(verbose) {
     if (!shard.empty()) {
@@ -102,9 +100,13 @@ bool StudyRunner::check(const std::function<void()>& f) {
 void StudyRunner::open(const std::string& out) {
     out_ = out;
     if (shard_) return;
+    prepare([&] { folder_.emplace(out); });
+}
+
+void StudyRunner::prepare(const std::function<void()>& work) {
     std::exception_ptr failure;
     if (writer()) try {
-            folder_.emplace(out);
+            work();
         } catch (...) {
             failure = std::current_exception();
         }
@@ -120,7 +122,7 @@ std::optional<std::vector<RunRecord>> StudyRunner::run(const std::vector<Ensembl
                                                        const std::string& study, const std::string& key) {
     if (status_ != 0) return std::nullopt;
     const std::size_t tasks = points.size() * points.front().runs;
-    const std::size_t fail = failing_task();
+    const std::size_t fail = injected_failure();
     auto done = [fail](std::size_t task, const RunRecord&) {
         if (task + 1 == fail) throw std::runtime_error("task " + std::to_string(fail) + " failed (POURPACK_FAIL_TASK)");
     };

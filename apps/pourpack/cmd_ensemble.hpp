@@ -26,6 +26,11 @@ void print_ensemble_line(const Ensemble& e, const std::string& out);
 /// The study key of an ensemble (shards.hpp): its generate options and runs.
 std::string ensemble_key(const GenerateOptions& generate, std::size_t runs);
 
+/// Test hook (tests/test_shards.cpp, test_mpi.cpp): POURPACK_FAIL_TASK=N
+/// makes task (or percolation run) N, 1-based, fail as a crashed run would;
+/// 0 when unset.
+std::size_t injected_failure();
+
 /// How a study's tasks run: --shard I/K, --mpi, or neither (one process).
 class StudyRunner {
 public:
@@ -39,9 +44,15 @@ public:
     /// --mpi, a bad `out` stops every rank before any runs (status() 2 on the
     /// others, the InputError on rank 0).
     void open(const std::string& out);
+    /// Runs `work` (checks and folders of the results) on the writer; with
+    /// --mpi, its failure stops every rank before any runs (status() 2 on
+    /// the others, the exception on rank 0).
+    void prepare(const std::function<void()>& work);
     /// True when this process writes the study's results.
     bool writer() const noexcept { return !shard_ && (!job_ || job_->rank() == 0); }
     bool sharded() const noexcept { return shard_.has_value(); }
+    /// The MPI job with --mpi, else null.
+    const MpiJob* job() const noexcept { return job_ ? &*job_ : nullptr; }
     /// The results folder (writer() only).
     OutputFolder& folder() { return *folder_; }
     /// Runs the study's tasks (points x runs, shards.hpp): all of them here,

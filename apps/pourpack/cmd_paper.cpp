@@ -12,10 +12,12 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "analysis_json.hpp"
+#include "cmd_ensemble.hpp"
 #include "commands.hpp"
 #include "output_folder.hpp"
 #include "text_format.hpp"
@@ -76,12 +78,24 @@ void add_paper_options(CLI::App& cmd, PaperArgs& a) {
     cmd.add_option("--report", a.report, "the Markdown report elsewhere (default OUT/paper-reproduction.md)");
     cmd.add_option("--doc", a.report, "the old name of --report")->group("");
     cmd.add_flag("--quiet", a.quiet, "no progress");
+    cmd.add_flag("--mpi", a.mpi,
+                 "spread each case's runs over the ranks of an MPI job (mpirun -n K pourpack paper --mpi ...); the "
+                 "same files as one process");
+    cmd.add_flag("--verbose", a.verbose, "with --mpi: one line per rank and case on stderr");
 }
 
 int run_paper(const PaperArgs& a) {
-    if (a.runs < 2) throw InputError("--runs must be >= 2, got " + std::to_string(a.runs));
-    const unsigned threads = checked_threads(a.threads);
-    const std::uint64_t seed = parse_unsigned(a.seed, "--seed");
+    // With --mpi every rank checks the options alike (rank 0 reports) and
+    // the runs of each case are spread over the ranks; rank 0 writes.
+    StudyRunner runner("", a.mpi, a.verbose);
+    unsigned threads = 1;
+    std::uint64_t seed = 1;
+    if (!runner.check([&] {
+            if (a.runs < 2) throw InputError("--runs must be >= 2, got " + std::to_string(a.runs));
+            threads = checked_threads(a.threads);
+            seed = parse_unsigned(a.seed, "--seed");
+        }))
+        return runner.status();
     const double nan = std::nan("");
     const std::vector<PaperCase> cases{
         {"mono", "monodisperse R = 7", "--radius 7", RadiusDistribution::mono(7), 1358, 0.798, 3.96, 2, 6},
@@ -93,36 +107,42 @@ int run_paper(const PaperArgs& a) {
     // Every output path, checked (and its folders created) before any work:
     // a bad one is one line naming it, and nothing is left behind.
     namespace fs = std::filesystem;
-    OutputFolder top(a.out);
+    std::optional<OutputFolder> top;
     std::vector<std::unique_ptr<OutputFolder>> case_folders;
-    for (const PaperCase& c : cases) {
-        const fs::path dir = fs::path(a.out) / c.key;
-        case_folders.push_back(std::make_unique<OutputFolder>(dir.string()));
-        // (Asked of the folder just before each is written: ensemble.json,
-        // the completion mark, last.)
-        check_output_file(dir / "runs.csv", "--out");
-        check_output_file(dir / "ensemble.json", "--out");
-    }
     const fs::path report = a.report.empty() ? fs::path(a.out) / "paper-reproduction.md" : fs::path(a.report);
-    if (report.filename().empty() || report.filename() == "." || report.filename() == "..")
-        throw InputError("--report: '" + report.string() + "' is not a file name");
-    check_output_file(report, "--report");
-    const fs::path report_dir = report.has_parent_path() ? report.parent_path() : fs::path(".");
-    const std::unique_ptr<OutputFolder> report_home = report_folder(report, report_dir);
-    {
-        // An existing read-only report: the rename would replace it anyway,
-        // but a user who protected it does not expect that.
-        std::error_code ec;
-        if (fs::exists(report, ec) && access(report.c_str(), W_OK) != 0)
-            throw InputError("--report: cannot write '" + report.string() + "': " + std::strerror(errno));
-    }
-    // Where the runs are, as the report should say it: next to the report, or
-    // in the --out folder (a temporary one when scripts/make-paper-doc runs).
-    std::error_code same_ec;
-    const bool beside = fs::equivalent(report_dir, fs::path(a.out), same_ec);
+    std::unique_ptr<OutputFolder> report_home;
+    bool beside = false;
+    runner.prepare([&] {
+        top.emplace(a.out);
+        for (const PaperCase& c : cases) {
+            const fs::path dir = fs::path(a.out) / c.key;
+            case_folders.push_back(std::make_unique<OutputFolder>(dir.string()));
+            // (Asked of the folder just before each is written: ensemble.json,
+            // the completion mark, last.)
+            check_output_file(dir / "runs.csv", "--out");
+            check_output_file(dir / "ensemble.json", "--out");
+        }
+        if (report.filename().empty() || report.filename() == "." || report.filename() == "..")
+            throw InputError("--report: '" + report.string() + "' is not a file name");
+        check_output_file(report, "--report");
+        const fs::path report_dir = report.has_parent_path() ? report.parent_path() : fs::path(".");
+        report_home = report_folder(report, report_dir);
+        {
+            // An existing read-only report: the rename would replace it anyway,
+            // but a user who protected it does not expect that.
+            std::error_code ec;
+            if (fs::exists(report, ec) && access(report.c_str(), W_OK) != 0)
+                throw InputError("--report: cannot write '" + report.string() + "': " + std::strerror(errno));
+        }
+        // Where the runs are, as the report should say it: next to the report, or
+        // in the --out folder (a temporary one when scripts/make-paper-doc runs).
+        std::error_code same_ec;
+        beside = fs::equivalent(report_dir, fs::path(a.out), same_ec);
+    });
+    if (runner.status() != 0) return runner.status();
 
     std::vector<Ensemble> results;
-    Progress progress(!a.quiet);
+    Progress progress(!a.quiet && !a.mpi);
     for (std::size_t ci = 0; ci < cases.size(); ++ci) {
         const PaperCase& c = cases[ci];
         EnsembleOptions o;
@@ -134,13 +154,20 @@ int run_paper(const PaperArgs& a) {
         const std::string label = std::string("pourpack paper: ") + c.key;
         o.progress = [&](std::size_t k, std::size_t n) { progress.bar(k, n, label.c_str()); };
         Ensemble e(o);
-        e.compute();
+        if (a.mpi) {
+            const std::optional<std::vector<RunRecord>> records = runner.run({o}, "paper", c.key);
+            if (!records) continue;  // not rank 0
+            e.adopt(*records);
+        } else {
+            e.compute();
+        }
         progress.done();
         OutputFolder& folder = *case_folders[ci];
         io::write_text_file(folder.file("runs.csv"), runs_csv(e));
         io::write_text_file(folder.file("ensemble.json"), ensemble_json(e).dump(2) + "\n");
         results.push_back(std::move(e));
     }
+    if (!runner.writer()) return 0;
 
     std::string md = "# The paper's results, reproduced\n\n";
     md += format("Generated by `pourpack paper --runs %lld --seed %s` (pourpack %s): %lld structures of each case in a "
@@ -231,7 +258,7 @@ int run_paper(const PaperArgs& a) {
         md += "\nThe runs behind these numbers are written by `pourpack paper --out DIR` into `DIR/<case>/` "
               "(`runs.csv`, `ensemble.json`; the cases are `mono`, `poly` and `bidisperse`).\n";
     io::write_text_file(report.string(), md);
-    top.keep();
+    top->keep();
     for (auto& f : case_folders) f->keep();
     report_home->keep();
     if (!a.quiet) std::printf("%s", md.c_str());

@@ -1,5 +1,7 @@
 #include "cmd_percolate.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -7,8 +9,11 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <stdexcept>
 #include <vector>
 
+#include "cmd_ensemble.hpp"
+#include "commands.hpp"
 #include "options.hpp"
 #include "output_folder.hpp"
 #include "pourpack/contacts.hpp"
@@ -53,6 +58,11 @@ void add_percolate_options(CLI::App& cmd, PercolateArgs& a) {
     cmd.add_option("--particles", a.particles, "particles.csv with the positions of a bare .mtx input");
     cmd.add_option("--out", a.out, "output folder (default: the input's folder)");
     cmd.add_flag("--json", a.json, "print percolation.json on stdout instead of the table");
+    cmd.add_option("--threads", a.threads, "worker threads (default 1); results do not depend on it");
+    cmd.add_flag("--mpi", a.mpi,
+                 "spread the runs over the ranks of an MPI job (mpirun -n K pourpack percolate --mpi ...); the same "
+                 "files as one process");
+    cmd.add_flag("--verbose", a.verbose, "with --mpi: one line per rank on stderr");
 }
 
 namespace {
@@ -149,33 +159,89 @@ std::string fmt(const char* format, double v) {
 }  // namespace
 
 int run_percolate(const PercolateArgs& a) {
-    // Every option first, so bad input leaves nothing behind.
-    PercolateOptions texts;
-    texts.mode = a.bond ? "bond" : "site";
-    texts.runs = a.runs;
-    texts.seed = a.seed;
-    texts.direction = a.direction;
-    texts.top_zone = a.top_zone;
-    texts.conducting = a.conducting;
-    texts.at = a.at;
-    texts.points = a.points;
-    PercolateSettings settings = check_percolate_options(texts);
+    // Every option first, so bad input leaves nothing behind; with --mpi
+    // every rank checks them alike and rank 0 alone reports.
+    StudyRunner runner("", a.mpi, a.verbose);
+    PercolateSettings settings;
+    std::optional<Input> loaded;
+    unsigned threads = 1;
+    if (!runner.check([&] {
+            PercolateOptions texts;
+            texts.mode = a.bond ? "bond" : "site";
+            texts.runs = a.runs;
+            texts.seed = a.seed;
+            texts.direction = a.direction;
+            texts.top_zone = a.top_zone;
+            texts.conducting = a.conducting;
+            texts.at = a.at;
+            texts.points = a.points;
+            settings = check_percolate_options(texts);
+            threads = checked_threads(a.threads);
+            loaded.emplace(load_input(a));
+            settings.percolation.directions = resolve_directions(settings.directions, loaded->graph.dimension(), a.input);
+            if (settings.top_zone > 0.0 && !loaded->packing)
+                throw InputError("--top-zone: '" + a.top_zone + "' needs disc positions, and '" + a.input +
+                                 "' has no particles.csv (give --particles FILE)");
+            if (settings.conducting && !loaded->packing)
+                throw InputError("--conducting: '" + a.conducting + "' needs the radii, and '" + a.input +
+                                 "' has no particles.csv (give --particles FILE)");
+        }))
+        return runner.status();
+    const Input& in = *loaded;
     const double zone = settings.top_zone;
-
-    const Input in = load_input(a);
     const int dim = in.graph.dimension();
-    settings.percolation.directions = resolve_directions(settings.directions, dim, a.input);
     const PercolationOptions& options = settings.percolation;
-    if (zone > 0.0 && !in.packing)
-        throw InputError("--top-zone: '" + a.top_zone + "' needs disc positions, and '" + a.input +
-                         "' has no particles.csv (give --particles FILE)");
-    if (settings.conducting && !in.packing)
-        throw InputError("--conducting: '" + a.conducting + "' needs the radii, and '" + a.input +
-                         "' has no particles.csv (give --particles FILE)");
+    const std::string out_dir = a.out.empty() ? in.folder.string() : a.out;
+    runner.open(out_dir);
+    if (runner.status() != 0) return runner.status();
+
+    // The runs of this process: all of them, or this rank's block.
+    PercolationJob job;
+    job.threads = threads;
+    const MpiJob* mpi = runner.job();
+    if (mpi) {
+        const std::vector<std::size_t> mine =
+            shard_tasks(options.runs, Shard{static_cast<std::size_t>(mpi->rank()) + 1, static_cast<std::size_t>(mpi->size())});
+        job.first = mine.empty() ? 0 : mine.front();
+        job.last = mine.empty() ? 0 : mine.back() + 1;
+        job.all_gather = [mpi](const std::string& bytes) { return mpi->all_gather(bytes); };
+    }
+    const std::size_t mine_total = std::min(job.last, options.runs) - std::min(job.first, options.runs);
+    Progress progress(!a.json && !a.mpi);
+    std::size_t swept = 0;
+    const std::size_t fail = injected_failure();
+    job.on_run = [&](std::size_t run) {
+        if (run + 1 == fail) throw std::runtime_error("run " + std::to_string(fail) + " failed (POURPACK_FAIL_TASK)");
+        progress.bar(swept++, mine_total, "pourpack percolate");
+    };
 
     const auto t0 = std::chrono::steady_clock::now();
-    const PercolationRun run = run_percolation(in.graph, in.packing ? &*in.packing : nullptr, in.rmax, settings);
+    std::optional<PercolationRun> computed;
+    try {
+        computed.emplace(run_percolation(in.graph, in.packing ? &*in.packing : nullptr, in.rmax, settings, job));
+    } catch (const InputError&) {
+        // Bad input, and a failed process, fail every rank alike
+        // (newman_ziff.hpp): rank 0 says so.
+        if (!runner.writer()) return 2;
+        throw;
+    } catch (const std::runtime_error&) {
+        if (!runner.writer()) return 1;
+        throw;
+    }
+    const PercolationRun& run = *computed;
     const double compute_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    progress.done();
+    if (mpi && a.verbose) {
+        char host[256] = "?";
+        gethostname(host, sizeof host - 1);
+        const std::string runs = mine_total == 0 ? "no runs"
+                                                 : "runs " + std::to_string(job.first + 1) + ".." +
+                                                       std::to_string(std::min(job.last, options.runs)) + " (" +
+                                                       std::to_string(mine_total) + ")";
+        std::fprintf(stderr, "pourpack: rank %d of %d on %s: %s in %.3f s\n", mpi->rank(), mpi->size(), host,
+                     runs.c_str(), compute_s);
+    }
+    if (!runner.writer()) return 0;
     const Percolation& perc = run.percolation;
     const std::optional<Conduction>& cond = run.conduction;
     const std::optional<RadiusCondition>& condition = run.condition;
@@ -192,8 +258,7 @@ int run_percolate(const PercolateArgs& a) {
     j["timings"] = {{"compute_s", compute_s}};
     j["files"] = {"percolation.csv", "percolation.json"};
 
-    const std::string out_dir = a.out.empty() ? in.folder.string() : a.out;
-    OutputFolder folder(out_dir);
+    OutputFolder& folder = runner.folder();
     io::write_text_file(folder.file("percolation.csv"), curve_csv(perc));
     const std::string text = j.dump(2) + "\n";
     io::write_text_file(folder.file("percolation.json"), text);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <string>
 
 #include "packing_input.hpp"
@@ -25,6 +26,9 @@ struct PercolateArgs {
     std::string particles;        // positions for a bare .mtx
     std::string out;              // output folder; empty: the input's folder
     bool json = false;            // JSON on stdout instead of the table
+    std::int64_t threads = 1;     // worker threads; results do not depend on them
+    bool mpi = false;             // the runs spread over the ranks of an MPI job
+    bool verbose = false;         // with --mpi: one line per rank on stderr
 };
 
 void add_percolate_options(CLI::App& cmd, PercolateArgs& args);

@@ -66,6 +66,8 @@ struct PaperArgs {
     std::string out = "paper";
     std::string report;  // the Markdown report; empty: OUT/paper-reproduction.md
     bool quiet = false;
+    bool mpi = false;     // each case's runs over the ranks of an MPI job
+    bool verbose = false;  // with --mpi: one line per rank and case
 };
 void add_paper_options(CLI::App& cmd, PaperArgs& args);
 int run_paper(const PaperArgs& args);

@@ -36,6 +36,8 @@ public:
     /// Every rank's text, gathered on rank 0 in rank order; the other ranks
     /// get an empty vector. Collective.
     std::vector<std::string> gather(const std::string& mine) const;
+    /// Every rank's text, in rank order, on every rank. Collective.
+    std::vector<std::string> all_gather(const std::string& mine) const;
     /// True on every rank when `ok` is true on every rank. Collective.
     bool all(bool ok) const;
 

@@ -64,8 +64,9 @@ struct PercolationRun {
 /// must be no top zone and no conducting condition) gives the positions;
 /// `rmax` the unit of the top zone (the run's Rmax; when not > 0, the
 /// packing's largest radius).
+/// `job` spreads the runs (threads, processes; newman_ziff.hpp).
 PercolationRun run_percolation(const ContactGraph& graph, const Packing* packing, double rmax,
-                               const PercolateSettings& settings);
+                               const PercolateSettings& settings, const PercolationJob& job = {});
 
 /// percolation.json, as JSON text (one compact object, keys sorted), without
 /// what only the command line knows: version, input, input_kind, timings,

@@ -7,7 +7,7 @@
 namespace pourpack {
 
 PercolationRun run_percolation(const ContactGraph& input, const Packing* packing, double rmax,
-                               const PercolateSettings& s) {
+                               const PercolateSettings& s, const PercolationJob& job) {
     PercolationRun run(s.percolation);
     run.discs = input.discs();
     run.dimension = input.dimension();
@@ -37,7 +37,7 @@ PercolationRun run_percolation(const ContactGraph& input, const Packing* packing
     else if (packing) geometry = NetworkGeometry::of(*packing);
     run.periodic = geometry.periodic();
     run.edges = graph.edges().size();
-    run.percolation.compute(graph, geometry);
+    run.percolation.compute(graph, geometry, job);
     return run;
 }
 

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <string>
 
+#include "geometry/neighbour_grid.hpp"
 #include "io/atomic_file.hpp"
 #include "io/number_text.hpp"
 #include "pourpack/coordination.hpp"
@@ -18,12 +19,13 @@
 
 namespace pourpack {
 
+// (Named for the file: a unity build batches it with others' helpers.)
 namespace {
 
-std::string num(double v) { return pourpack::detail::shortest_text(v); }
+std::string rdf_text(double v) { return pourpack::detail::shortest_text(v); }
 
 // The measure of a ball of radius r: pi r^2 (2D), 4/3 pi r^3 (3D).
-double ball(double r, int dim) noexcept {
+double rdf_ball(double r, int dim) noexcept {
     return dim == 3 ? 4.0 / 3.0 * std::numbers::pi * r * r * r : std::numbers::pi * r * r;
 }
 
@@ -31,11 +33,11 @@ double ball(double r, int dim) noexcept {
 
 RadialDistribution::RadialDistribution(RdfOptions options) : options_(options) {
     if (!std::isfinite(options_.r_max) || options_.r_max < 0.0)
-        throw InputError("rdf: r_max must be a finite number >= 0 (0: 5 Rmax), got " + num(options_.r_max));
+        throw InputError("rdf: r_max must be a finite number >= 0 (0: 5 Rmax), got " + rdf_text(options_.r_max));
     if (!std::isfinite(options_.bin) || options_.bin < 0.0)
-        throw InputError("rdf: bin must be a finite number >= 0 (0: 6 Rmin / 121), got " + num(options_.bin));
+        throw InputError("rdf: bin must be a finite number >= 0 (0: 6 Rmin / 121), got " + rdf_text(options_.bin));
     if (!std::isfinite(options_.zone) || options_.zone < 0.0)
-        throw InputError("rdf: zone must be a finite number >= 0, got " + num(options_.zone));
+        throw InputError("rdf: zone must be a finite number >= 0, got " + rdf_text(options_.zone));
 }
 
 void RadialDistribution::compute(const Packing& p) {
@@ -51,12 +53,12 @@ void RadialDistribution::compute(const Packing& p) {
     if (!(bin_ > 0.0)) throw InputError("rdf: the bin width is 0 (particles of radius 0?)");
     const double bins_real = std::ceil(r_max_ / bin_);
     if (!(bins_real <= 1e7))
-        throw InputError("rdf: " + num(r_max_) + " / " + num(bin_) + " gives more than 10^7 bins");
+        throw InputError("rdf: " + rdf_text(r_max_) + " / " + rdf_text(bin_) + " gives more than 10^7 bins");
     const auto bins = static_cast<std::size_t>(bins_real);
     for (int a = 0; a < up; ++a)
         if (p.box.wraps(a) && r_max_ > 0.5 * p.box.extent(a))
-            throw InputError("rdf: r_max " + num(r_max_) + " is more than half the periodic side " +
-                             num(p.box.extent(a)));
+            throw InputError("rdf: r_max " + rdf_text(r_max_) + " is more than half the periodic side " +
+                             rdf_text(p.box.extent(a)));
 
     // The centre window: a band from the floor, the side walls and the top surface.
     band_ = std::max(options_.zone * rmax, r_max_);
@@ -83,78 +85,33 @@ void RadialDistribution::compute(const Packing& p) {
     density_ = window > 0.0 ? static_cast<double>(centres_) / window : 0.0;
 
     // The cell grid over the centres' extent, cells of side >= r_max.
-    std::array<double, 3> origin{}, side{};
-    std::array<std::size_t, 3> cells{1, 1, 1};
+    std::array<detail::NeighbourGrid::Axis, 3> axes{};
     for (int a = 0; a < dim; ++a) {
         const std::vector<double>& c = p.coord(a);
         const auto [mn, mx] = std::minmax_element(c.begin(), c.end());
-        origin[a] = p.box.wraps(a) ? 0.0 : *mn;
+        detail::NeighbourGrid::Axis& ax = axes[a];
+        ax.origin = p.box.wraps(a) ? 0.0 : *mn;
         const double extent = p.box.wraps(a) ? p.box.extent(a) : *mx - *mn;
-        // At most 2^20 cells per axis and 2^24 in all keep the grid small.
+        // At most 4096 cells per axis in 2D, 256 in 3D (2^24 in all) keep the grid small.
         const double k = std::floor(extent / r_max_);
-        cells[a] = static_cast<std::size_t>(std::clamp(k, 1.0, dim == 3 ? 256.0 : 4096.0));
-        side[a] = extent > 0.0 ? extent / static_cast<double>(cells[a]) : 1.0;
+        ax.cells = static_cast<std::size_t>(std::clamp(k, 1.0, dim == 3 ? 256.0 : 4096.0));
+        ax.side = extent > 0.0 ? extent / static_cast<double>(ax.cells) : 1.0;
+        ax.period = p.box.wraps(a) ? p.box.extent(a) : 0.0;
     }
-    const auto cell_of = [&](std::size_t i, int a) {
-        const double v = (p.coord(a)[i] - origin[a]) / side[a];
-        return std::min(cells[a] - 1, static_cast<std::size_t>(std::max(0.0, v)));
-    };
-    const std::size_t total = cells[0] * cells[1] * cells[2];
-    std::vector<std::uint32_t> start(total + 1, 0), member(n);
-    std::vector<std::size_t> cell(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        std::size_t id = 0;
-        for (int a = dim - 1; a >= 0; --a) id = id * cells[a] + cell_of(i, a);
-        cell[i] = id;
-        ++start[id + 1];
-    }
-    for (std::size_t k = 0; k < total; ++k) start[k + 1] += start[k];
-    {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) member[fill[cell[i]]++] = static_cast<std::uint32_t>(i);
-    }
+    detail::NeighbourGrid grid;
+    grid.build(dim, n, {p.x.data(), p.y.data(), p.z.data()}, axes);
 
     counts_.assign(bins, 0);
     const double r2_max = r_max_ * r_max_;
     for (const std::size_t i : centre_ids) {
-        std::array<std::size_t, 3> ci{};
-        for (int a = 0; a < dim; ++a) ci[a] = cell_of(i, a);
-        // The neighbouring cells along each axis (distinct, wrapped when periodic).
-        std::array<std::array<std::size_t, 3>, 3> nb{};
-        std::array<int, 3> nb_count{1, 1, 1};
-        for (int a = 0; a < dim; ++a) {
-            int k = 0;
-            for (int d = -1; d <= 1; ++d) {
-                const long long c = static_cast<long long>(ci[a]) + d;
-                const long long m = static_cast<long long>(cells[a]);
-                long long w = c;
-                if (p.box.wraps(a)) w = ((c % m) + m) % m;
-                else if (c < 0 || c >= m) continue;
-                const auto wu = static_cast<std::size_t>(w);
-                if (std::find(nb[a].begin(), nb[a].begin() + k, wu) == nb[a].begin() + k) nb[a][k++] = wu;
-            }
-            nb_count[a] = k;
-        }
-        double ca[3];
-        p.centre(i, ca);
-        for (int i2 = 0; i2 < nb_count[2]; ++i2)
-            for (int i1 = 0; i1 < nb_count[1]; ++i1)
-                for (int i0 = 0; i0 < nb_count[0]; ++i0) {
-                    const std::size_t id = (nb[2][i2] * cells[1] + nb[1][i1]) * cells[0] + nb[0][i0];
-                    for (std::uint32_t s = start[id]; s < start[id + 1]; ++s) {
-                        const std::uint32_t j = member[s];
-                        if (j == i) continue;
-                        double cb[3], d2 = 0.0;
-                        p.centre(j, cb);
-                        for (int a = 0; a < dim; ++a) {
-                            const double d = p.box.min_image(a, cb[a] - ca[a]);
-                            d2 += d * d;
-                        }
-                        if (d2 >= r2_max) continue;
-                        const auto k = static_cast<std::size_t>(std::sqrt(d2) / bin_);
-                        if (k < bins) ++counts_[k];
-                    }
-                }
+        grid.for_each_near(i, [&](std::uint32_t j) {
+            if (j == i) return;
+            // From i to j, as coord[a][j] - coord[a][i].
+            const double d2 = grid.distance2(j, i);
+            if (d2 >= r2_max) return;
+            const auto k = static_cast<std::size_t>(std::sqrt(d2) / bin_);
+            if (k < bins) ++counts_[k];
+        });
     }
 
     r_.resize(bins);
@@ -162,7 +119,7 @@ void RadialDistribution::compute(const Packing& p) {
     for (std::size_t k = 0; k < bins; ++k) {
         const double r0 = static_cast<double>(k) * bin_, r1 = r0 + bin_;
         r_[k] = r0 + 0.5 * bin_;
-        const double shell = ball(r1, dim) - ball(r0, dim);
+        const double shell = rdf_ball(r1, dim) - rdf_ball(r0, dim);
         if (centres_ > 0 && density_ > 0.0)
             g_[k] = static_cast<double>(counts_[k]) / (static_cast<double>(centres_) * density_ * shell);
     }

@@ -7,7 +7,8 @@
 namespace pourpack {
 
 namespace {
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+/// The fields of a line fit that has no value (fewer than 2 points, ...).
+constexpr double kNoFit = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 Estimate estimate(std::span<const double> v) {
@@ -28,7 +29,7 @@ Estimate estimate(std::span<const double> v) {
 }
 
 LineFit fit_line(std::span<const double> x, std::span<const double> y) {
-    LineFit f{kNaN, kNaN, kNaN, x.size()};
+    LineFit f{kNoFit, kNoFit, kNoFit, x.size()};
     const std::size_t n = x.size();
     if (n < 2 || y.size() != n) return f;
     double mx = 0.0, my = 0.0;

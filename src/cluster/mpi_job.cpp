@@ -35,26 +35,61 @@ MpiJob::MpiJob() {
 
 MpiJob::~MpiJob() { MPI_Finalize(); }
 
-std::vector<std::string> MpiJob::gather(const std::string& mine) const {
-    if (mine.size() > static_cast<std::size_t>(INT32_MAX)) throw std::runtime_error("MPI: a rank's records exceed 2 GB");
-    const int length = static_cast<int>(mine.size());
-    std::vector<int> lengths(rank_ == 0 ? static_cast<std::size_t>(size_) : 0);
-    check(MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+namespace {
+
+/// Rank order texts from their lengths and the concatenated bytes.
+std::vector<std::string> split_texts(const std::string& all, const std::vector<int>& lengths,
+                                     const std::vector<int>& offsets) {
+    std::vector<std::string> out;
+    for (std::size_t r = 0; r < lengths.size(); ++r)
+        out.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
+    return out;
+}
+
+/// Offsets of the texts of `lengths`, checked against MPI's int counts.
+std::vector<int> text_offsets(const std::vector<int>& lengths, std::size_t& total_out) {
     std::vector<int> offsets(lengths.size());
     long long total = 0;
     for (std::size_t r = 0; r < lengths.size(); ++r) {
         offsets[r] = static_cast<int>(total);
         total += lengths[r];
+        if (total > INT32_MAX) throw std::runtime_error("MPI: the gathered texts exceed 2 GB");
     }
-    if (total > INT32_MAX) throw std::runtime_error("MPI: the gathered records exceed 2 GB");
-    std::string all(static_cast<std::size_t>(total), '\0');
+    total_out = static_cast<std::size_t>(total);
+    return offsets;
+}
+
+int text_length(const std::string& mine) {
+    if (mine.size() > static_cast<std::size_t>(INT32_MAX)) throw std::runtime_error("MPI: a rank's text exceeds 2 GB");
+    return static_cast<int>(mine.size());
+}
+
+}  // namespace
+
+std::vector<std::string> MpiJob::gather(const std::string& mine) const {
+    const int length = text_length(mine);
+    std::vector<int> lengths(rank_ == 0 ? static_cast<std::size_t>(size_) : 0);
+    check(MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+    std::size_t total = 0;
+    const std::vector<int> offsets = text_offsets(lengths, total);
+    std::string all(total, '\0');
     check(MPI_Gatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0,
                       MPI_COMM_WORLD),
           "MPI_Gatherv");
-    std::vector<std::string> out;
-    for (std::size_t r = 0; r < lengths.size(); ++r)
-        out.push_back(all.substr(static_cast<std::size_t>(offsets[r]), static_cast<std::size_t>(lengths[r])));
-    return out;
+    return split_texts(all, lengths, offsets);
+}
+
+std::vector<std::string> MpiJob::all_gather(const std::string& mine) const {
+    const int length = text_length(mine);
+    std::vector<int> lengths(static_cast<std::size_t>(size_));
+    check(MPI_Allgather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, MPI_COMM_WORLD), "MPI_Allgather");
+    std::size_t total = 0;
+    const std::vector<int> offsets = text_offsets(lengths, total);
+    std::string all(total, '\0');
+    check(MPI_Allgatherv(mine.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR,
+                         MPI_COMM_WORLD),
+          "MPI_Allgatherv");
+    return split_texts(all, lengths, offsets);
 }
 
 bool MpiJob::all(bool ok) const {

@@ -12,6 +12,7 @@ MpiJob::MpiJob() {
 }
 MpiJob::~MpiJob() = default;
 std::vector<std::string> MpiJob::gather(const std::string& mine) const { return {mine}; }
+std::vector<std::string> MpiJob::all_gather(const std::string& mine) const { return {mine}; }
 bool MpiJob::all(bool ok) const { return ok; }
 
 }  // namespace pourpack

@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <limits>
 #include <numbers>
+#include <span>
 #include <string>
 
+#include "geometry/neighbour_grid.hpp"
 #include "pourpack/error.hpp"
 
 namespace pourpack {
@@ -28,18 +30,17 @@ std::string edge_text(const Edge& e) {
 constexpr std::uint32_t kCrowded = 256;
 constexpr double kOverfill = 4.0;
 
-void check_crowding(const Packing& p, const std::vector<std::uint32_t>& start, const std::vector<std::uint32_t>& items,
-                    const std::vector<double>& contact_r) {
+void check_crowding(const Packing& p, const detail::NeighbourGrid& grid, const std::vector<double>& contact_r) {
     const int dim = p.box.dimension;
-    for (std::size_t c = 0; c + 1 < start.size(); ++c) {
-        const std::uint32_t count = start[c + 1] - start[c];
+    for (std::size_t c = 0; c < grid.cell_count(); ++c) {
+        const std::span<const std::uint32_t> members = grid.cell(c);
+        const auto count = static_cast<std::uint32_t>(members.size());
         if (count <= kCrowded) continue;
         std::array<double, 3> lo{}, hi{};
         lo.fill(std::numeric_limits<double>::infinity());
         hi.fill(-std::numeric_limits<double>::infinity());
         double volume = 0.0, reach = 0.0;
-        for (std::uint32_t s = start[c]; s < start[c + 1]; ++s) {
-            const std::uint32_t i = items[s];
+        for (const std::uint32_t i : members) {
             for (int a = 0; a < dim; ++a) {
                 const double x = p.coord(a)[i];
                 lo[static_cast<std::size_t>(a)] = std::min(lo[static_cast<std::size_t>(a)], x);
@@ -88,10 +89,10 @@ ContactGraph::ContactGraph(std::size_t discs, std::vector<Edge> edges, int dimen
     if (repeated != edges_.end()) throw InputError("contact " + edge_text(*repeated) + " is listed twice");
 }
 
-// A static cell grid in compressed form (counting sort of the particles by
-// cell), in 2D or 3D: each particle's neighbours with smaller ids are found in
-// its own and the surrounding cells (wrapping around a periodic axis, with
-// minimum-image distances), so edges come out already ordered by row.
+// A static cell grid (geometry/neighbour_grid.hpp: a counting sort of the
+// particles by cell, in 2D or 3D): each particle's neighbours with smaller ids
+// are found in its own and the surrounding cells (wrapping around a periodic
+// axis, with minimum-image distances), so edges come out already ordered by row.
 ContactGraph ContactGraph::build(const Packing& p, double eps, double neck) {
     const std::size_t n = p.size();
     const int dim = p.box.dimension;
@@ -127,37 +128,17 @@ ContactGraph ContactGraph::build(const Packing& p, double eps, double neck) {
         if (total <= max_cells || !std::isfinite(cell)) break;
         cell *= 2.0;
     }
-    std::array<std::size_t, 3> count{1, 1, 1};
-    std::array<double, 3> side{1.0, 1.0, 1.0};  // per axis, >= cell: a wrapping axis is cut exactly
+    // Per axis, cells of side >= cell: a wrapping axis is cut exactly.
+    std::array<detail::NeighbourGrid::Axis, 3> axes{};
     for (int a = 0; a < dim; ++a) {
         const auto k = static_cast<std::size_t>(a);
-        count[k] = static_cast<std::size_t>(cells_along(a, cell));
-        side[k] = a == dim - 1 ? cell : std::max(cell, extent[k] / static_cast<double>(count[k]));
+        const auto m = static_cast<std::size_t>(cells_along(a, cell));
+        axes[k].cells = m;
+        axes[k].side = a == dim - 1 ? cell : std::max(cell, extent[k] / static_cast<double>(m));
+        axes[k].period = p.box.wraps(a) ? p.box.extent(a) : 0.0;
     }
-    const std::size_t cells = count[0] * count[1] * count[2];
-    const std::vector<double>* coord[3] = {&p.x, &p.y, dim == 3 ? &p.z : &p.y};
-    auto cell_coord = [&](std::size_t i, int a) {
-        const auto k = static_cast<std::size_t>(a);
-        return static_cast<std::size_t>(
-            std::clamp((*coord[k])[i] / side[k], 0.0, static_cast<double>(count[k] - 1)));
-    };
-    auto cell_of = [&](std::size_t i) {
-        std::size_t c = 0;
-        for (int a = dim - 1; a >= 0; --a) c = c * count[static_cast<std::size_t>(a)] + cell_coord(i, a);
-        return c;
-    };
-    std::vector<std::uint32_t> start(cells + 1, 0);
-    std::vector<std::uint32_t> cell_index(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        cell_index[i] = static_cast<std::uint32_t>(cell_of(i));
-        ++start[cell_index[i] + 1];
-    }
-    for (std::size_t c = 0; c < cells; ++c) start[c + 1] += start[c];
-    std::vector<std::uint32_t> items(n);
-    {
-        std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-        for (std::size_t i = 0; i < n; ++i) items[fill[cell_index[i]]++] = static_cast<std::uint32_t>(i);
-    }
+    detail::NeighbourGrid grid;
+    grid.build(dim, n, {p.x.data(), p.y.data(), p.z.data()}, axes);
 
     std::vector<double> rho;  // contact radii, only when particles may overlap
     if (neck > 0.0) {
@@ -165,56 +146,15 @@ ContactGraph ContactGraph::build(const Packing& p, double eps, double neck) {
         for (std::size_t i = 0; i < n; ++i) rho[i] = contact_radius(p.r[i], neck);
     }
     const std::vector<double>& contact_r = neck > 0.0 ? rho : p.r;
-    check_crowding(p, start, items, contact_r);
-    // The neighbouring cell coordinates along one axis: the cell and the two
-    // beside it, wrapped on a periodic axis (each once when there are < 3).
-    auto neighbours = [&](int a, std::size_t c, std::array<std::size_t, 3>& out) {
-        const auto k = static_cast<std::size_t>(a);
-        const std::size_t m = count[k];
-        int len = 0;
-        if (p.box.wraps(a) && m >= 3) {
-            out = {(c + m - 1) % m, c, (c + 1) % m};
-            return 3;
-        }
-        if (p.box.wraps(a)) {
-            for (std::size_t q = 0; q < m; ++q) out[static_cast<std::size_t>(len++)] = q;
-            return len;
-        }
-        for (std::size_t q = c > 0 ? c - 1 : 0; q <= std::min(m - 1, c + 1); ++q) out[static_cast<std::size_t>(len++)] = q;
-        return len;
-    };
+    check_crowding(p, grid, contact_r);
     g.edges_.reserve(n * (dim == 3 ? 4 : 3));
     std::vector<std::uint32_t> found;
-    std::array<std::array<std::size_t, 3>, 3> nb{};
-    std::array<int, 3> nb_count{1, 1, 1};
     for (std::size_t i = 0; i < n; ++i) {
-        for (int a = 0; a < dim; ++a)
-            nb_count[static_cast<std::size_t>(a)] = neighbours(a, cell_coord(i, a), nb[static_cast<std::size_t>(a)]);
-        if (dim == 2) {
-            nb[2][0] = 0;
-            nb_count[2] = 1;
-        }
         found.clear();
-        for (int iz = 0; iz < nb_count[2]; ++iz)
-            for (int iy = 0; iy < nb_count[1]; ++iy)
-                for (int ix = 0; ix < nb_count[0]; ++ix) {
-                    const std::size_t k = (nb[2][static_cast<std::size_t>(iz)] * count[1] + nb[1][static_cast<std::size_t>(iy)]) *
-                                              count[0] +
-                                          nb[0][static_cast<std::size_t>(ix)];
-                    for (std::uint32_t s = start[k]; s < start[k + 1]; ++s) {
-                        const std::uint32_t j = items[s];
-                        if (j >= i) continue;
-                        const double dx = p.box.min_image(0, p.x[i] - p.x[j]);
-                        const double dy = p.box.min_image(1, p.y[i] - p.y[j]);
-                        double d2 = dx * dx + dy * dy;
-                        if (dim == 3) {
-                            const double dz = p.z[i] - p.z[j];
-                            d2 += dz * dz;
-                        }
-                        const double reach = contact_r[i] + contact_r[j] + eps;
-                        if (d2 <= reach * reach) found.push_back(j);
-                    }
-                }
+        grid.for_each_earlier(i, [&](std::uint32_t j) {
+            const double reach = contact_r[i] + contact_r[j] + eps;
+            if (grid.distance2(i, j) <= reach * reach) found.push_back(j);
+        });
         std::sort(found.begin(), found.end());
         for (std::uint32_t j : found) g.edges_.push_back({static_cast<std::uint32_t>(i), j});
     }

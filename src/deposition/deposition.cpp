@@ -26,7 +26,7 @@ namespace pourpack {
 namespace {
 
 // Values in messages are shown as the user typed them (io/number_text.hpp).
-std::string num(double v) { return pourpack::detail::shortest_text(v); }
+using detail::shortest_text;
 
 // Bytes the deposition and the files of one run keep per disc: x, y, r and
 // the grid link (28), the contact edges (about 3 per disc, 8 bytes each) and
@@ -105,7 +105,7 @@ Landing land(const Engine& engine, const DepositionOptions& o, std::uint64_t k, 
 }
 
 template <class Engine>
-void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats, std::vector<DiscTrace>& traces) {
+void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& stats, std::vector<DiscTrace>& traces) {
     Engine engine(o.box, o.radii.rmax(), o);
     if (o.count) {
         packing.reserve(o.count);
@@ -160,35 +160,35 @@ void check_options(const DepositionOptions& o) {
     const char* const particles = spheres ? "spheres" : "discs";
     if (o.box.dimension != 2 && o.box.dimension != 3)
         throw InputError("dimension must be 2 or 3, got " + std::to_string(o.box.dimension));
-    if (!std::isfinite(L) || L <= 0.0) throw InputError("width must be a positive number, got " + num(L));
+    if (!std::isfinite(L) || L <= 0.0) throw InputError("width must be a positive number, got " + shortest_text(L));
     const double W = spheres ? o.box.depth : 1.0;
-    if (spheres && (!std::isfinite(W) || W <= 0.0)) throw InputError("depth must be a positive number, got " + num(W));
-    if (std::isnan(H) || H <= 0.0) throw InputError("height must be a positive number, got " + num(H));
+    if (spheres && (!std::isfinite(W) || W <= 0.0)) throw InputError("depth must be a positive number, got " + shortest_text(W));
+    if (std::isnan(H) || H <= 0.0) throw InputError("height must be a positive number, got " + shortest_text(H));
     if (o.method == Method::Rsa) detail::check_rsa_options(o);
     else if (o.target_fraction != 0.0)
-        throw InputError("a target packing fraction needs the rsa method, got target " + num(o.target_fraction) +
+        throw InputError("a target packing fraction needs the rsa method, got target " + shortest_text(o.target_fraction) +
                          " with --method " + (o.method == Method::Exact ? "exact" : "step"));
     if (!o.box.has_lid() && o.count == 0)
         throw InputError(std::string("an open box (no --height) needs a ") + (spheres ? "sphere" : "disc") +
                          " count (--count N)");
     const double rmax = o.radii.rmax(), rmin = o.radii.rmin();
     if (2.0 * rmax > L)
-        throw InputError("radius " + num(rmax) + " is larger than half the width " + num(L / 2));
+        throw InputError("radius " + shortest_text(rmax) + " is larger than half the width " + shortest_text(L / 2));
     if (spheres && 2.0 * rmax > W)
-        throw InputError("radius " + num(rmax) + " is larger than half the depth " + num(W / 2));
+        throw InputError("radius " + shortest_text(rmax) + " is larger than half the depth " + shortest_text(W / 2));
     if (o.box.periodic) {
         // Two particles must touch through one image at most (SPEC section 7).
         if (!(L > 4.0 * rmax))
-            throw InputError("a periodic box needs a width above 4 Rmax = " + num(4.0 * rmax) + ", got " + num(L));
+            throw InputError("a periodic box needs a width above 4 Rmax = " + shortest_text(4.0 * rmax) + ", got " + shortest_text(L));
         if (spheres && !(W > 4.0 * rmax))
-            throw InputError("a periodic box needs a depth above 4 Rmax = " + num(4.0 * rmax) + ", got " + num(W));
+            throw InputError("a periodic box needs a depth above 4 Rmax = " + shortest_text(4.0 * rmax) + ", got " + shortest_text(W));
     }
     if (o.box.has_lid() && 2.0 * rmin > H)
-        throw InputError("radius " + num(rmin) + " is larger than half the height " + num(H / 2));
+        throw InputError("radius " + shortest_text(rmin) + " is larger than half the height " + shortest_text(H / 2));
     if (std::isnan(o.neck) || o.neck < 0.0 || o.neck >= rmin)
-        throw InputError("neck must be >= 0 and below Rmin " + num(rmin) + ", got " + num(o.neck));
+        throw InputError("neck must be >= 0 and below Rmin " + shortest_text(rmin) + ", got " + shortest_text(o.neck));
     if (o.neck > 0.0 && o.method != Method::Exact)
-        throw InputError("a neck (set overlap) needs the exact method, got neck " + num(o.neck) + " with the stepped one");
+        throw InputError("a neck (set overlap) needs the exact method, got neck " + shortest_text(o.neck) + " with the stepped one");
     if (o.max_failures == 0) throw InputError("max-failures must be at least 1, got 0");
     if (!o.trace.empty() && o.method != Method::Exact)
         throw InputError(std::string("tracing a ") + (spheres ? "sphere" : "disc") +
@@ -196,24 +196,24 @@ void check_options(const DepositionOptions& o) {
                          std::to_string(o.trace.front() + 1) + " with the stepped one");
     if (o.box.periodic && o.method == Method::Step)
         throw InputError("periodic boundaries need the exact method, got --method step with --periodic");
-    if (std::isnan(o.dy) || o.dy < 0.0 || std::isinf(o.dy)) throw InputError("dy must be > 0, got " + num(o.dy));
+    if (std::isnan(o.dy) || o.dy < 0.0 || std::isinf(o.dy)) throw InputError("dy must be > 0, got " + shortest_text(o.dy));
     if (o.count > static_cast<std::uint64_t>(std::numeric_limits<std::int32_t>::max()))
         throw InputError("count " + std::to_string(o.count) + " exceeds the limit of 2^31-1 " + particles);
 
     const double base = L * W;  // W = 1 in 2D
     if (spheres && !std::isfinite(base))
-        throw InputError("the box " + num(L) + " x " + num(W) + " is too large (its base area overflows)");
+        throw InputError("the box " + shortest_text(L) + " x " + shortest_text(W) + " is too large (its base area overflows)");
     if (o.box.has_lid() && !std::isfinite(base * H)) {
         if (spheres)
-            throw InputError("the box " + num(L) + " x " + num(W) + " x " + num(H) +
+            throw InputError("the box " + shortest_text(L) + " x " + shortest_text(W) + " x " + shortest_text(H) +
                              " is too large (its volume overflows)");
-        throw InputError("the box " + num(L) + " x " + num(H) + " is too large (its area overflows)");
+        throw InputError("the box " + shortest_text(L) + " x " + shortest_text(H) + " is too large (its area overflows)");
     }
     const double largest = std::max({L, spheres ? W : 0.0, o.box.has_lid() ? H : 0.0});
     if (!(rmin >= 1e-100 * largest))
-        throw InputError("radius " + num(rmin) + " is too small for the box " + num(L) +
-                         (spheres ? " x " + num(W) : std::string()) +
-                         (o.box.has_lid() ? " x " + num(H) : std::string()) + " (at most 1e100 times smaller)");
+        throw InputError("radius " + shortest_text(rmin) + " is too small for the box " + shortest_text(L) +
+                         (spheres ? " x " + shortest_text(W) : std::string()) +
+                         (o.box.has_lid() ? " x " + shortest_text(H) : std::string()) + " (at most 1e100 times smaller)");
 
     // Refuse up front a run that cannot fit in memory.
     double count = static_cast<double>(o.count);
@@ -254,13 +254,13 @@ void Deposition::compute() {
     if (options_.method == Method::Rsa)
         detail::run_rsa(options_, packing_, stats_);
     else if (options_.box.dimension == 3 && options_.method == Method::Exact)
-        run<detail::SphereEngine>(options_, packing_, stats_, traces_);
+        run_engine<detail::SphereEngine>(options_, packing_, stats_, traces_);
     else if (options_.box.dimension == 3)
-        run<detail::SphereSteppedEngine>(options_, packing_, stats_, traces_);
+        run_engine<detail::SphereSteppedEngine>(options_, packing_, stats_, traces_);
     else if (options_.method == Method::Exact)
-        run<detail::ExactEngine>(options_, packing_, stats_, traces_);
+        run_engine<detail::ExactEngine>(options_, packing_, stats_, traces_);
     else
-        run<detail::SteppedEngine>(options_, packing_, stats_, traces_);
+        run_engine<detail::SteppedEngine>(options_, packing_, stats_, traces_);
 }
 
 }  // namespace pourpack

@@ -63,6 +63,12 @@ struct NearList {
     }
 };
 
+/// Shared by the two stepped engines (the references of the exact ones):
+/// the halvings of a bisection to exact contact, and the floor as a
+/// contact's partner (wall.hpp).
+inline constexpr int kContactBisections = 60;
+inline constexpr std::int32_t kFloorPartner = wall_partner(Wall::Floor);
+
 /// Engines implement:
 ///   Engine(const Container& box, double rmax, const DepositionOptions&);
 ///   Placement drop(double r, double x0, SplitMix64& coins);

@@ -12,7 +12,8 @@
 namespace pourpack::detail {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The start height of a drop from the top, above everything.
+constexpr double kAboveEverything = std::numeric_limits<double>::infinity();
 
 /// Tangent of the roll at contact normal n: clockwise (+1) moves towards +x.
 Vec2 roll_tangent(Vec2 n, int dir) noexcept {
@@ -63,7 +64,7 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
     if (row < 0) return best;
     // A fall from the top has from_y = +inf, for which every from_y test
     // below passes: one code path.
-    if (from_y != kInf) row = std::min(row, grid_.row_of(from_y));
+    if (from_y != kAboveEverything) row = std::min(row, grid_.row_of(from_y));
     const double cell = grid_.cell();
     const double below = from_y - tol_, cap = from_y + tol_;
     const Disc* const discs = discs_.data();
@@ -324,13 +325,13 @@ template <bool Trace, bool Periodic>
                                                   std::vector<TraceSegment>* trace, double y0) const {
     const double rho = contact_radius(r, neck_);  // disc-disc contacts; walls and floor meet r
     if constexpr (Periodic) x0 = wrap_x(x0);
-    Vec2 p{x0, kInf};
-    double from_y = kInf;
+    Vec2 p{x0, kAboveEverything};
+    double from_y = kAboveEverything;
     bool falling = true;
     std::int32_t pivot = -1;
     int dir = 0;
     bool raised = false;
-    if (y0 != kInf) {
+    if (y0 != kAboveEverything) {
         // A start point (settle): free it, then its contacts there, found by
         // a grid search, decide the first motion as at the end of a segment.
         p.y = from_y = raise_until_free<Periodic>(x0, y0, rho);

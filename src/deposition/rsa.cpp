@@ -28,9 +28,6 @@ namespace pourpack::detail {
 
 namespace {
 
-// Values in messages are shown as the user typed them (io/number_text.hpp).
-std::string num(double v) { return pourpack::detail::shortest_text(v); }
-
 /// The placed particles of one run and their cell grid.
 template <int D>
 class RsaGrid {
@@ -154,7 +151,7 @@ private:
 };
 
 template <int D>
-void run(const DepositionOptions& o, Packing& packing, DepositionStats& stats) {
+void run_rsa_dimension(const DepositionOptions& o, Packing& packing, DepositionStats& stats) {
     const Container& box = o.box;
     const double rmin = o.radii.rmin(), rmax = o.radii.rmax();
     double measure = 1.0;
@@ -231,9 +228,9 @@ void check_rsa_options(const DepositionOptions& o) {
                                      "and no --height the top is open and has no ") +
                          (spheres ? "volume" : "area"));
     if (std::isnan(o.target_fraction) || o.target_fraction < 0.0 || o.target_fraction >= 1.0)
-        throw InputError("target fraction must be > 0 and < 1, got " + num(o.target_fraction));
+        throw InputError("target fraction must be > 0 and < 1, got " + shortest_text(o.target_fraction));
     if (o.neck > 0.0)
-        throw InputError("a neck (set overlap) needs the exact method, got neck " + num(o.neck) + " with rsa");
+        throw InputError("a neck (set overlap) needs the exact method, got neck " + shortest_text(o.neck) + " with rsa");
     if (!o.trace.empty())
         throw InputError(std::string("rsa places ") + (spheres ? "spheres" : "discs") +
                          " without paths: nothing to trace, got trace of " + (spheres ? "sphere " : "disc ") +
@@ -241,8 +238,8 @@ void check_rsa_options(const DepositionOptions& o) {
 }
 
 void run_rsa(const DepositionOptions& o, Packing& packing, DepositionStats& stats) {
-    if (o.box.dimension == 3) run<3>(o, packing, stats);
-    else run<2>(o, packing, stats);
+    if (o.box.dimension == 3) run_rsa_dimension<3>(o, packing, stats);
+    else run_rsa_dimension<2>(o, packing, stats);
 }
 
 }  // namespace pourpack::detail

@@ -267,9 +267,9 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
         const double u1[2] = {e1.x, e1.y}, u2[2] = {e2.x, e2.y}, c[2] = {C.x, C.y};
         for (int k = 0; k < 2; ++k) {
             const double d0 = u2[k], d1 = -sn * u1[k] + cs * u2[k];
-            const double ext = rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
-            if (d0 > 0.0 && d1 < 0.0) hi[k] = c[k] + ext;
-            if (d0 < 0.0 && d1 > 0.0) lo[k] = c[k] - ext;
+            // The extreme's offset, only when the arc passes it (most do not).
+            if (d0 > 0.0 && d1 < 0.0) hi[k] = c[k] + rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
+            if (d0 < 0.0 && d1 > 0.0) lo[k] = c[k] - rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
         }
     }
     // Side walls (none in a periodic box) and the floor (gaps linear in
@@ -338,7 +338,7 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
             const double R = std::sqrt(A * A + B * B);
             if (K - R > tol_) continue;
             near.add(id);
-            const double t = arc_entry(K, A, B, best.t, tol_);
+            const double t = arc_entry_r(K, A, B, R, best.t, tol_);
             if (t < best.t) {
                 best = {ArcEnd::Sphere, id, t, K + A <= tol_};
                 z_best = arc.at(t).z;

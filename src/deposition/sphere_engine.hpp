@@ -91,8 +91,9 @@ inline SphereDraw draw_sphere_attempt(const DepositionOptions& o, std::uint64_t 
 /// the motion enters (f decreasing by more than tol from there) is entered at
 /// t = 0, so a touching contact is never skipped. Arcs are shorter than a
 /// half turn (t_end finite).
-inline double arc_entry(double K, double A, double B, double t_end, double tol) noexcept {
-    const double R = std::sqrt(A * A + B * B);
+/// arc_entry with R = sqrt(A^2 + B^2) given (a caller that has it already:
+/// the same value, so the same result bit for bit).
+inline double arc_entry_r(double K, double A, double B, double R, double t_end, double tol) noexcept {
     if (K - R >= -tol) return std::numeric_limits<double>::infinity();  // never below -tol
     const double c = K + A;                                                // f(0)
     if (c <= tol && B <= 0.0) return R + A > tol ? 0.0 : std::numeric_limits<double>::infinity();
@@ -105,6 +106,10 @@ inline double arc_entry(double K, double A, double B, double t_end, double tol) 
     const double t = b > 0.0 ? -(b + sq) / a : c / (sq - b);
     if (!(t >= 0.0) || t > t_end) return std::numeric_limits<double>::infinity();
     return t;
+}
+
+inline double arc_entry(double K, double A, double B, double t_end, double tol) noexcept {
+    return arc_entry_r(K, A, B, std::sqrt(A * A + B * B), t_end, tol);
 }
 
 class SphereEngine {

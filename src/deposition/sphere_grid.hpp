@@ -18,6 +18,10 @@
 #include <cstdint>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "memory/huge_pages.hpp"
 
 namespace pourpack::detail {
@@ -153,6 +157,28 @@ public:
         const auto link = reinterpret_cast<std::uintptr_t>(next);
         const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
         int n = 0;
+#if defined(__SSE2__)
+        // Up to 4 cells of a line at once (never past the line's end): a
+        // mask of the non-empty ones, taken in order of x.
+        const std::int64_t w = x1 - x0 + 1;
+        if (w <= 4 && x0 + 4 <= nx_) {
+            const int lanes = (1 << w) - 1;
+            const __m128i empty = _mm_set1_epi32(-1);
+            for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_) {
+                const std::int32_t* cell = line + x0;
+                const __m128i h = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cell));
+                int bits = _mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(h, empty))) & lanes;
+                while (bits) {
+                    const std::int32_t id = cell[__builtin_ctz(static_cast<unsigned>(bits))];
+                    bits &= bits - 1;
+                    const auto off = static_cast<std::uintptr_t>(id);
+                    __builtin_prefetch(reinterpret_cast<const void*>(base + off * sizeof(Record)));
+                    __builtin_prefetch(reinterpret_cast<const void*>(link + off * sizeof(std::int32_t)));
+                    first[n++] = id;
+                }
+            }
+        } else
+#endif
         for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_)
             for (std::int64_t cx = x0; cx <= x1; ++cx) {
                 const std::int32_t id = line[cx];

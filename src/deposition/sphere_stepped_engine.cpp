@@ -36,19 +36,14 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "geometry/vec3.hpp"
+
 namespace pourpack::detail {
 
 namespace {
 
-struct V {
-    double x, y, z;
-};
-V operator+(V a, V b) noexcept { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-V operator-(V a, V b) noexcept { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-V operator*(double s, V a) noexcept { return {s * a.x, s * a.y, s * a.z}; }
-double dot(V a, V b) noexcept { return a.x * b.x + a.y * b.y + a.z * b.z; }
-double norm(V a) noexcept { return std::sqrt(dot(a, a)); }
-V from(const std::array<double, 3>& a) noexcept { return {a[0], a[1], a[2]}; }
+// Vectors: geometry/vec3.hpp's Vec3 (+, -, s * v, dot, norm).
+Vec3 from(const std::array<double, 3>& a) noexcept { return {a[0], a[1], a[2]}; }
 
 /// Multipliers and n . v at or above -kProjTol count as non-negative.
 constexpr double kProjTol = 1e-12;
@@ -56,13 +51,11 @@ constexpr double kProjTol = 1e-12;
 constexpr double kStill = 1e-9;
 /// A horizontal direction h is free when n . h >= -kFreeTol for every contact.
 constexpr double kFreeTol = 1e-9;
-constexpr int kBisections = 60;
 constexpr int kSubsteps = 4;
 constexpr int kResolveIterations = 50;
 /// Consecutive steps that did not move the centre before the drop gives up.
 constexpr int kMaxStuck = 8;
 
-constexpr std::int32_t kFloor = wall_partner(Wall::Floor);
 constexpr std::int32_t kWalls[5] = {wall_partner(Wall::Floor), wall_partner(Wall::Left), wall_partner(Wall::Right),
                                     wall_partner(Wall::Front), wall_partner(Wall::Back)};
 
@@ -128,8 +121,8 @@ std::vector<Arc> intersect(const std::vector<Arc>& in, Arc a) {
 }  // namespace
 
 StepConeProjection step_cone_projection(const std::array<double, 3>* normals, int count) {
-    const V g{0.0, 0.0, -1.0};
-    auto valid = [&](V v) {
+    const Vec3 g{0.0, 0.0, -1.0};
+    auto valid = [&](Vec3 v) {
         for (int j = 0; j < count; ++j)
             if (dot(from(normals[j]), v) < -kProjTol) return false;
         return true;
@@ -143,12 +136,12 @@ StepConeProjection step_cone_projection(const std::array<double, 3>* normals, in
     auto attempt = [&](int k) {
         double G[3][3] = {}, b[3] = {}, lam[3] = {};
         for (int i = 0; i < k; ++i) {
-            const V ni = from(normals[idx[i]]);
+            const Vec3 ni = from(normals[idx[i]]);
             b[i] = -dot(ni, g);
             for (int j = 0; j < k; ++j) G[i][j] = dot(ni, from(normals[idx[j]]));
         }
         if (!solve_gram(k, G, b, lam)) return false;
-        V v = g;
+        Vec3 v = g;
         for (int i = 0; i < k; ++i) {
             if (lam[i] < -kProjTol) return false;
             v = v + lam[i] * from(normals[idx[i]]);
@@ -237,7 +230,7 @@ struct SphereSteppedEngine::Walk {
     const SphereSteppedEngine& e;
     const double r;
     SplitMix64& coins;
-    V p{0.0, 0.0, 0.0};
+    Vec3 p{0.0, 0.0, 0.0};
     std::vector<int> cand;      ///< spheres near the current step
     std::vector<int> touching;  ///< bodies touching p (spheres, walls as wall_partner)
     std::vector<int> active;    ///< the contacts the current step presses on (S)
@@ -245,7 +238,7 @@ struct SphereSteppedEngine::Walk {
 
     Walk(const SphereSteppedEngine& engine, double radius, SplitMix64& c) : e(engine), r(radius), coins(c) {}
 
-    V centre(int j) const {
+    Vec3 centre(int j) const {
         const auto k = static_cast<std::size_t>(j);
         return {e.x_[k], e.y_[k], e.z_[k]};
     }
@@ -265,16 +258,16 @@ struct SphereSteppedEngine::Walk {
     }
 
     /// Spheres that a centre within `margin` of q could touch.
-    void gather_candidates(V q, double margin) {
+    void gather_candidates(Vec3 q, double margin) {
         cand.clear();
         for_spheres(q.x, q.y, r + e.rmax_ + margin, [&](int j) {
-            const V d = q - centre(j);
+            const Vec3 d = q - centre(j);
             const double s = r + radius(j) + margin;
             if (std::abs(d.x) < s && std::abs(d.y) < s && std::abs(d.z) < s) cand.push_back(j);
         });
     }
 
-    double gap(int id, V q) const {
+    double gap(int id, Vec3 q) const {
         if (id >= 0) return norm(q - centre(id)) - (r + radius(id));
         switch (partner_wall(id)) {
             case Wall::Floor: return q.z - r;
@@ -287,19 +280,19 @@ struct SphereSteppedEngine::Walk {
         return 0.0;
     }
 
-    V normal(int id, V q) const {
+    Vec3 normal(int id, Vec3 q) const {
         if (id >= 0) {
-            const V d = q - centre(id);
+            const Vec3 d = q - centre(id);
             return (1.0 / norm(d)) * d;
         }
         return from(inward_normal(partner_wall(id), 3));
     }
 
     /// Moves q onto the surface gap(id, .) = 0 along its normal.
-    void project(int id, V& q) const {
+    void project(int id, Vec3& q) const {
         if (id >= 0) {
-            const V c = centre(id);
-            const V d = q - c;
+            const Vec3 c = centre(id);
+            const Vec3 d = q - c;
             const double n = norm(d);
             if (n > 0.0) q = c + ((r + radius(id)) / n) * d;
             return;
@@ -322,7 +315,7 @@ struct SphereSteppedEngine::Walk {
     /// quadratically even where two surfaces meet at a small angle (a sphere
     /// wedged between a support and a wall), where alternating projections
     /// would crawl.
-    V resolve(V q) {
+    Vec3 resolve(Vec3 q) {
         held.assign(active.begin(), active.end());
         double previous = std::numeric_limits<double>::infinity();
         for (int it = 0; it < kResolveIterations; ++it) {
@@ -340,7 +333,7 @@ struct SphereSteppedEngine::Walk {
                 continue;
             }
             if (k <= 3) {
-                V n[3];
+                Vec3 n[3];
                 double G[3][3] = {}, b[3] = {}, mu[3] = {};
                 for (int i = 0; i < k; ++i) {
                     n[i] = normal(held[static_cast<std::size_t>(i)], q);
@@ -359,7 +352,7 @@ struct SphereSteppedEngine::Walk {
     }
 
     /// Whether a body that did not touch the start of the step overlaps q.
-    bool blocked(V q) const {
+    bool blocked(Vec3 q) const {
         for (int id : kWalls)
             if (!is_touching(id) && gap(id, q) < -e.overlap_tol_) return true;
         for (int j : cand)
@@ -379,7 +372,7 @@ struct SphereSteppedEngine::Walk {
     std::vector<Arc> free_directions() const {
         std::vector<Arc> arcs{{0.0, 2.0 * std::numbers::pi}};
         for (int id : touching) {
-            const V n = normal(id, p);
+            const Vec3 n = normal(id, p);
             const double h = std::hypot(n.x, n.y);
             if (h <= 1e-12) continue;  // a vertical normal constrains no horizontal motion to first order
             // n . (cos t, sin t, 0) >= -kFreeTol: an arc around atan2(n.y, n.x).
@@ -392,7 +385,7 @@ struct SphereSteppedEngine::Walk {
 
     /// A horizontal unit direction drawn uniformly from the free arcs (the
     /// midpoint of one of them, chosen uniformly, when they are all points).
-    V draw_direction(const std::vector<Arc>& arcs) {
+    Vec3 draw_direction(const std::vector<Arc>& arcs) {
         const double u = coins.uniform();
         double total = 0.0;
         for (const Arc& a : arcs) total += a.len;
@@ -414,7 +407,7 @@ struct SphereSteppedEngine::Walk {
     /// Walls and floor touched at the end are set exactly, unless that pushes
     /// the sphere into another sphere.
     void snap() {
-        V q = p;
+        Vec3 q = p;
         for (int id : touching)
             if (id < 0 && std::abs(gap(id, q)) <= 4.0 * e.overlap_tol_) project(id, q);
         for (int j : cand)
@@ -425,7 +418,7 @@ struct SphereSteppedEngine::Walk {
     SpherePlacement run(double x0, double y0) {
         double top = 0.0;
         for_spheres(x0, y0, r + e.rmax_, [&](int j) {
-            const V c = centre(j);
+            const Vec3 c = centre(j);
             if (std::hypot(c.x - x0, c.y - y0) < r + radius(j)) top = std::max(top, c.z + radius(j));
         });
         p = {x0, y0, top + r + e.ds_};
@@ -437,19 +430,19 @@ struct SphereSteppedEngine::Walk {
         for (std::uint64_t steps = 0;; ++steps) {
             gather_candidates(p, 2.0 * e.ds_ + e.contact_tol_);
             gather_touching();
-            if (is_touching(kFloor)) break;
+            if (is_touching(kFloorPartner)) break;
             normals.clear();
             for (int id : touching) {
-                const V n = normal(id, p);
+                const Vec3 n = normal(id, p);
                 normals.push_back({n.x, n.y, n.z});
             }
             const StepConeProjection proj = step_cone_projection(normals.data(), static_cast<int>(normals.size()));
             active.clear();
             for (int i = 0; i < proj.size; ++i)
                 active.push_back(touching[static_cast<std::size_t>(proj.active[static_cast<std::size_t>(i)])]);
-            const V v = from(proj.v);
+            const Vec3 v = from(proj.v);
             const double speed = norm(v);
-            V u;
+            Vec3 u;
             if (speed > kStill) {
                 u = (1.0 / speed) * v;
             } else {
@@ -475,10 +468,10 @@ struct SphereSteppedEngine::Walk {
             // contact with a body that p did not touch.
             auto at = [&](double lambda) { return resolve(p + (lambda * e.ds_) * u); };
             double lo = 0.0, hi = -1.0;
-            V next = p;
+            Vec3 next = p;
             for (int s = 1; s <= kSubsteps; ++s) {
                 const double lambda = static_cast<double>(s) / kSubsteps;
-                const V q = at(lambda);
+                const Vec3 q = at(lambda);
                 if (blocked(q)) {
                     hi = lambda;
                     break;
@@ -487,10 +480,10 @@ struct SphereSteppedEngine::Walk {
                 next = q;
             }
             if (hi > 0.0) {
-                for (int i = 0; i < kBisections; ++i) {
+                for (int i = 0; i < kContactBisections; ++i) {
                     const double mid = 0.5 * (lo + hi);
                     if (mid == lo || mid == hi) break;
-                    const V q = at(mid);
+                    const Vec3 q = at(mid);
                     if (blocked(q)) {
                         hi = mid;
                     } else {

@@ -47,23 +47,22 @@
 
 namespace pourpack::detail {
 
+/// A contact of the dropped disc (outside the anonymous namespace: a field of
+/// SteppedEngine::Walk).
+struct SteppedContact {
+    int id;  ///< disc index, or a wall (wall_partner, wall.hpp)
+    Normal n;
+};
+
 namespace {
 
-constexpr int kBisections = 60;
 /// A motion is "towards" a contact when the centre's velocity has a component
 /// below -kApproachTol along the contact normal.
 constexpr double kApproachTol = 1e-12;
 /// |n_x| at or below this: the disc is exactly on top of its pivot.
 constexpr double kOnTopTol = 1e-12;
 /// Tolerance of the stability rule (a, b >= -tol in up_in_cone).
-constexpr double kConeTol = 1e-12;
-
-constexpr int kFloor = wall_partner(Wall::Floor);
-
-struct Contact {
-    int id;  ///< disc index, or a wall (wall_partner, wall.hpp)
-    Normal n;
-};
+constexpr double kStableConeTol = 1e-12;
 
 enum class MotionKind { Fall, Roll, None };
 
@@ -78,7 +77,7 @@ struct Motion {
 /// last free parameter.
 template <class Blocked>
 double bisect(double lo, double hi, Blocked blocked) {
-    for (int i = 0; i < kBisections; ++i) {
+    for (int i = 0; i < kContactBisections; ++i) {
         const double mid = 0.5 * (lo + hi);
         if (mid == lo || mid == hi) break;
         if (blocked(mid))
@@ -138,7 +137,7 @@ struct SteppedEngine::Walk {
     double x = 0.0;
     double y = 0.0;
     std::uint64_t steps = 0;
-    std::vector<Contact> contacts;
+    std::vector<SteppedContact> contacts;
     std::vector<int> previous;  ///< discs touched before the last segment
     std::vector<int> cand;      ///< obstacles of the current segment
 
@@ -287,15 +286,15 @@ struct SteppedEngine::Walk {
     }
 
     bool on_floor() const {
-        return std::any_of(contacts.begin(), contacts.end(), [](const Contact& c) { return c.id == kFloor; });
+        return std::any_of(contacts.begin(), contacts.end(), [](const SteppedContact& c) { return c.id == kFloorPartner; });
     }
 
     bool at_rest() const {
         if (on_floor()) return true;
         std::vector<Normal> normals;
         normals.reserve(contacts.size());
-        for (const Contact& c : contacts) normals.push_back(c.n);
-        return is_supported(normals.data(), normals.size(), kConeTol);
+        for (const SteppedContact& c : contacts) normals.push_back(c.n);
+        return is_supported(normals.data(), normals.size(), kStableConeTol);
     }
 
     /// Whether rolling around contacts[ci] in direction dir moves the centre
@@ -313,7 +312,7 @@ struct SteppedEngine::Walk {
 
     bool fall_is_free() const {
         return std::all_of(contacts.begin(), contacts.end(),
-                           [](const Contact& c) { return c.n.y <= kApproachTol; });
+                           [](const SteppedContact& c) { return c.n.y <= kApproachTol; });
     }
 
     /// The next motion from the current contacts, skipping `banned` ones
@@ -369,7 +368,7 @@ struct SteppedEngine::Walk {
             if (segments >= kMaxSegments || steps > kMaxSteps) return {x, y, true, segments};
             ++segments;
             previous.clear();
-            for (const Contact& c : contacts)
+            for (const SteppedContact& c : contacts)
                 if (c.id >= 0) previous.push_back(c.id);
             const double ox = x, oy = y;
             if (m.kind == MotionKind::Fall)

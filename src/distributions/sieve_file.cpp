@@ -26,7 +26,7 @@ namespace pourpack {
 
 namespace {
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_space(std::string_view s) {
     const auto first = s.find_first_not_of(" \t\r\n\v\f");
     if (first == std::string_view::npos) return {};
     const auto last = s.find_last_not_of(" \t\r\n\v\f");
@@ -44,12 +44,12 @@ bool parse_number(std::string_view s, double& out) {
     return res.ec == std::errc() && res.ptr == s.data() + s.size();
 }
 
-std::vector<std::string_view> split_fields(std::string_view line) {
+std::vector<std::string_view> split_sieve_fields(std::string_view line) {
     std::vector<std::string_view> fields;
     std::size_t start = 0;
     while (true) {
         const auto pos = line.find_first_of(",;\t", start);
-        fields.push_back(trim(line.substr(start, pos == std::string_view::npos ? pos : pos - start)));
+        fields.push_back(trim_space(line.substr(start, pos == std::string_view::npos ? pos : pos - start)));
         if (pos == std::string_view::npos) break;
         start = pos + 1;
     }
@@ -74,12 +74,12 @@ RadiusDistribution RadiusDistribution::from_sieve_file(const std::string& path, 
         ++line_no;
         std::string_view text = line;
         if (line_no == 1 && text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 BOM
-        text = trim(text);
+        text = trim_space(text);
         if (text.empty() || text.front() == '#') continue;
         const auto at_line = [&](const std::string& msg) {
             return InputError(where + " line " + std::to_string(line_no) + ": " + msg);
         };
-        const auto fields = split_fields(text);
+        const auto fields = split_sieve_fields(text);
         double r = 0.0;
         if (!seen_content) {
             seen_content = true;

@@ -51,7 +51,7 @@ struct GravityProjection {
 /// Projects g = (0, 0, -1) onto {v : v . n_k >= 0}; n: `count` unit normals.
 /// Among valid sets of the same size, the one with the largest smallest
 /// multiplier is taken (the most robust one at near-ties).
-inline GravityProjection project_gravity(const Vec3* n, int count, double tol) noexcept {
+[[gnu::always_inline]] inline GravityProjection project_gravity(const Vec3* n, int count, double tol) noexcept {
     GravityProjection out;
     const Vec3 g{0.0, 0.0, -1.0};
     auto valid_except = [&](Vec3 v, int a, int b, int c) {
@@ -76,7 +76,7 @@ inline GravityProjection project_gravity(const Vec3* n, int count, double tol) n
     // Size 0: nothing below the equator of its partner.
     {
         bool ok = true;
-        for (int k = 0; k < count; ++k) ok = ok && n[k].z <= tol;
+        for (int k = 0; k < count && ok; ++k) ok = n[k].z <= tol;
         if (ok) {
             out.size = 0;
             out.v = g;

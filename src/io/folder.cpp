@@ -19,9 +19,10 @@ namespace pourpack {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+/// The height of a box without a lid (Container::has_lid).
+constexpr double kNoLid = std::numeric_limits<double>::infinity();
 
-std::string num(double v) { return pourpack::detail::text_17g(v); }
+using detail::text_17g;
 
 /// A number of the summary: present, a number, finite; InputError otherwise.
 double number_at(const nlohmann::json& obj, const char* key, const std::string& name) {
@@ -29,7 +30,7 @@ double number_at(const nlohmann::json& obj, const char* key, const std::string& 
     if (it == obj.end()) throw InputError(name + ": '" + key + "' is missing");
     if (!it->is_number()) throw InputError(name + ": '" + key + "' is not a number: " + it->dump());
     const double v = it->get<double>();
-    if (!std::isfinite(v)) throw InputError(name + ": '" + key + "' is not finite, got " + num(v));
+    if (!std::isfinite(v)) throw InputError(name + ": '" + key + "' is not finite, got " + text_17g(v));
     return v;
 }
 
@@ -45,7 +46,7 @@ void check_box(const Container& box, const std::string& where, bool open_top_all
         throw InputError(where + ": dimension must be 2 or 3, got " + std::to_string(box.dimension));
     auto side = [&](const char* name, double v) {
         if (!std::isfinite(v) || !(v > 0.0))
-            throw InputError(where + ": " + name + " must be a finite positive number, got " + num(v));
+            throw InputError(where + ": " + name + " must be a finite positive number, got " + text_17g(v));
     };
     side("width", box.width);
     if (box.dimension == 3) side("depth", box.depth);
@@ -53,8 +54,8 @@ void check_box(const Container& box, const std::string& where, bool open_top_all
     double measure = box.width * (box.dimension == 3 ? box.depth : 1.0);
     if (box.has_lid()) measure *= box.height;
     if (!std::isfinite(measure))
-        throw InputError(where + ": the box " + num(box.width) + (box.dimension == 3 ? " x " + num(box.depth) : "") +
-                         (box.has_lid() ? " x " + num(box.height) : "") + " is too large (its " +
+        throw InputError(where + ": the box " + text_17g(box.width) + (box.dimension == 3 ? " x " + text_17g(box.depth) : "") +
+                         (box.has_lid() ? " x " + text_17g(box.height) : "") + " is too large (its " +
                          (box.dimension == 3 ? "volume" : "area") + " overflows)");
 }
 
@@ -72,11 +73,11 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
     FolderSummary s;
     s.present = true;
     const double dim = optional_number(doc, "dimension", 2.0, name);
-    if (dim != 2.0 && dim != 3.0) throw InputError(name + ": dimension must be 2 or 3, got " + num(dim));
+    if (dim != 2.0 && dim != 3.0) throw InputError(name + ": dimension must be 2 or 3, got " + text_17g(dim));
     s.box.dimension = static_cast<int>(dim);
     s.box.width = number_at(par, "width", name);
     if (s.box.dimension == 3) s.box.depth = number_at(par, "depth", name);
-    s.box.height = par.contains("height") && par.at("height").is_null() ? kInf : number_at(par, "height", name);
+    s.box.height = par.contains("height") && par.at("height").is_null() ? kNoLid : number_at(par, "height", name);
     if (par.contains("periodic")) {
         if (!par.at("periodic").is_boolean())
             throw InputError(name + ": 'periodic' is not true or false: " + par.at("periodic").dump());
@@ -84,18 +85,18 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
     }
     check_box(s.box, name);
     s.eps = optional_number(par, "eps", 0.0, name);
-    if (s.eps < 0.0) throw InputError(name + ": eps must be >= 0, got " + num(s.eps));
+    if (s.eps < 0.0) throw InputError(name + ": eps must be >= 0, got " + text_17g(s.eps));
     s.neck = optional_number(par, "neck", 0.0, name);
-    if (s.neck < 0.0) throw InputError(name + ": neck must be >= 0, got " + num(s.neck));
+    if (s.neck < 0.0) throw InputError(name + ": neck must be >= 0, got " + text_17g(s.neck));
     s.zone = optional_number(par, "zone", 4.0, name);
-    if (s.zone < 0.0 || s.zone > 1e6) throw InputError(name + ": zone must be in [0, 1e6], got " + num(s.zone));
+    if (s.zone < 0.0 || s.zone > 1e6) throw InputError(name + ": zone must be in [0, 1e6], got " + text_17g(s.zone));
     // Radii and the particle count, when the summary gives them: the loader
     // checks them against the particles (load_folder).
     s.rmin = optional_number(par, "rmin", 0.0, name);
     s.rmax = optional_number(par, "rmax", 0.0, name);
-    if (par.contains("rmin") && !(s.rmin > 0.0)) throw InputError(name + ": rmin must be > 0, got " + num(s.rmin));
+    if (par.contains("rmin") && !(s.rmin > 0.0)) throw InputError(name + ": rmin must be > 0, got " + text_17g(s.rmin));
     if (par.contains("rmax") && !(s.rmax >= s.rmin && s.rmax > 0.0))
-        throw InputError(name + ": rmax must be > 0 and >= rmin, got " + num(s.rmax));
+        throw InputError(name + ": rmax must be > 0 and >= rmin, got " + text_17g(s.rmax));
     if (doc.contains("n")) {
         const double n = number_at(doc, "n", name);
         if (!(n >= 0.0 && n <= 9.007199254740992e15 && n == std::floor(n)))
@@ -110,8 +111,8 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
 namespace {
 
 std::string box_text(const Container& box) {
-    return num(box.width) + (box.dimension == 3 ? " x " + num(box.depth) : std::string()) + " x " +
-           (box.has_lid() ? num(box.height) : std::string("open top"));
+    return text_17g(box.width) + (box.dimension == 3 ? " x " + text_17g(box.depth) : std::string()) + " x " +
+           (box.has_lid() ? text_17g(box.height) : std::string("open top"));
 }
 
 /// What every loaded packing goes through once its particles and box are
@@ -132,10 +133,10 @@ void finish(LoadedFolder& out, const FolderLoadOptions& options, const fs::path*
         // The particle as the messages name it (formatted only for one).
         auto particle = [&] {
             std::string at = "(";
-            at += num(c[0]);
-            for (int a = 1; a <= up; ++a) at += ", " + num(c[a]);
+            at += text_17g(c[0]);
+            for (int a = 1; a <= up; ++a) at += ", " + text_17g(c[a]);
             const std::uint64_t id = out.ids.empty() ? i + 1 : out.ids[i];
-            return out.particles_file + ": particle " + std::to_string(id) + " at " + at + ") of radius " + num(r);
+            return out.particles_file + ": particle " + std::to_string(id) + " at " + at + ") of radius " + text_17g(r);
         };
         for (int a = 0; a <= up; ++a)
             if (!std::isfinite(c[a] + r) || !std::isfinite(c[a] - r))
@@ -152,10 +153,10 @@ void finish(LoadedFolder& out, const FolderLoadOptions& options, const fs::path*
               : out.summary.present ? out.summary.eps
                                     : 1e-6 * p.min_radius();
     out.neck = options.neck ? *options.neck : out.summary.neck;
-    if (!std::isfinite(out.eps) || out.eps < 0.0) throw InputError("eps must be a finite number >= 0, got " + num(out.eps));
+    if (!std::isfinite(out.eps) || out.eps < 0.0) throw InputError("eps must be a finite number >= 0, got " + text_17g(out.eps));
     if (!std::isfinite(out.neck) || out.neck < 0.0 || (p.size() && out.neck >= p.min_radius()))
-        throw InputError("neck must be >= 0 and below the smallest radius " + num(p.min_radius()) + ", got " +
-                         num(out.neck));
+        throw InputError("neck must be >= 0 and below the smallest radius " + text_17g(p.min_radius()) + ", got " +
+                         text_17g(out.neck));
 
     if (contact_dir != nullptr && !options.contacts_from_geometry) {
         const fs::path mtx = *contact_dir / "contacts.mtx", cnpy = *contact_dir / "contacts.npy";
@@ -201,7 +202,7 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
     } else {
         out.foreign = true;
         out.box_source = "--width/--height";
-        out.packing.box.height = kInf;  // no lid unless given
+        out.packing.box.height = kNoLid;  // no lid unless given
         if (options.depth) out.packing.box.dimension = 3;
     }
     if (options.width) out.packing.box.width = *options.width;
@@ -237,8 +238,8 @@ LoadedFolder load_folder(const std::string& dir_name, const FolderLoadOptions& o
                          std::to_string(out.summary.n));
     if (out.summary.rmax > 0.0 && p.size() &&
         (p.max_radius() > out.summary.rmax * (1 + 1e-12) || p.min_radius() < out.summary.rmin * (1 - 1e-12)))
-        throw InputError(out.particles_file + ": radii " + num(p.min_radius()) + ".." + num(p.max_radius()) +
-                         " outside summary.json's rmin..rmax " + num(out.summary.rmin) + ".." + num(out.summary.rmax));
+        throw InputError(out.particles_file + ": radii " + text_17g(p.min_radius()) + ".." + text_17g(p.max_radius()) +
+                         " outside summary.json's rmin..rmax " + text_17g(out.summary.rmin) + ".." + text_17g(out.summary.rmax));
     finish(out, options, &dir);
     return out;
 }
@@ -286,7 +287,7 @@ LoadedFolder load_packing(const std::string& path, const FolderLoadOptions& opti
             throw InputError(path + (file.box_problem.empty() ? std::string(" gives no box") : ": " + file.box_problem) +
                              ": give the box with " + need);
         }
-        box.height = kInf;  // no lid unless given
+        box.height = kNoLid;  // no lid unless given
         out.box_source = "the options";
     }
     if (options.depth && dim == 2) throw InputError("--depth: '" + path + "' holds discs (2D), which have no depth");

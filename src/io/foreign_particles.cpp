@@ -19,7 +19,7 @@ namespace detail {
 
 namespace {
 
-std::string num(double v) { return pourpack::detail::text_17g(v); }
+using pourpack::detail::text_17g;
 
 constexpr const char* kAxis[3] = {"x", "y", "z"};
 
@@ -95,7 +95,7 @@ ForeignParticles finish_particles(ParticleColumns&& in, const std::optional<File
             std::size_t i = 1;
             while (in.c[2][i] == in.c[2][0]) ++i;
             throw InputError(path + ": dimension 2 asked for, but z varies (particle " + std::to_string(i + 1) + " at z = " +
-                             num(in.c[2][i]) + ", particle 1 at z = " + num(in.c[2][0]) + ")");
+                             text_17g(in.c[2][i]) + ", particle 1 at z = " + text_17g(in.c[2][0]) + ")");
         }
         dim = *options.dimension;
     }
@@ -116,7 +116,7 @@ ForeignParticles finish_particles(ParticleColumns&& in, const std::optional<File
             extent[a] = box->hi[k] - box->lo[k];
             if (!std::isfinite(extent[a]) || !(extent[a] > 0.0))
                 throw InputError(path + " line " + std::to_string(box->line) + ": the " + box->source + " gives " +
-                                 kAxis[a] + " an extent of " + num(extent[a]) + ", not a finite positive number");
+                                 kAxis[a] + " an extent of " + text_17g(extent[a]) + ", not a finite positive number");
         }
         c.width = extent[0];
         if (dim == 3) {

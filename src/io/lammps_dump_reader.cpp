@@ -35,7 +35,7 @@ namespace {
 using detail::kMaxColumns;
 using detail::kMaxParticles;
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_blanks(std::string_view s) {
     while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
     while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
     return s;
@@ -43,9 +43,9 @@ std::string_view trim(std::string_view s) {
 
 /// "ITEM: NAME ..." -> "NAME ..."; false for any other line.
 bool item_of(std::string_view line, std::string_view& item) {
-    line = trim(line);
+    line = trim_blanks(line);
     if (line.substr(0, 5) != "ITEM:") return false;
-    item = trim(line.substr(5));
+    item = trim_blanks(line.substr(5));
     return true;
 }
 
@@ -75,7 +75,7 @@ ForeignParticles read_lammps_dump(const std::string& path, const ForeignReadOpti
         const std::size_t k = reader.line_number();
         if (k == 1 && line.substr(0, 3) == "\xEF\xBB\xBF") line.remove_prefix(3);
         if (!item_of(line, item)) {
-            if (trim(line).empty() || in_unknown_item) continue;
+            if (trim_blanks(line).empty() || in_unknown_item) continue;
             bad_line(path, k, any ? "expected an 'ITEM:' line, found " + quote(line)
                                   : "not a LAMMPS dump: expected 'ITEM: TIMESTEP', found " + quote(line));
         }
@@ -147,7 +147,7 @@ ForeignParticles read_lammps_dump(const std::string& path, const ForeignReadOpti
             }
             // The columns (copied: the line's bytes are the reader's until
             // its next line).
-            const std::string header(trim(item.substr(5)));
+            const std::string header(trim_blanks(item.substr(5)));
             std::vector<std::string_view> names(kMaxColumns + 1);
             const std::size_t width = detail::split_words(header, names.data(), kMaxColumns);
             if (width > kMaxColumns) bad_line(path, k, "more than " + std::to_string(kMaxColumns) + " columns");

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/wall.hpp"
 
@@ -73,11 +74,7 @@ inline std::uint32_t load_u32(const unsigned char* in) noexcept {
 inline void store_double(char* out, double v) noexcept { store_u64(out, std::bit_cast<std::uint64_t>(v)); }
 inline double load_double(const unsigned char* in) noexcept { return std::bit_cast<double>(load_u64(in)); }
 
-std::string number(double v) {
-    char buf[32];
-    const auto res = std::to_chars(buf, buf + sizeof buf, v);
-    return std::string(buf, res.ptr);
-}
+using pourpack::detail::shortest_text;
 
 // ---------------------------------------------------------------- reading
 
@@ -423,10 +420,10 @@ void read_particles_npy(const std::string& path, Packing& packing) {
             for (int c = 0; c <= c_r; ++c) v[c] = load_double(data + 8 * c);
             const auto where = [&] { return path + " row " + std::to_string(row) + ": "; };
             if (v[0] != static_cast<double>(row))
-                throw InputError(where() + "id " + number(v[0]) + " out of order, expected " + std::to_string(row));
+                throw InputError(where() + "id " + shortest_text(v[0]) + " out of order, expected " + std::to_string(row));
             for (int c = 1; c <= c_r; ++c)
-                if (!std::isfinite(v[c])) throw InputError(where() + names[c] + " " + number(v[c]) + " is not finite");
-            if (!(v[c_r] > 0.0)) throw InputError(where() + "radius " + number(v[c_r]) + " is not positive");
+                if (!std::isfinite(v[c])) throw InputError(where() + names[c] + " " + shortest_text(v[c]) + " is not finite");
+            if (!(v[c_r] > 0.0)) throw InputError(where() + "radius " + shortest_text(v[c_r]) + " is not positive");
             x.push_back(v[1]);
             y.push_back(v[2]);
             if (spheres) z.push_back(v[3]);

@@ -37,11 +37,11 @@ using detail::bad_line;
 
 namespace {
 
-constexpr std::string_view kHeader = "disc,segment,kind,x0,y0,x1,y1,pivot,cx,cy,radius,dir";
-constexpr std::size_t kColumns = 12;
-constexpr std::string_view kHeader3 =
+constexpr std::string_view kDiscTraceHeader = "disc,segment,kind,x0,y0,x1,y1,pivot,cx,cy,radius,dir";
+constexpr std::size_t kDiscTraceColumns = 12;
+constexpr std::string_view kSphereTraceHeader =
     "sphere,segment,kind,x0,y0,z0,x1,y1,z1,support,support2,cx,cy,cz,radius,e1x,e1y,e1z,e2x,e2y,e2z,angle,balance";
-constexpr std::size_t kColumns3 = 23;
+constexpr std::size_t kSphereTraceColumns = 23;
 
 constexpr Wall kSideWalls[4] = {Wall::Left, Wall::Right, Wall::Front, Wall::Back};
 
@@ -157,10 +157,10 @@ void read_numbers(const std::string_view* f, double* const (&numbers)[N], const 
 
 void read_2d(detail::LineReader& reader, const std::string& path, std::vector<DiscTrace>& traces) {
     std::string_view line;
-    std::string_view f[kColumns];
+    std::string_view f[kDiscTraceColumns];
     while (reader.next(line)) {
         const std::size_t k = reader.line_number();
-        const RowHead head = read_row_head(line, f, kColumns, "disc", path, k);
+        const RowHead head = read_row_head(line, f, kDiscTraceColumns, "disc", path, k);
         const std::uint64_t disc = head.id, segment = head.segment;
         std::uint64_t pivot = 0;
         TraceSegment s;
@@ -191,10 +191,10 @@ void read_2d(detail::LineReader& reader, const std::string& path, std::vector<Di
 
 void read_3d(detail::LineReader& reader, const std::string& path, std::vector<DiscTrace>& traces) {
     std::string_view line;
-    std::string_view f[kColumns3];
+    std::string_view f[kSphereTraceColumns];
     while (reader.next(line)) {
         const std::size_t k = reader.line_number();
-        const RowHead head = read_row_head(line, f, kColumns3, "sphere", path, k);
+        const RowHead head = read_row_head(line, f, kSphereTraceColumns, "sphere", path, k);
         const std::uint64_t sphere = head.id, segment = head.segment;
         std::uint64_t support = 0;
         TraceSegment s;
@@ -261,7 +261,7 @@ void write_trace_csv(const std::string& path, const std::vector<DiscTrace>& trac
                 throw InputError("cannot write '" + path + "': sphere " + std::to_string(t.disc + 1) +
                                  " has a second support " + std::to_string(s.support2) + " that is no side wall");
     detail::AtomicFile file(path);
-    file.append(dimension == 3 ? kHeader3 : kHeader);
+    file.append(dimension == 3 ? kSphereTraceHeader : kDiscTraceHeader);
     file.put('\n');
     for (const DiscTrace& t : traces) {
         if (dimension == 3) write_3d(file, t);
@@ -273,12 +273,12 @@ void write_trace_csv(const std::string& path, const std::vector<DiscTrace>& trac
 std::vector<DiscTrace> read_trace_csv(const std::string& path) {
     detail::LineReader reader(path);
     std::string_view line;
-    const std::string expected = "expected the header '" + std::string(kHeader) + "' (discs) or '" +
-                                 std::string(kHeader3) + "' (spheres)";
+    const std::string expected = "expected the header '" + std::string(kDiscTraceHeader) + "' (discs) or '" +
+                                 std::string(kSphereTraceHeader) + "' (spheres)";
     if (!reader.next(line)) bad_line(path, 1, "empty file, " + expected);
     std::vector<DiscTrace> traces;
-    if (line == kHeader) read_2d(reader, path, traces);
-    else if (line == kHeader3) read_3d(reader, path, traces);
+    if (line == kDiscTraceHeader) read_2d(reader, path, traces);
+    else if (line == kSphereTraceHeader) read_3d(reader, path, traces);
     else bad_line(path, 1, expected + ", found " + detail::quote(line));
     return traces;
 }

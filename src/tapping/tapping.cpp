@@ -20,7 +20,7 @@ namespace pourpack {
 namespace {
 
 // Values in messages are shown as the user typed them (io/number_text.hpp).
-std::string num(double v) { return pourpack::detail::shortest_text(v); }
+using detail::shortest_text;
 
 double parse_amplitude(std::string_view text, const std::string& whole) {
     double v = 0.0;
@@ -150,9 +150,9 @@ ContactGraph measure(const Packing& p, const TapOptions& o, TapRecord& rec) {
 void check_tap_options(const TapOptions& o) {
     if (o.amplitudes.empty()) throw InputError("taps must be at least 1, got 0");
     for (const double a : o.amplitudes)
-        if (!std::isfinite(a) || a < 0.0) throw InputError("amplitude must be a number >= 0 (in Rmax), got " + num(a));
-    if (!std::isfinite(o.eps) || o.eps < 0.0) throw InputError("eps must be >= 0, got " + num(o.eps));
-    if (!std::isfinite(o.zone) || o.zone < 0.0) throw InputError("zone must be >= 0, got " + num(o.zone));
+        if (!std::isfinite(a) || a < 0.0) throw InputError("amplitude must be a number >= 0 (in Rmax), got " + shortest_text(a));
+    if (!std::isfinite(o.eps) || o.eps < 0.0) throw InputError("eps must be >= 0, got " + shortest_text(o.eps));
+    if (!std::isfinite(o.zone) || o.zone < 0.0) throw InputError("zone must be >= 0, got " + shortest_text(o.zone));
 }
 
 std::vector<double> amplitude_schedule(const std::string& text, std::uint64_t taps) {

@@ -15,14 +15,14 @@ namespace pourpack {
 
 namespace {
 
-constexpr std::string_view kHeader =
+constexpr std::string_view kTapsHeader =
     "tap,amplitude,packing_fraction_interior,coordination_mean,height,moved_mean,moved_fraction,raised,bond_order";
-constexpr std::size_t kColumns = 9;
+constexpr std::size_t kTapsColumns = 9;
 
 }  // namespace
 
 std::string taps_csv_text(const std::vector<TapRecord>& records) {
-    std::string out(kHeader);
+    std::string out(kTapsHeader);
     out += '\n';
     char line[256];
     for (const TapRecord& r : records) {
@@ -45,16 +45,16 @@ std::vector<TapRecord> read_taps_csv(const std::string& path) {
     io::detail::LineReader reader(path);
     std::string_view line;
     if (!reader.next(line)) throw InputError(path + ": empty file (taps.csv starts with its header)");
-    if (line != kHeader)
-        bad_line(path, 1, "the header is " + quote(line) + ", expected '" + std::string(kHeader) + "'");
+    if (line != kTapsHeader)
+        bad_line(path, 1, "the header is " + quote(line) + ", expected '" + std::string(kTapsHeader) + "'");
     std::vector<TapRecord> out;
-    std::string_view f[kColumns];
+    std::string_view f[kTapsColumns];
     while (reader.next(line)) {
         const std::size_t k = reader.line_number();
-        const std::size_t count = io::detail::split_fields(line, f, kColumns);
-        if (count > kColumns) bad_line(path, k, "more than " + std::to_string(kColumns) + " columns");
-        if (count < kColumns)
-            bad_line(path, k, "expected " + std::to_string(kColumns) + " columns, found " + std::to_string(count));
+        const std::size_t count = io::detail::split_fields(line, f, kTapsColumns);
+        if (count > kTapsColumns) bad_line(path, k, "more than " + std::to_string(kTapsColumns) + " columns");
+        if (count < kTapsColumns)
+            bad_line(path, k, "expected " + std::to_string(kTapsColumns) + " columns, found " + std::to_string(count));
         TapRecord r;
         if (!io::detail::parse_uint(f[0], r.tap)) bad_line(path, k, "tap " + quote(f[0]) + " is not a whole number");
         if (r.tap != out.size())

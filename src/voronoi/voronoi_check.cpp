@@ -28,7 +28,7 @@ struct Failures {
     }
 };
 
-std::string num(double v) { return pourpack::detail::text_10g(v); }
+using detail::text_10g;
 
 struct Face {
     long long neighbour;  // index >= 0, or -1 for a wall
@@ -55,7 +55,7 @@ double check_cell(std::size_t i, const std::vector<Face>& faces, int dim, const 
         for (const auto& v : all) {
             const double s = (nrm[0] * (v[0] - p0[0]) + nrm[1] * (v[1] - p0[1]) + nrm[2] * (v[2] - p0[2])) / len;
             if (s > tol_len) {
-                fail.add(who + ": not convex (a vertex " + num(s) + " beyond face " + std::to_string(face + 1) + ")");
+                fail.add(who + ": not convex (a vertex " + text_10g(s) + " beyond face " + std::to_string(face + 1) + ")");
                 return;
             }
         }
@@ -150,7 +150,7 @@ VoronoiCheck check_voronoi_files(const std::string& voronoi_csv, const std::stri
             }
             if (measure[i] >= 0.0) fail.add(voronoi_csv + ": particle " + std::string(fields[0]) + " twice");
             measure[i] = m;
-            if (!(m > 0.0 && std::isfinite(m))) fail.add("particle " + std::string(fields[0]) + ": cell measure " + num(m) + " not positive");
+            if (!(m > 0.0 && std::isfinite(m))) fail.add("particle " + std::string(fields[0]) + ": cell measure " + text_10g(m) + " not positive");
         }
         if (rows != n) fail.add(voronoi_csv + ": " + std::to_string(rows) + " rows for " + std::to_string(n) + " particles");
     }
@@ -159,8 +159,8 @@ VoronoiCheck check_voronoi_files(const std::string& voronoi_csv, const std::stri
     double sum = 0.0;
     for (double m : measure) sum += std::max(0.0, m);
     if (!(std::abs(sum - box) <= 1e-9 * box))
-        fail.add("the cells' measures sum to " + num(sum) + ", the box's is " + num(box) + " (relative " +
-                 num(std::abs(sum - box) / box) + ")");
+        fail.add("the cells' measures sum to " + text_10g(sum) + ", the box's is " + text_10g(box) + " (relative " +
+                 text_10g(std::abs(sum - box) / box) + ")");
     const std::vector<std::uint32_t> f = g.coordination();
     for (std::size_t i = 0; i < n; ++i)
         if (contacts[i] != f[i])
@@ -199,8 +199,8 @@ VoronoiCheck check_voronoi_files(const std::string& voronoi_csv, const std::stri
             p.centre(cell, c);
             const double m = check_cell(cell, faces, dim, c, rmax, neighbours, fail);
             if (!(std::abs(m - measure[cell]) <= 1e-9 * std::max(measure[cell], rmax * rmax)))
-                fail.add("cell " + std::to_string(cell + 1) + ": its vertices give " + num(m) + ", voronoi.csv " +
-                         num(measure[cell]));
+                fail.add("cell " + std::to_string(cell + 1) + ": its vertices give " + text_10g(m) + ", voronoi.csv " +
+                         text_10g(measure[cell]));
             faces.clear();
         };
         while (in.next(line)) {

@@ -40,6 +40,7 @@ set(POURPACK_FUZZERS
   sweep_csv
   taps_csv
   voronoi_files
+  percolation_sums
 )
 add_custom_target(fuzzers)
 foreach(name IN LISTS POURPACK_FUZZERS)

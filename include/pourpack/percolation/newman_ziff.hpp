@@ -19,8 +19,10 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "pourpack/contacts.hpp"
@@ -109,6 +111,29 @@ struct ClusterSizeDistribution {
     double mean_clusters = std::numeric_limits<double>::quiet_NaN();  ///< clusters per run
 };
 
+/// How compute() spreads its runs: over worker threads, and over the
+/// processes of a job (the ranks of `mpirun`). Every sum over runs is exact
+/// (integers, and S in fixed point), so the results do not depend on how the
+/// runs are split: any number of threads or processes gives the same bytes.
+struct PercolationJob {
+    /// This process's runs, [first, last) of options().runs (last is capped
+    /// at runs; the default, every run); a job's processes cover 0..runs-1
+    /// in contiguous blocks in process order (a process may have none).
+    std::size_t first = 0, last = std::numeric_limits<std::size_t>::max();
+    /// Worker threads of this process (>= 1).
+    unsigned threads = 1;
+    /// The job's all-gather: every process's bytes, in process order, on
+    /// every process. Called twice by every process (the curves' sums, then
+    /// the cluster statistics' sums), never from a worker thread. Empty for
+    /// one process.
+    std::function<std::vector<std::string>(const std::string&)> all_gather;
+    /// Called before each run of this process is swept (0-based run), never
+    /// concurrently (progress; a test's injected failure). What it throws
+    /// makes this process fail: with all_gather, every process then throws
+    /// std::runtime_error "percolation: process P of K failed: ...".
+    std::function<void(std::size_t run)> on_run;
+};
+
 /// Newman-Ziff percolation over many random orders. Usage:
 ///   Percolation perc(options);
 ///   perc.compute(graph, x, y);   // x, y optional (size n each), 2D
@@ -125,6 +150,10 @@ public:
     /// the periodic axes, along which spanning means wrapping around. Throws
     /// InputError as above, and for the depth direction on a 2D network.
     void compute(const ContactGraph& graph, const NetworkGeometry& geometry);
+    /// The same, with the runs spread as `job` says (threads, processes).
+    /// Throws InputError as above (on every process alike) and
+    /// std::runtime_error when a process failed or sent malformed sums.
+    void compute(const ContactGraph& graph, const NetworkGeometry& geometry, const PercolationJob& job);
 
     const PercolationOptions& options() const noexcept { return options_; }
     std::size_t discs() const noexcept { return discs_; }
