@@ -202,14 +202,16 @@ py::dict validate_packing(const PyPacking& p) {
 
 /// `pourpack percolate` on a packing (pourpack/percolation_run.hpp):
 /// percolation.json's text, and the canonical curve as arrays (percolation.csv).
-py::tuple percolate(const PyPacking& p, const PercolateOptions& texts) {
+py::tuple percolate(const PyPacking& p, const PercolateOptions& texts, std::int64_t threads) {
     PercolateSettings settings = check_percolate_options(texts);
+    PercolationJob job;
+    job.threads = checked_threads(threads);  // the results do not depend on it
     settings.percolation.directions = resolve_directions(settings.directions, p.graph.dimension(), p.source);
     const double rmax = parameter(p.summary, "rmax", 0.0);  // as the program: the run's, else the largest radius
     std::optional<PercolationRun> run;
     {
         py::gil_scoped_release release;
-        run.emplace(run_percolation(p.graph, &p.packing(), rmax, settings));
+        run.emplace(run_percolation(p.graph, &p.packing(), rmax, settings, job));
     }
     py::dict curve;
     const PercolationCurve& c = run->percolation.curve();
@@ -423,7 +425,7 @@ PYBIND11_MODULE(_pourpack, m) {
           py::arg("eps") = py::none());
     m.def("analyze", &analyze, py::arg("packing"), py::arg("options"));
     m.def("validate", &validate_packing, py::arg("packing"));
-    m.def("percolate", &percolate, py::arg("packing"), py::arg("options"));
+    m.def("percolate", &percolate, py::arg("packing"), py::arg("options"), py::arg("threads") = 1);
     m.def("voronoi", &voronoi, py::arg("packing"), py::arg("options"), py::arg("cells"));
     m.def("ensemble", &ensemble, py::arg("options"), py::arg("runs"), py::arg("threads"), py::arg("keep") = py::none());
     m.def("packing_formats", &packing_formats);

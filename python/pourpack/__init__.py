@@ -235,7 +235,7 @@ def validate(packing):
 
 
 def percolate(packing, mode="site", runs=100, seed=1, direction="vertical", top_zone=0, conducting=None, at=None,
-              points=201):
+              points=201, threads=1):
     """`pourpack percolate` on the packing's contact network (Newman-Ziff): a
     dict with the keys of percolation.json (thresholds, spanning, network,
     top_zone, conducting, cluster_sizes, fractal with its fit range; lists of
@@ -243,8 +243,9 @@ def percolate(packing, mode="site", runs=100, seed=1, direction="vertical", top_
     of the canonical curves, the curves of percolation.csv (p, R_<direction>,
     P_inf, S) as arrays. direction: a name
     ("vertical", "horizontal", "depth"), a list of names, "both" or "all";
-    conducting: a radius condition such as "r<5". ValueError with the command
-    line's message on a bad value."""
+    conducting: a radius condition such as "r<5"; threads: worker threads,
+    each sweeping a block of the runs (the result does not depend on them).
+    ValueError with the command line's message on a bad value."""
     o = _pourpack.PercolateOptions()
     o.mode = str(mode)
     o.runs = _number(runs, "runs")
@@ -254,7 +255,7 @@ def percolate(packing, mode="site", runs=100, seed=1, direction="vertical", top_
     o.conducting = "" if conducting is None else str(conducting)
     o.at = _text(at, "at")
     o.points = _number(points, "points")
-    text, curve = _pourpack.percolate(packing._data, o)
+    text, curve = _pourpack.percolate(packing._data, o, int(threads))
     result = _arrays(_json.loads(text))
     result["curve"] = curve
     return result

@@ -250,6 +250,13 @@ def test_percolate_is_cli(cli, tmp_path):
     assert len(q["curve"]["p"]) == 201 and q["curve"]["R_vertical"][-1] == pytest.approx(1.0)
     assert q["cluster_sizes"]["size"].tolist() == j["cluster_sizes"]["size"]
     assert q["fractal"]["mass_radius"]["dimension"] == j["fractal"]["mass_radius"]["dimension"]
+    # Threads split the runs; the sums are exact, so nothing changes.
+    t = pourpack.percolate(p, runs=20, direction="both", top_zone=1, threads=3)
+    for k in ("P_inf", "S", "R_vertical", "R_horizontal"):
+        assert t["curve"][k].tobytes() == q["curve"][k].tobytes()
+    assert t["thresholds"] == q["thresholds"]
+    with pytest.raises(ValueError, match="--threads"):
+        pourpack.percolate(p, threads=0)
     c = pourpack.percolate(p, runs=5, conducting="r<5")
     assert 0 < c["conducting"]["conducting"] < p.n
     with pytest.raises(ValueError, match="--direction: 'depth'"):
