@@ -156,6 +156,17 @@ TEST(BondOrder, SteinhardtQ6OfFccAndSimpleCubic) {
 
 namespace {
 
+/// A simple cubic block of side x side x side touching unit spheres filling
+/// its box (2 side wide) from the corner.
+Packing cubic_block(int side) {
+    Packing sc;
+    sc.box = Container{2.0 * side, 2.0 * side, 2.0 * side, 3};
+    for (int i = 0; i < side; ++i)
+        for (int j = 0; j < side; ++j)
+            for (int k = 0; k < side; ++k) sc.push_back(1.0 + 2.0 * i, 1.0 + 2.0 * j, 1.0 + 2.0 * k, 1.0);
+    return sc;
+}
+
 AnalysisResult analyse(const Packing& p, bool bond_order = true) {
     AnalysisOptions o;
     o.bond_order = bond_order;
@@ -192,11 +203,7 @@ TEST(BondOrderAnalysis, InteriorMeanOfLatticesInAnalysisJson) {
     EXPECT_TRUE(std::isnan(off.bond_order_mean));
     EXPECT_TRUE(nlohmann::json::parse(analysis_json(off))["psi6_mean"].is_null());
     // A simple cubic pile of unit spheres: Q6 = 1 / sqrt 8 inside.
-    Packing sc;
-    sc.box = Container{16.0, 16.0, 16.0, 3};
-    for (int i = 0; i < 8; ++i)
-        for (int j = 0; j < 8; ++j)
-            for (int k = 0; k < 8; ++k) sc.push_back(1.0 + 2.0 * i, 1.0 + 2.0 * j, 1.0 + 2.0 * k, 1.0);
+    const Packing sc = cubic_block(8);
     const AnalysisResult c = analyse(sc);
     ASSERT_GT(c.interior_n, 0u);
     EXPECT_NEAR(c.bond_order_mean, 1.0 / std::sqrt(8.0), 1e-12);
@@ -270,11 +277,7 @@ TEST(BondOrderRender, DiscsAreColouredByPsi6OnTheDecodedPixels) {
 TEST(BondOrderRender, SpheresAreColouredByTheirLocalQ6OnABarTo0Point6) {
     // A simple cubic block: an inside sphere has q6 = 1 / sqrt 8 = 0.354,
     // drawn at 0.354 / 0.6 of the map; the picture renders with its bar.
-    Packing sc;
-    sc.box = Container{10.0, 10.0, 10.0, 3};
-    for (int i = 0; i < 5; ++i)
-        for (int j = 0; j < 5; ++j)
-            for (int k = 0; k < 5; ++k) sc.push_back(1.0 + 2.0 * i, 1.0 + 2.0 * j, 1.0 + 2.0 * k, 1.0);
+    const Packing sc = cubic_block(5);
     const ContactGraph g = contacts(sc);
     const std::vector<render::Colour> c = render::disc_colours(sc, g, render::Coloring::Psi6);
     const std::size_t inside = (2 * 5 + 2) * 5 + 2;

@@ -441,8 +441,7 @@ std::string encode(const OrderSums& s) {
     return w.take();
 }
 
-OrderSums decode_orders(SumsReader& r) {
-    OrderSums s;
+void decode(SumsReader& r, OrderSums& s) {
     s.runs = r.word();
     s.largest = r.words();
     s.finite.resize(r.length(16));
@@ -453,7 +452,6 @@ OrderSums decode_orders(SumsReader& r) {
         if (!f.empty() && f.size() != s.runs) r.fail();
     }
     r.end();
-    return s;
 }
 
 std::string encode(const ClusterSums& s) {
@@ -469,8 +467,7 @@ std::string encode(const ClusterSums& s) {
     return w.take();
 }
 
-ClusterSums decode_clusters(SumsReader& r) {
-    ClusterSums s;
+void decode(SumsReader& r, ClusterSums& s) {
     s.runs = r.word();
     s.counts = r.words();
     s.clusters = r.word();
@@ -484,11 +481,7 @@ ClusterSums decode_clusters(SumsReader& r) {
         if (f.count.size() != f.sum.size()) r.fail();
     }
     r.end();
-    return s;
 }
-
-OrderSums decode(SumsReader& r, const OrderSums*) { return decode_orders(r); }
-ClusterSums decode(SumsReader& r, const ClusterSums*) { return decode_clusters(r); }
 
 // --------------------------------------------------------- spreading the runs
 /// The sums of runs [first, last), `block(a, b)` computing those of [a, b),
@@ -539,7 +532,8 @@ Sums sum_over_processes(const PercolationJob& job, const std::function<Sums()>& 
             throw std::runtime_error("percolation: " + who + " sent malformed sums");
         if (all[p][0] == 'E') throw std::runtime_error("percolation: " + who + " failed: " + all[p].substr(1));
         SumsReader r(std::string_view(all[p]).substr(1), who);
-        Sums sums = decode(r, static_cast<const Sums*>(nullptr));
+        Sums sums;
+        decode(r, sums);
         if (total) total->add(sums);
         else total = std::move(sums);
     }
