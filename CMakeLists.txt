@@ -54,6 +54,7 @@ add_library(pourpack
   src/tapping/taps_csv.cpp
   src/deposition/rsa.cpp
   src/contacts/contact_graph.cpp
+  src/contacts/contact_finder.cpp
   src/geometry/disc_rectangle_area.cpp
   src/geometry/sphere_box_volume.cpp
   src/analysis/coordination.cpp
@@ -73,6 +74,7 @@ add_library(pourpack
   src/io/folder.cpp
   src/io/output_folder.cpp
   src/io/packing_writer.cpp
+  src/io/packing_stream.cpp
   src/options/generate_options.cpp
   src/io/foreign_particles.cpp
   src/io/extxyz_reader.cpp

@@ -40,6 +40,7 @@ set(POURPACK_TEST_FILES
   test_sweep
   test_mpi
   test_rdf
+  test_packing_stream
 )
 # Build time (CI runs two builds on two cores): GoogleTest and nlohmann-json
 # are parsed once, into a header precompiled by the first test and reused by

@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/write_17g.hpp"
 #include "pourpack/error.hpp"
 #include "test_support.hpp"
 #include "pourpack/io.hpp"
@@ -615,4 +617,65 @@ TEST(LineReader, LinesAcrossBlockBoundaries) {
     }
     EXPECT_EQ(k, lines.size());
     EXPECT_FALSE(reader.next(line));
+}
+
+// ---------------------------------------------------------------- %.17g and headers
+
+// write_17g (the numbers of particles.csv) against the C library's printf
+// over random bit patterns, numbers of the sizes packings have, integers,
+// exact ties at the 17th digit and the neighbours of powers of ten.
+TEST(Write17g, SameTextAsPrintf) {
+    SplitMix64 g(17);
+    std::size_t checked = 0, wrong = 0;
+    auto check = [&](double v) {
+        char want[64], got[64];
+        std::snprintf(want, sizeof want, "%.17g", v);
+        *io::detail::write_17g(got, v) = '\0';
+        ++checked;
+        if (std::string(want) != got && ++wrong <= 5) ADD_FAILURE() << std::hexfloat << v << ": " << want << " vs " << got;
+    };
+    for (int i = 0; i < 300000; ++i) {
+        check(std::bit_cast<double>(g.next()));
+        const double u = g.uniform();
+        check(u * std::pow(10.0, static_cast<double>(g.next() % 26) - 6.0));
+        check(-2000.0 * u);
+        check(std::round(u * 1e6) / 1e3);
+        check(static_cast<double>(g.next() % 100000000000000000ULL));
+        check(static_cast<double>(1000000000000000ULL + g.next() % 3000000000000000ULL) + 0.25);  // a tie: even
+        check(static_cast<double>(g.next() % 9007199254740992ULL) / 2251799813685248.0);
+    }
+    for (int e = -6; e <= 18; ++e) {
+        double up = std::pow(10.0, e), down = up;
+        for (int k = 0; k < 50; ++k, up = std::nextafter(up, 1e300), down = std::nextafter(down, 0.0)) check(up), check(down);
+    }
+    for (const double v : {0.0, -0.0, 1.0, 0.1, 0.5, 7.0, 1e-4, 1e-5, 1e16, 1e17, 99999999999999999.0, 5e-324,
+                           1.7976931348623157e308, std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()})
+        check(v);
+    EXPECT_EQ(wrong, 0u) << "of " << checked;
+    char buf[64];
+    *io::detail::write_17g(buf, 0.1) = '\0';
+    EXPECT_STREQ(buf, "0.10000000000000001");  // by hand: 0.1 is 0.1000000000000000055511151231257827...
+    *io::detail::write_17g(buf, 1234567890123456.25) = '\0';
+    EXPECT_STREQ(buf, "1234567890123456.2");  // the tie rounds to even
+}
+
+// AtomicFile::rewrite_head: a header rewritten in place, longer (the body
+// moves up) and shorter (down), across more than one buffer of body.
+TEST(AtomicFile, RewriteHeadMovesTheBody) {
+    TempDir tmp;
+    std::string body;
+    for (int i = 0; i < 40000; ++i) body += std::to_string(i) + "\n";
+    for (const std::string& head : {std::string("HEAD5"), std::string("H"), std::string("HEADER-LONGER-123\n")}) {
+        const std::string path = tmp.file("f-" + std::to_string(head.size()));
+        {
+            io::detail::AtomicFile f(path, 4096);
+            f.append("head5");
+            f.append(body);
+            f.rewrite_head(5, head);
+            f.append("tail\n");
+            f.commit();
+        }
+        EXPECT_EQ(slurp(path), head + body + "tail\n") << head;
+    }
 }

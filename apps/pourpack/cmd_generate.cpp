@@ -10,6 +10,7 @@
 #include "output_folder.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
+#include "pourpack/packing_stream.hpp"
 #include "pourpack/packing_writer.hpp"
 
 namespace pourpack::cli {
@@ -18,6 +19,17 @@ namespace {
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// A guess of how many particles a run places, for the streamed files'
+// headers (only its number of digits matters): the count, or what fills the
+// box under the lid at a packing fraction of 0.8 (2D) or 0.6 (3D).
+std::uint64_t expected_particles(const DepositionOptions& o) {
+    if (o.count) return o.count;
+    const double r = 0.5 * (o.radii.rmin() + o.radii.rmax());
+    const double fill = o.box.dimension == 3 ? 0.6 * o.box.width * o.box.depth * o.box.height / (4.18879 * r * r * r)
+                                             : 0.8 * o.box.width * o.box.height / (3.14159 * r * r);
+    return fill >= 1.0 && fill < 1e15 ? static_cast<std::uint64_t>(fill) : 1;
 }
 
 }  // namespace
@@ -53,20 +65,25 @@ int run_generate(const GenerateArgs& args) {
     const char* const noun = options.box.dimension == 3 ? "spheres" : "discs";
     Progress progress(!args.quiet, noun);
     options.progress = [&progress](std::uint64_t placed, std::uint64_t attempts) { progress(placed, attempts); };
+    const std::vector<std::string> formats = format_list(args.format);
     OutputFolder folder(args.out);
 
+    // The contacts are found as the particles come to rest, and the files of
+    // csv and npy written on a second thread meanwhile (packing_stream.hpp).
     const auto t0 = std::chrono::steady_clock::now();
+    check_options(options);  // before the stream opens files
+    PackingStream stream(folder, formats, options.box, eps, options.neck, options.radii.rmax(),
+                         expected_particles(options));
+    options.on_placed = [&stream](const PlacedBlock& block) { stream.add(block); };
     Deposition deposition(options);
     deposition.compute();
     progress.done();
     const double deposition_s = seconds_since(t0);
     const Packing& packing = deposition.packing();
-
-    const auto t1 = std::chrono::steady_clock::now();
-    const ContactGraph graph = ContactGraph::build(packing, eps, options.neck);
-    const double contacts_s = seconds_since(t1);
+    const ContactGraph graph = stream.finish();
 
     PackingFiles files = packing_files(args, graph);
+    files.streamed = &stream;
     if (!options.trace.empty()) {
         files.traces = &deposition.traces();
         for (const std::uint64_t i : options.trace)
@@ -76,7 +93,11 @@ int run_generate(const GenerateArgs& args) {
     }
     nlohmann::json s = nlohmann::json::parse(
         packing_summary(packing, graph, packing_run(deposition, args.radii, eps, zone_width), files.dense));
-    s["timings"] = {{"deposition_s", deposition_s}, {"contacts_s", contacts_s}};  // write_packing_folder adds write_s
+    // contacts_s and the streamed part of write_s ran on the second thread,
+    // during deposition_s; write_packing_folder adds the other files' time.
+    s["timings"] = {{"deposition_s", deposition_s},
+                    {"contacts_s", stream.contact_seconds()},
+                    {"write_s", stream.write_seconds()}};
     write_packing_folder(folder, packing, graph, s.dump(), files);
     folder.keep();
 

@@ -22,6 +22,17 @@ enum class Method {
     Rsa,
 };
 
+/// Particles [first, first + count) as placed, final; the arrays are valid
+/// only during the call (DepositionOptions::on_placed).
+struct PlacedBlock {
+    std::size_t first = 0;
+    std::size_t count = 0;
+    const double* x = nullptr;
+    const double* y = nullptr;
+    const double* z = nullptr;  ///< 3D only
+    const double* r = nullptr;
+};
+
 struct DepositionOptions {
     Container box;
     RadiusDistribution radii = RadiusDistribution::mono(7.0);
@@ -45,6 +56,11 @@ struct DepositionOptions {
     /// Discs (0-based placement indices) whose paths to record, see
     /// Deposition::traces(). Exact method only.
     std::vector<std::uint64_t> trace;
+    /// Called with the placed particles, in order, block by block while the
+    /// deposition runs (random sequential addition: at its end), the last
+    /// block at its end: a consumer finds the contacts and writes the files
+    /// meanwhile (packing_stream.hpp). May be empty.
+    std::function<void(const PlacedBlock&)> on_placed;
 };
 
 struct DepositionStats {

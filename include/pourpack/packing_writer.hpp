@@ -19,6 +19,7 @@
 #include "pourpack/distribution.hpp"
 #include "pourpack/output_folder.hpp"
 #include "pourpack/packing.hpp"
+#include "pourpack/packing_stream.hpp"
 #include "pourpack/trace.hpp"
 
 namespace pourpack {
@@ -64,12 +65,16 @@ struct PackingFiles {
     std::vector<std::string> formats{"csv"};  ///< names of packing_formats(), written in this order
     bool dense = false;                       ///< connectivity.txt
     const std::vector<DiscTrace>* traces = nullptr;  ///< trace.csv, when set
+    /// The formats whose files this stream has written (its finish() done):
+    /// only their names are listed.
+    const PackingStream* streamed = nullptr;
 };
 
 /// Writes the folder's files: each format's, connectivity.txt when dense and
 /// trace.csv when traces are given; then summary.json from `summary` (a JSON
 /// object, e.g. packing_summary()) with "files" set to the names written and,
-/// when it has a "timings" object, "write_s" added to it. Returns the
+/// when it has a "timings" object, the seconds of these writes added to its
+/// "write_s" (0 when absent; a stream's time when set). Returns the
 /// summary.json text written. InputError (nothing kept: the folder's
 /// clean-up removes what was written) on an unknown format or a failed write.
 std::string write_packing_folder(OutputFolder& folder, const Packing& packing, const ContactGraph& graph,

@@ -91,6 +91,10 @@ std::vector<std::uint8_t> interior_mask(const Packing& p, double zone) {
         const std::size_t c0 = surface.along(a, v), r = static_cast<std::size_t>(reach);
         for (std::size_t q = 0; q <= 2 * r; ++q) out.push_back((c0 + m - r + q) % m);
     };
+    // Below the lowest point of the surface by the band, a particle is
+    // below every column's (the same test, decided without the columns: the
+    // many particles deep in the pile cost one comparison).
+    const double lowest = *std::min_element(surface.height.begin(), surface.height.end());
     std::vector<std::size_t> cxs, cys;
     for (std::size_t i = 0; i < n; ++i) {
         double c[3];
@@ -99,6 +103,10 @@ std::vector<std::uint8_t> interior_mask(const Packing& p, double zone) {
         for (int a = 0; a < up; ++a)
             if (!p.box.wraps(a)) near_wall = near_wall || c[a] < band || c[a] > p.box.extent(a) - band;
         if (near_wall) continue;
+        if (h[i] <= lowest - band) {
+            mask[i] = 1;
+            continue;
+        }
         columns(0, c[0], cxs);
         columns(1, up == 2 ? c[1] : 0.0, cys);
         double top = std::numeric_limits<double>::infinity();

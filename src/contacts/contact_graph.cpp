@@ -83,8 +83,10 @@ ContactGraph::ContactGraph(std::size_t discs, std::vector<Edge> edges, int dimen
         if (e.row <= e.col) throw InputError("contact " + edge_text(e) + ": the row must exceed the column");
         if (e.col >= discs_) throw InputError("contact " + edge_text(e) + " joins two walls");
     }
-    std::sort(edges_.begin(), edges_.end(),
-              [](const Edge& a, const Edge& b) { return a.row != b.row ? a.row < b.row : a.col < b.col; });
+    const auto by_row = [](const Edge& a, const Edge& b) { return a.row != b.row ? a.row < b.row : a.col < b.col; };
+    // Edges already in order (found during deposition, read from our own
+    // files) cost one pass.
+    if (!std::is_sorted(edges_.begin(), edges_.end(), by_row)) std::sort(edges_.begin(), edges_.end(), by_row);
     const auto repeated = std::adjacent_find(edges_.begin(), edges_.end());
     if (repeated != edges_.end()) throw InputError("contact " + edge_text(*repeated) + " is listed twice");
 }

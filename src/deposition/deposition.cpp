@@ -104,6 +104,25 @@ Landing land(const Engine& engine, const DepositionOptions& o, std::uint64_t k, 
     }
 }
 
+// Particles handed to on_placed a block at a time: large enough that the
+// call costs nothing per particle, small enough that a consumer starts early.
+constexpr std::size_t kPlacedBlock = 16384;
+
+// Hands the particles [sent, upto) to on_placed in blocks, advancing sent.
+void hand_over(const DepositionOptions& o, const Packing& p, std::size_t upto, std::size_t& sent) {
+    while (sent < upto) {
+        PlacedBlock b;
+        b.first = sent;
+        b.count = std::min(kPlacedBlock, upto - sent);
+        b.x = p.x.data() + sent;
+        b.y = p.y.data() + sent;
+        b.z = p.dimension() == 3 ? p.z.data() + sent : nullptr;
+        b.r = p.r.data() + sent;
+        o.on_placed(b);
+        sent += b.count;
+    }
+}
+
 template <class Engine>
 void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& stats, std::vector<DiscTrace>& traces) {
     Engine engine(o.box, o.radii.rmax(), o);
@@ -120,6 +139,7 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
     std::size_t next_trace = 0;
     std::vector<TraceSegment> path;
     std::uint64_t consecutive = 0;
+    std::size_t sent = 0;  // particles handed to on_placed
     DrawsAhead<Engine> ahead;
     for (std::uint64_t k = 0;; ++k) {
         if (o.count && packing.size() >= o.count) break;
@@ -147,9 +167,11 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
             engine.insert(p.c[0], p.c[1], p.radius);
             packing.push_back(p.c[0], p.c[1], p.radius);
         }
+        if (o.on_placed && packing.size() - sent >= kPlacedBlock) hand_over(o, packing, packing.size(), sent);
         if (o.progress && (k & 0xFFFF) == 0) o.progress(packing.size(), stats.attempts);
     }
     if (o.progress) o.progress(packing.size(), stats.attempts);
+    if (o.on_placed) hand_over(o, packing, packing.size(), sent);
 }
 
 }  // namespace
@@ -251,9 +273,11 @@ void Deposition::compute() {
     packing_.box = options_.box;
     stats_ = DepositionStats{};
     traces_.clear();
-    if (options_.method == Method::Rsa)
+    if (options_.method == Method::Rsa) {
         detail::run_rsa(options_, packing_, stats_);
-    else if (options_.box.dimension == 3 && options_.method == Method::Exact)
+        std::size_t sent = 0;
+        if (options_.on_placed) hand_over(options_, packing_, packing_.size(), sent);
+    } else if (options_.box.dimension == 3 && options_.method == Method::Exact)
         run_engine<detail::SphereEngine>(options_, packing_, stats_, traces_);
     else if (options_.box.dimension == 3)
         run_engine<detail::SphereSteppedEngine>(options_, packing_, stats_, traces_);

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <system_error>
@@ -79,7 +80,7 @@ AtomicFile::AtomicFile(std::string path, std::size_t buffer_bytes)
       temp_(temporary_path(path_, static_cast<long long>(::getpid()))),
       buffer_(buffer_bytes < 4 * kMaxNumber ? 4 * kMaxNumber : buffer_bytes) {
     errno = 0;
-    file_ = std::fopen(temp_.c_str(), "wb");
+    file_ = std::fopen(temp_.c_str(), "w+b");  // readable too: rewrite_head moves the body
     if (file_ == nullptr) {
         const int err = errno;
         temp_.clear();  // nothing was created
@@ -124,6 +125,59 @@ void AtomicFile::flush_buffer() {
     const std::size_t size = used_;
     used_ = 0;
     write_raw(buffer_.data(), size);
+}
+
+void AtomicFile::rewrite_head(std::size_t old_size, std::string_view head) {
+    flush_buffer();
+    if (file_ == nullptr) fail(EBADF);
+    const int fd = ::fileno(file_);
+    auto write_at = [&](const char* data, std::size_t size, off_t at) {
+        while (size > 0) {
+            errno = 0;
+            const ssize_t put = ::pwrite(fd, data, size, at);
+            if (put <= 0) fail(put < 0 ? errno : EIO);
+            data += put, size -= static_cast<std::size_t>(put), at += put;
+        }
+    };
+    auto read_at = [&](char* data, std::size_t size, off_t at) {
+        while (size > 0) {
+            errno = 0;
+            const ssize_t got = ::pread(fd, data, size, at);
+            if (got <= 0) fail(got < 0 ? errno : EIO);
+            data += got, size -= static_cast<std::size_t>(got), at += got;
+        }
+    };
+    struct stat st {};
+    if (::fstat(fd, &st) != 0) fail(errno);
+    const auto total = static_cast<std::size_t>(st.st_size);
+    if (old_size > total) fail(EINVAL);
+    if (head.size() != old_size) {
+        // Move the body [old_size, total) to start at head.size(): from its
+        // end backwards when it moves up, from its start when it moves down.
+        const std::size_t body = total - old_size;
+        std::vector<char>& block = buffer_;  // empty after the flush
+        const std::size_t step = block.size();
+        if (head.size() > old_size) {
+            for (std::size_t done = 0; done < body;) {
+                const std::size_t k = std::min(step, body - done);
+                const std::size_t from = old_size + body - done - k;
+                read_at(block.data(), k, static_cast<off_t>(from));
+                write_at(block.data(), k, static_cast<off_t>(from + head.size() - old_size));
+                done += k;
+            }
+        } else {
+            for (std::size_t done = 0; done < body;) {
+                const std::size_t k = std::min(step, body - done);
+                read_at(block.data(), k, static_cast<off_t>(old_size + done));
+                write_at(block.data(), k, static_cast<off_t>(head.size() + done));
+                done += k;
+            }
+            if (::ftruncate(fd, static_cast<off_t>(head.size() + body)) != 0) fail(errno);
+        }
+    }
+    write_at(head.data(), head.size(), 0);
+    errno = 0;
+    if (std::fseek(file_, 0, SEEK_END) != 0) fail(errno);
 }
 
 void AtomicFile::commit() {

@@ -11,6 +11,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/write_17g.hpp"
+
 namespace pourpack::io::detail {
 
 /// The temporary name of `path` while process `pid` writes it: the hidden
@@ -53,12 +55,10 @@ public:
     }
 
     /// As printf("%.17g"): 17 significant digits, which always read back
-    /// bitwise equal.
+    /// bitwise equal (write_17g.hpp).
     void put_double(double v) {
         reserve(kMaxNumber);
-        const auto res = std::to_chars(buffer_.data() + used_, buffer_.data() + buffer_.size(), v,
-                                       std::chars_format::general, 17);
-        used_ = static_cast<std::size_t>(res.ptr - buffer_.data());
+        used_ = static_cast<std::size_t>(write_17g(buffer_.data() + used_, v) - buffer_.data());
     }
 
     void put_uint(std::uint64_t v) {
@@ -75,6 +75,12 @@ public:
     }
     void advance(std::size_t bytes) noexcept { used_ += bytes; }
     std::size_t buffer_size() const noexcept { return buffer_.size(); }
+
+    /// Replaces the first `old_size` bytes written with `head` (a header
+    /// whose numbers were not known when it was reserved): in place when
+    /// the sizes agree, else the rest of the file is moved, in blocks, to
+    /// follow it. Later appends still go to the end.
+    void rewrite_head(std::size_t old_size, std::string_view head);
 
     /// Flushes, closes and renames onto the target. Throws on any failure
     /// (and then removes the temporary file).

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/packing_rows.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/wall.hpp"
@@ -118,32 +119,31 @@ bool parse_pourpack_comment(std::string_view line, PourpackComment& out) {
 
 }  // namespace
 
-void write_contacts_mtx(const std::string& path, const ContactGraph& graph) {
-    const std::uint64_t n = graph.discs();
-    const std::uint64_t nodes = graph.nodes();
-    const auto& edges = graph.edges();
-    detail::AtomicFile file(path);
-    file.append("%%MatrixMarket matrix coordinate pattern symmetric\n% pourpack: ");
-    file.put_uint(n);
-    file.append(graph.dimension() == 3 ? " spheres, nodes " : " discs, nodes ");
-    file.put_uint(n + 1);
-    file.append("..");
-    file.put_uint(nodes);
-    file.append(" = ");
-    file.append(wall_names(graph.dimension()));
-    file.put('\n');
-    file.put_uint(nodes);
-    file.put(' ');
-    file.put_uint(nodes);
-    file.put(' ');
-    file.put_uint(edges.size());
-    file.put('\n');
-    for (const Edge& e : edges) {
-        file.put_uint(std::uint64_t{e.row} + 1);
+std::string detail::mtx_header(std::uint64_t discs, std::uint64_t nodes, std::uint64_t edges, int dimension) {
+    std::string h = "%%MatrixMarket matrix coordinate pattern symmetric\n% pourpack: ";
+    h += std::to_string(discs);
+    h += dimension == 3 ? " spheres, nodes " : " discs, nodes ";
+    h += std::to_string(discs + 1) + ".." + std::to_string(nodes) + " = ";
+    h += wall_names(dimension);
+    h += '\n';
+    h += std::to_string(nodes) + ' ' + std::to_string(nodes) + ' ' + std::to_string(edges) + '\n';
+    return h;
+}
+
+void detail::put_edge_rows_mtx(AtomicFile& file, const Edge* edges, std::size_t count) {
+    for (std::size_t k = 0; k < count; ++k) {
+        file.put_uint(std::uint64_t{edges[k].row} + 1);
         file.put(' ');
-        file.put_uint(std::uint64_t{e.col} + 1);
+        file.put_uint(std::uint64_t{edges[k].col} + 1);
         file.put('\n');
     }
+}
+
+void write_contacts_mtx(const std::string& path, const ContactGraph& graph) {
+    const auto& edges = graph.edges();
+    detail::AtomicFile file(path);
+    file.append(detail::mtx_header(graph.discs(), graph.nodes(), edges.size(), graph.dimension()));
+    detail::put_edge_rows_mtx(file, edges.data(), edges.size());
     file.commit();
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/packing_rows.hpp"
 #include "io/number_text.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/wall.hpp"
@@ -366,30 +367,36 @@ std::string npy_header(const std::string& descr, std::uint64_t rows, std::uint64
 
 // ---------------------------------------------------------------- particles
 
-// Rows (id, x, y, r) in 2D, (id, x, y, z, r) in 3D.
+// Rows (id, x, y, r) in 2D, (id, x, y, z, r) in 3D: whole rows straight into
+// the writer's buffer, a buffer-full at a time.
+void detail::put_particle_rows_npy(AtomicFile& file, std::size_t first, std::size_t count, const double* x,
+                                   const double* y, const double* z, const double* r) {
+    const std::size_t cols = z != nullptr ? 5 : 4;
+    const std::size_t row_bytes = cols * sizeof(double);
+    const std::size_t chunk_rows = file.buffer_size() / row_bytes;
+    for (std::size_t k = 0; k < count;) {
+        const std::size_t m = std::min(chunk_rows, count - k);
+        char* out = file.reserve(m * row_bytes);
+        for (std::size_t e = k + m; k < e; ++k, out += row_bytes) {
+            store_double(out, static_cast<double>(first + k + 1));  // exact below 2^53
+            store_double(out + 8, x[k]);
+            store_double(out + 16, y[k]);
+            if (z != nullptr) store_double(out + 24, z[k]);
+            store_double(out + row_bytes - 8, r[k]);
+        }
+        file.advance(m * row_bytes);
+    }
+}
+
 void write_particles_npy(const std::string& path, const Packing& packing) {
     const std::size_t n = packing.size();
     const bool spheres = packing.dimension() == 3;
     if (packing.x.size() != n || packing.y.size() != n || (spheres && packing.z.size() != n))
         throw std::invalid_argument("write_particles_npy: the coordinates and r differ in size");
-    const std::size_t cols = spheres ? 5 : 4;
-    const std::size_t row_bytes = cols * sizeof(double);
     detail::AtomicFile file(path);
-    file.append(npy_header("<f8", n, cols));
-    // Whole rows straight into the writer's buffer, a buffer-full at a time.
-    const std::size_t chunk_rows = file.buffer_size() / row_bytes;
-    for (std::size_t i = 0; i < n;) {
-        const std::size_t count = std::min(chunk_rows, n - i);
-        char* out = file.reserve(count * row_bytes);
-        for (std::size_t k = 0; k < count; ++k, ++i, out += row_bytes) {
-            store_double(out, static_cast<double>(i + 1));  // exact below 2^53
-            store_double(out + 8, packing.x[i]);
-            store_double(out + 16, packing.y[i]);
-            if (spheres) store_double(out + 24, packing.z[i]);
-            store_double(out + row_bytes - 8, packing.r[i]);
-        }
-        file.advance(count * row_bytes);
-    }
+    file.append(npy_header("<f8", n, spheres ? 5 : 4));
+    detail::put_particle_rows_npy(file, 0, n, packing.x.data(), packing.y.data(), spheres ? packing.z.data() : nullptr,
+                                  packing.r.data());
     file.commit();
 }
 
@@ -439,25 +446,31 @@ void read_particles_npy(const std::string& path, Packing& packing) {
 
 // ---------------------------------------------------------------- contacts
 
-void write_contacts_npy(const std::string& path, const ContactGraph& graph) {
-    const auto& edges = graph.edges();
-    const std::uint64_t nodes = graph.nodes();
+const char* detail::contacts_npy_descr(std::uint64_t nodes) {
     // int32 is what numpy and scipy index with; past 2^31 - 1 nodes (never
     // reached in memory) the same bytes are declared unsigned.
-    const char* descr = nodes <= std::uint64_t{std::numeric_limits<std::int32_t>::max()} ? "<i4" : "<u4";
+    return nodes <= std::uint64_t{std::numeric_limits<std::int32_t>::max()} ? "<i4" : "<u4";
+}
+
+void detail::put_edge_rows_npy(AtomicFile& file, const Edge* edges, std::size_t count) {
     constexpr std::size_t row_bytes = 8;
-    detail::AtomicFile file(path);
-    file.append(npy_header(descr, edges.size(), 2));
     const std::size_t chunk_rows = file.buffer_size() / row_bytes;
-    for (std::size_t i = 0; i < edges.size();) {
-        const std::size_t count = std::min(chunk_rows, edges.size() - i);
-        char* out = file.reserve(count * row_bytes);
-        for (std::size_t k = 0; k < count; ++k, ++i, out += row_bytes) {
+    for (std::size_t i = 0; i < count;) {
+        const std::size_t m = std::min(chunk_rows, count - i);
+        char* out = file.reserve(m * row_bytes);
+        for (std::size_t e = i + m; i < e; ++i, out += row_bytes) {
             store_u32(out, edges[i].row + 1);
             store_u32(out + 4, edges[i].col + 1);
         }
-        file.advance(count * row_bytes);
+        file.advance(m * row_bytes);
     }
+}
+
+void write_contacts_npy(const std::string& path, const ContactGraph& graph) {
+    const auto& edges = graph.edges();
+    detail::AtomicFile file(path);
+    file.append(npy_header(detail::contacts_npy_descr(graph.nodes()), edges.size(), 2));
+    detail::put_edge_rows_npy(file, edges.data(), edges.size());
     file.commit();
 }
 

@@ -239,7 +239,11 @@ std::string write_packing_folder(OutputFolder& folder, const Packing& packing, c
     std::vector<std::string> names;
     NamedFile file{folder, names};
     const FormatInput input{packing, graph, s};
-    for (const Format* f : formats) f->write(file, input);
+    for (const Format* f : formats) {
+        const std::vector<std::string> done = files.streamed ? files.streamed->names(f->name) : std::vector<std::string>{};
+        if (done.empty()) f->write(file, input);
+        for (const std::string& name : done) file(name.c_str());
+    }
     if (files.dense)
         io::write_connectivity_txt(file("connectivity.txt"), packing, graph,
                                    packing.min_radius() != packing.max_radius());
@@ -248,7 +252,8 @@ std::string write_packing_folder(OutputFolder& folder, const Packing& packing, c
 
     names.emplace_back("summary.json");
     s["files"] = names;
-    if (s.contains("timings") && s["timings"].is_object()) s["timings"]["write_s"] = write_s;
+    if (s.contains("timings") && s["timings"].is_object())
+        s["timings"]["write_s"] = write_s + s["timings"].value("write_s", 0.0);  // plus a stream's
     const std::string text = s.dump(2) + "\n";
     io::write_text_file(folder.file("summary.json"), text);
     return text;

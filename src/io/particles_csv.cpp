@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "io/atomic_file.hpp"
+#include "io/packing_rows.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/io.hpp"
 
@@ -24,28 +25,37 @@ constexpr std::string_view kHeader3 = "id,x,y,z,r";
 
 }  // namespace
 
+std::string detail::particles_csv_header(int dimension) {
+    return std::string(dimension == 3 ? kHeader3 : kHeader2) + '\n';
+}
+
+void detail::put_particle_rows_csv(AtomicFile& file, std::size_t first, std::size_t count, const double* x,
+                                   const double* y, const double* z, const double* r) {
+    for (std::size_t k = 0; k < count; ++k) {
+        file.put_uint(first + k + 1);
+        file.put(',');
+        file.put_double(x[k]);
+        file.put(',');
+        file.put_double(y[k]);
+        file.put(',');
+        if (z != nullptr) {
+            file.put_double(z[k]);
+            file.put(',');
+        }
+        file.put_double(r[k]);
+        file.put('\n');
+    }
+}
+
 void write_particles_csv(const std::string& path, const Packing& packing) {
     const std::size_t n = packing.size();
     const bool spheres = packing.dimension() == 3;
     if (packing.x.size() != n || packing.y.size() != n || (spheres && packing.z.size() != n))
         throw std::invalid_argument("write_particles_csv: the coordinates and r differ in size");
     detail::AtomicFile file(path);
-    file.append(spheres ? kHeader3 : kHeader2);
-    file.put('\n');
-    for (std::size_t i = 0; i < n; ++i) {
-        file.put_uint(i + 1);
-        file.put(',');
-        file.put_double(packing.x[i]);
-        file.put(',');
-        file.put_double(packing.y[i]);
-        file.put(',');
-        if (spheres) {
-            file.put_double(packing.z[i]);
-            file.put(',');
-        }
-        file.put_double(packing.r[i]);
-        file.put('\n');
-    }
+    file.append(detail::particles_csv_header(packing.dimension()));
+    detail::put_particle_rows_csv(file, 0, n, packing.x.data(), packing.y.data(), spheres ? packing.z.data() : nullptr,
+                                  packing.r.data());
     file.commit();
 }
 
