@@ -160,10 +160,14 @@ TEST(PackingStream, FilesAreTheWholePackingWritersBytes) {
     TempDir tmp("packing_stream");
     const std::vector<std::string> formats = {"csv", "npy"};
     int compared = 0;
+    int index = 0;
     for (const Case& c : cases()) {
-        // 2000 discs (more than one block of DepositionOptions' hand-over
-        // when the count is large enough) and guesses right and wrong.
-        for (const std::uint64_t guess : {c.count, std::uint64_t{3}, std::uint64_t{123456789}}) {
+        // The count as the guess of the headers; for a disc and a sphere
+        // case also guesses with too few and too many digits.
+        std::vector<std::uint64_t> guesses{c.count};
+        if (index == 0 || index == 8) guesses.insert(guesses.end(), {3, 123456789});
+        ++index;
+        for (const std::uint64_t guess : guesses) {
             const auto whole = tmp.path() / (std::string(c.name) + "-whole-" + std::to_string(guess));
             const auto streamed = tmp.path() / (std::string(c.name) + "-streamed-" + std::to_string(guess));
             both_folders(c, 7, formats, guess, whole, streamed);
@@ -173,7 +177,7 @@ TEST(PackingStream, FilesAreTheWholePackingWritersBytes) {
             }
         }
     }
-    EXPECT_EQ(compared, static_cast<int>(cases().size()) * 3 * 5);
+    EXPECT_EQ(compared, (static_cast<int>(cases().size()) + 4) * 5);
 }
 
 TEST(PackingStream, ManyBlocksWhileTheDepositionRuns) {

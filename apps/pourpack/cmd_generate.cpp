@@ -68,10 +68,9 @@ int run_generate(const GenerateArgs& args) {
     const std::vector<std::string> formats = format_list(args.format);
     OutputFolder folder(args.out);
 
-    // The contacts are found as the particles come to rest, and the files of
-    // csv and npy written on a second thread meanwhile (packing_stream.hpp).
+    // The contacts are found, and the csv / npy files written, on a second
+    // thread while the deposition runs (packing_stream.hpp).
     const auto t0 = std::chrono::steady_clock::now();
-    check_options(options);  // before the stream opens files
     PackingStream stream(folder, formats, options.box, eps, options.neck, options.radii.rmax(),
                          expected_particles(options));
     options.on_placed = [&stream](const PlacedBlock& block) { stream.add(block); };

@@ -29,12 +29,13 @@ namespace {
 using detail::shortest_text;
 
 // Bytes the deposition and the files of one run keep per disc: x, y, r and
-// the grid link (28), the contact edges (about 3 per disc, 8 bytes each) and
-// the analysis arrays; generous on purpose.
-constexpr double kBytesPerDisc = 96.0;
+// the grid link (28), the contact edges (about 3 per disc, 8 bytes each),
+// generate's contact finder (its copy of x, y, r and its grid link, 28:
+// packing_stream.hpp) and the analysis arrays; generous on purpose.
+constexpr double kBytesPerDisc = 128.0;
 // Spheres: x, y, z, r and the engine's record (36 + 36), about 6 contact
-// edges (48) and the analysis arrays.
-constexpr double kBytesPerSphere = 160.0;
+// edges (48), the contact finder's copy (36) and the analysis arrays.
+constexpr double kBytesPerSphere = 200.0;
 
 double physical_memory_bytes() {
     const long pages = sysconf(_SC_PHYS_PAGES);
