@@ -20,6 +20,7 @@
 #include "deposition/stepped_engine.hpp"
 #include "pourpack/error.hpp"
 #include "io/number_text.hpp"
+#include "memory/huge_pages.hpp"
 
 namespace pourpack {
 
@@ -130,6 +131,10 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
     if (o.count) {
         packing.reserve(o.count);
         if constexpr (requires { engine.reserve(o.count); }) engine.reserve(o.count);
+        // The packing's arrays (the engine's sit on HugeVector, which does
+        // this itself) faulted in on another core ahead of the pour.
+        for (const std::vector<double>* v : {&packing.x, &packing.y, &packing.z, &packing.r})
+            detail::prefault_async(v->data(), v->capacity() * sizeof(double));
     }
     const int up = o.box.dimension - 1;  // the axis of gravity
     // The particles to trace, sorted: the next one is due when the packing has

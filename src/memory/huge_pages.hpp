@@ -21,8 +21,19 @@ inline constexpr std::size_t kHugePage = std::size_t{2} << 20;
 /// Call it before the memory is first written; a no-op for small ranges.
 void advise_huge_pages(const void* data, std::size_t bytes) noexcept;
 
+/// Asks a thread of its own to fault in the pages of [data, data + bytes)
+/// (madvise MADV_POPULATE_WRITE: page tables only, no byte changes, so it
+/// may run while the caller writes there, and even after the range is
+/// freed). The pour writes its arrays front to back at a few tens of MB a
+/// second; on a virtual machine each first touch of a page costs about 2 ms
+/// per MB, which the populating thread then pays on the other core. A hint:
+/// without kernel support (Linux < 5.14) nothing happens; results never
+/// depend on it.
+void prefault_async(const void* data, std::size_t bytes) noexcept;
+
 /// std::allocator, except that blocks of 2 MiB or more are 2 MiB-aligned and
-/// advised as huge pages, so a growing std::vector stays on huge pages.
+/// advised as huge pages, so a growing std::vector stays on huge pages, and
+/// faulted in ahead of use (prefault_async).
 template <class T>
 struct HugePageAllocator {
     using value_type = T;
@@ -36,6 +47,7 @@ struct HugePageAllocator {
         if (bytes < kHugePage) return std::allocator<T>{}.allocate(n);
         void* p = ::operator new(bytes, std::align_val_t{kHugePage});
         advise_huge_pages(p, bytes);
+        prefault_async(p, bytes);
         return static_cast<T*>(p);
     }
     void deallocate(T* p, std::size_t n) noexcept {
