@@ -230,6 +230,30 @@ TEST(Cli, EnsembleAndPaperRejectBadCountsAndWriteTheirFiles) {
     EXPECT_EQ(line.substr(line.size() - std::strlen(ours)), ours) << line;
 }
 
+// --format none: the statistics of a run without its particle files; the
+// summary is the csv run's but for the files and the timings.
+TEST(Cli, FormatNoneWritesTheSummaryOnly) {
+    const fs::path csv = scratch("none-csv"), none = scratch("none-none");
+    const std::string args = "generate --width 120 --radius 1 --count 3000 --seed 4 --no-dense --quiet --out ";
+    ASSERT_EQ(run(args + csv.string()).status, 0);
+    ASSERT_EQ(run(args + none.string() + " --format none").status, 0);
+    std::vector<std::string> names;
+    for (const auto& e : fs::directory_iterator(none)) names.push_back(e.path().filename().string());
+    EXPECT_EQ(names, std::vector<std::string>{"summary.json"});
+    nlohmann::json a = summary(csv), b = summary(none);
+    EXPECT_EQ(b["files"], nlohmann::json::array({"summary.json"}));
+    EXPECT_EQ(b["contacts"], a["contacts"]);
+    EXPECT_GT(b["contacts"].get<int>(), 3000);
+    for (nlohmann::json* j : {&a, &b}) j->erase("files"), j->erase("timings");
+    EXPECT_EQ(a, b);
+    const Result v = run("validate " + none.string());
+    EXPECT_EQ(v.status, 2);
+    EXPECT_NE(v.err.find("neither particles.csv nor particles.npy"), std::string::npos) << v.err;
+    const Result mixed = run(args + scratch("none-mixed").string() + " --format none,mat");
+    EXPECT_EQ(mixed.status, 2);
+    EXPECT_NE(mixed.err.find("'none' (no particle files) cannot be combined"), std::string::npos) << mixed.err;
+}
+
 TEST(Cli, ARunTooBigForMemoryIsRefusedUpFront) {
     const fs::path d = scratch("huge");
     const Result r = run("generate --width 1e6 --radius 1 --count 2000000000 --out " + d.string());

@@ -140,17 +140,22 @@ void both_folders(const Case& c, std::uint64_t seed, const std::vector<std::stri
         write_packing_folder(folder, d.packing(), g, "{}", files);
         folder.keep();
     }
+    // As `pourpack generate` runs: the deposition keeps no particles, the
+    // stream's copy is the packing.
     OutputFolder folder(streamed.string());
     PackingStream stream(folder, formats, o.box, c.eps, c.neck, o.radii.rmax(), expected);
     o.on_placed = [&](const PlacedBlock& b) { stream.add(b); };
+    o.keep_particles = false;
     Deposition d(o);
     d.compute();
+    EXPECT_EQ(d.packing().size(), 0u) << c.name;
     const ContactGraph g = stream.finish();
-    EXPECT_EQ(g.edges(), ContactGraph::build(d.packing(), c.eps, c.neck).edges()) << c.name;
+    const Packing p = stream.take_particles(d.packing().box);
+    EXPECT_EQ(g.edges(), ContactGraph::build(p, c.eps, c.neck).edges()) << c.name;
     PackingFiles files;
     files.formats = formats;
     files.streamed = &stream;
-    write_packing_folder(folder, d.packing(), g, "{}", files);
+    write_packing_folder(folder, p, g, "{}", files);
     folder.keep();
 }
 
@@ -205,4 +210,10 @@ TEST(PackingStream, DroppedBeforeFinishLeavesNoFile) {
         // No finish(), no keep(): as when a later step of the command fails.
     }
     EXPECT_TRUE(!std::filesystem::exists(tmp.path() / "out") || std::filesystem::is_empty(tmp.path() / "out"));
+}
+
+TEST(PackingStream, KeepingNoParticlesNeedsAConsumer) {
+    DepositionOptions o = options_of(cases().front(), 1);
+    o.keep_particles = false;
+    EXPECT_THROW(Deposition{o}, std::invalid_argument);
 }

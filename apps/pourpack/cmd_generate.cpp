@@ -74,12 +74,13 @@ int run_generate(const GenerateArgs& args) {
     PackingStream stream(folder, formats, options.box, eps, options.neck, options.radii.rmax(),
                          expected_particles(options));
     options.on_placed = [&stream](const PlacedBlock& block) { stream.add(block); };
+    options.keep_particles = false;  // the stream's copy is the one kept
     Deposition deposition(options);
     deposition.compute();
     progress.done();
     const double deposition_s = seconds_since(t0);
-    const Packing& packing = deposition.packing();
     const ContactGraph graph = stream.finish();
+    const Packing packing = stream.take_particles(deposition.packing().box);
 
     PackingFiles files = packing_files(args, graph);
     files.streamed = &stream;

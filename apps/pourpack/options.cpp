@@ -58,7 +58,8 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
     cmd.add_option("--zone", a.zone_text, "boundary zone in units of Rmax for the interior statistics (default 4)");
     cmd.add_option("--format", a.format,
                    "csv (particles.csv + contacts.mtx, default), npy (particles.npy + contacts.npy) or both; "
-                   "a comma-separated list may add exchange formats: mat, xyz, lammps, vtp (docs/formats.md)");
+                   "a comma-separated list may add exchange formats: mat, xyz, lammps, vtp (docs/formats.md); "
+                   "none: no particle or contact files, summary.json only");
     cmd.add_flag("--dense", a.dense, "write connectivity.txt whatever the size");
     cmd.add_flag("--no-dense", a.no_dense, "never write connectivity.txt");
     cmd.add_flag("--quiet", a.quiet, "no progress on stderr");

@@ -61,6 +61,10 @@ struct DepositionOptions {
     /// block at its end: a consumer finds the contacts and writes the files
     /// meanwhile (packing_stream.hpp). May be empty.
     std::function<void(const PlacedBlock&)> on_placed;
+    /// false (with on_placed): the packing keeps only the particles not yet
+    /// handed over, so that the consumer's copy is the only whole one;
+    /// Deposition::packing() then holds the box and no particles at the end.
+    bool keep_particles = true;
 };
 
 struct DepositionStats {

@@ -55,6 +55,10 @@ public:
     /// Ends the files (the walls' edges, the headers, the renames) and
     /// returns the contacts of all the particles added.
     ContactGraph finish();
+    /// After finish(): the particles added, in a packing of box `box` (the
+    /// stream's copy, moved out: the only whole one when the deposition
+    /// keeps none, DepositionOptions::keep_particles).
+    Packing take_particles(const Container& box);
 
     /// The files written for `format`, in order (empty if it is not one of
     /// this stream's).

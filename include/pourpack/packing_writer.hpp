@@ -53,8 +53,9 @@ std::string packing_summary(const Packing& packing, const ContactGraph& graph, c
 
 /// The names of the formats write_packing_folder() knows, in table order.
 std::vector<std::string> packing_formats();
-/// The formats of the --format option: "csv", "npy" or "both" (= csv, npy);
-/// InputError naming the text otherwise.
+/// The formats of the --format option: "csv", "npy" or "both" (= csv, npy),
+/// with exchange formats added ("csv,mat"), or "none" alone (no formats:
+/// summary.json only); InputError naming the text otherwise.
 std::vector<std::string> format_list(std::string_view format_option);
 
 /// Whether connectivity.txt (n + walls squared numbers) is written when

@@ -5,6 +5,7 @@
 
 #include "deposition/growing_grid.hpp"
 #include "deposition/sphere_grid.hpp"
+#include "memory/huge_pages.hpp"
 
 namespace pourpack::detail {
 
@@ -31,6 +32,7 @@ ContactFinder::ContactFinder(const Container& box, double eps, double neck, doub
         x_.reserve(n), y_.reserve(n), r_.reserve(n);
         if (box_.dimension == 3) z_.reserve(n);
         edges_.reserve(n * (box_.dimension == 3 ? 4 : 3));
+        for (const std::vector<double>* v : {&x_, &y_, &z_, &r_}) prefault_async(v->data(), v->capacity() * sizeof(double));
     }
 }
 
@@ -123,6 +125,14 @@ ContactGraph ContactFinder::finish() {
     }
     edges_.clear();
     return ContactGraph(n, std::move(all), box_.dimension);
+}
+
+void ContactFinder::take_particles(Packing& out) {
+    out.x = std::move(x_);
+    out.y = std::move(y_);
+    out.z = std::move(z_);
+    out.r = std::move(r_);
+    x_.clear(), y_.clear(), z_.clear(), r_.clear();
 }
 
 }  // namespace pourpack::detail

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "pourpack/contacts.hpp"
-#include "memory/huge_pages.hpp"
 #include "pourpack/container.hpp"
+#include "pourpack/packing.hpp"
 
 namespace pourpack::detail {
 
@@ -42,9 +42,13 @@ public:
     const std::vector<Edge>& edges() const noexcept { return edges_; }
 
     /// The graph of the particles added: their edges, then each wall's in
-    /// node order, as ContactGraph::build lists them. The finder is empty
-    /// afterwards.
+    /// node order, as ContactGraph::build lists them. Its edges are gone
+    /// from the finder afterwards.
     ContactGraph finish();
+    /// The particles added, moved into `out` (x, y, z, r; its box is left
+    /// as it is): a packing's only whole copy when the deposition keeps none
+    /// (DepositionOptions::keep_particles).
+    void take_particles(Packing& out);
 
 private:
     struct Grids;
@@ -52,7 +56,7 @@ private:
 
     Container box_;
     double eps_, neck_, reach_;
-    HugeVector<double> x_, y_, z_, r_;  // the particles, as added
+    std::vector<double> x_, y_, z_, r_;  // the particles, as added
     std::unique_ptr<Grids> grids_;
     std::vector<Edge> edges_;
     std::vector<std::uint32_t> found_;

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 
 #include "deposition/engine.hpp"
@@ -29,13 +30,13 @@ namespace {
 // Values in messages are shown as the user typed them (io/number_text.hpp).
 using detail::shortest_text;
 
-// Bytes the deposition and the files of one run keep per disc: x, y, r and
-// the grid link (28), the contact edges (about 3 per disc, 8 bytes each),
-// generate's contact finder (its copy of x, y, r and its grid link, 28:
-// packing_stream.hpp) and the analysis arrays; generous on purpose.
+// Bytes a run keeps per disc: the engine's record and grid link (28), the
+// packing's x, y, r (24; in generate the contact finder's copy, its grid
+// link 4 more: packing_stream.hpp), the contact edges (about 3 per disc, 8
+// bytes each) and the analysis arrays; generous on purpose.
 constexpr double kBytesPerDisc = 128.0;
-// Spheres: x, y, z, r and the engine's record (36 + 36), about 6 contact
-// edges (48), the contact finder's copy (36) and the analysis arrays.
+// Spheres: the engine's record and the packing's x, y, z, r (36 + 36), the
+// finder's grid link, about 6 contact edges (48) and the analysis arrays.
 constexpr double kBytesPerSphere = 200.0;
 
 double physical_memory_bytes() {
@@ -110,18 +111,26 @@ Landing land(const Engine& engine, const DepositionOptions& o, std::uint64_t k, 
 // call costs nothing per particle, small enough that a consumer starts early.
 constexpr std::size_t kPlacedBlock = 16384;
 
-// Hands the particles [sent, upto) to on_placed in blocks, advancing sent.
-void hand_over(const DepositionOptions& o, const Packing& p, std::size_t upto, std::size_t& sent) {
+// Hands the particles not yet sent (the packing's [sent - offset, size) when
+// it holds particles offset.. only) to on_placed in blocks, advancing sent;
+// without keep_particles, the packing then drops them (offset = sent).
+void hand_over(const DepositionOptions& o, Packing& p, std::size_t& offset, std::size_t& sent) {
+    const std::size_t upto = offset + p.size();
     while (sent < upto) {
+        const std::size_t at = sent - offset;
         PlacedBlock b;
         b.first = sent;
         b.count = std::min(kPlacedBlock, upto - sent);
-        b.x = p.x.data() + sent;
-        b.y = p.y.data() + sent;
-        b.z = p.dimension() == 3 ? p.z.data() + sent : nullptr;
-        b.r = p.r.data() + sent;
+        b.x = p.x.data() + at;
+        b.y = p.y.data() + at;
+        b.z = p.dimension() == 3 ? p.z.data() + at : nullptr;
+        b.r = p.r.data() + at;
         o.on_placed(b);
         sent += b.count;
+    }
+    if (!o.keep_particles) {
+        p.x.clear(), p.y.clear(), p.z.clear(), p.r.clear();
+        offset = sent;
     }
 }
 
@@ -129,7 +138,7 @@ template <class Engine>
 void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& stats, std::vector<DiscTrace>& traces) {
     Engine engine(o.box, o.radii.rmax(), o);
     if (o.count) {
-        packing.reserve(o.count);
+        packing.reserve(o.keep_particles ? o.count : std::min<std::uint64_t>(o.count, kPlacedBlock));
         if constexpr (requires { engine.reserve(o.count); }) engine.reserve(o.count);
         // The packing's arrays (the engine's sit on HugeVector, which does
         // this itself) faulted in on another core ahead of the pour.
@@ -145,11 +154,13 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
     std::size_t next_trace = 0;
     std::vector<TraceSegment> path;
     std::uint64_t consecutive = 0;
-    std::size_t sent = 0;  // particles handed to on_placed
+    // Particles handed to on_placed; the packing holds particles offset..
+    // (0.. unless keep_particles is off), `placed` of them in all.
+    std::size_t sent = 0, offset = 0, placed = 0;
     DrawsAhead<Engine> ahead;
     for (std::uint64_t k = 0;; ++k) {
-        if (o.count && packing.size() >= o.count) break;
-        const bool tracing = next_trace < wanted.size() && wanted[next_trace] == packing.size();
+        if (o.count && placed >= o.count) break;
+        const bool tracing = next_trace < wanted.size() && wanted[next_trace] == placed;
         if (tracing) path.clear();
         const Landing p = land(engine, o, k, tracing ? &path : nullptr, ahead);
         ++stats.attempts;
@@ -163,7 +174,7 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
         if (p.locked) ++stats.locked;
         stats.balances += p.balances;
         if (tracing) {
-            traces.push_back({packing.size(), path, o.box.dimension});
+            traces.push_back({placed, path, o.box.dimension});
             ++next_trace;
         }
         if constexpr (kSphereEngine<Engine>) {
@@ -173,11 +184,12 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
             engine.insert(p.c[0], p.c[1], p.radius);
             packing.push_back(p.c[0], p.c[1], p.radius);
         }
-        if (o.on_placed && packing.size() - sent >= kPlacedBlock) hand_over(o, packing, packing.size(), sent);
-        if (o.progress && (k & 0xFFFF) == 0) o.progress(packing.size(), stats.attempts);
+        ++placed;
+        if (o.on_placed && placed - sent >= kPlacedBlock) hand_over(o, packing, offset, sent);
+        if (o.progress && (k & 0xFFFF) == 0) o.progress(placed, stats.attempts);
     }
-    if (o.progress) o.progress(packing.size(), stats.attempts);
-    if (o.on_placed) hand_over(o, packing, packing.size(), sent);
+    if (o.progress) o.progress(placed, stats.attempts);
+    if (o.on_placed) hand_over(o, packing, offset, sent);
 }
 
 }  // namespace
@@ -272,6 +284,8 @@ void check_options(const DepositionOptions& o) {
 
 Deposition::Deposition(DepositionOptions options) : options_(std::move(options)) {
     check_options(options_);
+    if (!options_.keep_particles && !options_.on_placed)
+        throw std::invalid_argument("Deposition: keep_particles off needs on_placed (the particles would be lost)");
 }
 
 void Deposition::compute() {
@@ -281,8 +295,8 @@ void Deposition::compute() {
     traces_.clear();
     if (options_.method == Method::Rsa) {
         detail::run_rsa(options_, packing_, stats_);
-        std::size_t sent = 0;
-        if (options_.on_placed) hand_over(options_, packing_, packing_.size(), sent);
+        std::size_t sent = 0, offset = 0;
+        if (options_.on_placed) hand_over(options_, packing_, offset, sent);
     } else if (options_.box.dimension == 3 && options_.method == Method::Exact)
         run_engine<detail::SphereEngine>(options_, packing_, stats_, traces_);
     else if (options_.box.dimension == 3)

@@ -214,6 +214,14 @@ ContactGraph PackingStream::finish() {
     return graph;
 }
 
+Packing PackingStream::take_particles(const Container& box) {
+    if (impl_->writer.joinable()) throw std::logic_error("PackingStream::take_particles before finish()");
+    Packing p;
+    p.box = box;
+    impl_->finder->take_particles(p);
+    return p;
+}
+
 std::vector<std::string> PackingStream::names(std::string_view format) const {
     std::vector<std::string> out;
     for (const Impl::StreamFile& f : impl_->files)

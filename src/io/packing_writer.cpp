@@ -201,6 +201,9 @@ std::vector<std::string> packing_formats() {
 std::vector<std::string> format_list(std::string_view format_option) {
     // A comma-separated list; "both" is csv,npy. Each format once, in the
     // order given; one of csv and npy at least (the folder's own files).
+    // "none": no particle or contact files (summary.json only; statistics
+    // of a run whose particles are not wanted).
+    if (format_option == "none") return {};
     std::vector<std::string> out;
     auto add = [&](std::string_view name) {
         for (const std::string& f : out)
@@ -215,9 +218,12 @@ std::vector<std::string> format_list(std::string_view format_option) {
         }
         bool known = false;
         for (const Format& f : kFormats) known = known || name == f.name;
+        if (name == "none")
+            throw InputError("--format: 'none' (no particle files) cannot be combined with others, got '" +
+                             std::string(format_option) + "'");
         if (!known)
             throw InputError("--format: '" + std::string(name) +
-                             "' is not 'csv', 'npy', 'both', 'mat', 'xyz', 'lammps' or 'vtp'");
+                             "' is not 'csv', 'npy', 'both', 'none', 'mat', 'xyz', 'lammps' or 'vtp'");
         add(name);
     }
     const bool own = std::find(out.begin(), out.end(), "csv") != out.end() ||
