@@ -32,10 +32,8 @@ namespace pourpack {
 
 class PackingStream {
 public:
-    /// Whether `format` is one this class writes ("csv", "npy").
-    static bool streams(std::string_view format) noexcept;
-
-    /// Opens the files of those of `formats` that stream, in their order,
+    /// Opens the files of those of `formats` that it writes ("csv",
+    /// "npy"; the others are write_packing_folder's), in their order,
     /// in `folder` (each under a temporary name until finish()), for
     /// particles of radius <= rmax in `box` whose contacts are those within
     /// eps (contact radii for `neck`, contacts.hpp). expected_particles: a

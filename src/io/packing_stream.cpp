@@ -116,8 +116,6 @@ struct PackingStream::Impl {
     }
 };
 
-bool PackingStream::streams(std::string_view format) noexcept { return format == "csv" || format == "npy"; }
-
 PackingStream::PackingStream(OutputFolder& folder, std::span<const std::string> formats, const Container& box,
                              double eps, double neck, double rmax, std::uint64_t expected_particles)
     : impl_(std::make_unique<Impl>()) {
