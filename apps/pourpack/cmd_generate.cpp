@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <numbers>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -27,8 +28,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 std::uint64_t expected_particles(const DepositionOptions& o) {
     if (o.count) return o.count;
     const double r = 0.5 * (o.radii.rmin() + o.radii.rmax());
-    const double fill = o.box.dimension == 3 ? 0.6 * o.box.width * o.box.depth * o.box.height / (4.18879 * r * r * r)
-                                             : 0.8 * o.box.width * o.box.height / (3.14159 * r * r);
+    const double pi = std::numbers::pi;
+    const double fill = o.box.dimension == 3 ? 0.6 * o.box.width * o.box.depth * o.box.height / (4.0 / 3.0 * pi * r * r * r)
+                                             : 0.8 * o.box.width * o.box.height / (pi * r * r);
     return fill >= 1.0 && fill < 1e15 ? static_cast<std::uint64_t>(fill) : 1;
 }
 

@@ -1,7 +1,6 @@
 #include "contacts/contact_finder.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "deposition/growing_grid.hpp"
 #include "deposition/sphere_grid.hpp"
@@ -53,13 +52,10 @@ void ContactFinder::add_one(std::size_t i) {
     const int dim = box_.dimension;
     const double c[3] = {x_[i], y_[i], dim == 3 ? z_[i] : 0.0};
     const double rho = contact_radius(r_[i], neck_);
-    // NeighbourGrid::difference2, axis by axis, in its order.
+    // NeighbourGrid::difference2's arithmetic, axis by axis, in its order
+    // (the minimum image on a wrapping axis: Container::min_image).
     auto difference2 = [&](int axis, double a, double b) {
-        double d = a - b;
-        if (box_.wraps(axis)) {
-            const double L = box_.extent(axis);
-            d -= L * std::round(d / L);
-        }
+        const double d = box_.min_image(axis, a - b);
         return d * d;
     };
     found_.clear();
@@ -108,9 +104,8 @@ void ContactFinder::add_one(std::size_t i) {
     std::sort(found_.begin(), found_.end());
     found_.erase(std::unique(found_.begin(), found_.end()), found_.end());
     for (const std::uint32_t j : found_) edges_.push_back({static_cast<std::uint32_t>(i), j});
+    // Container::gap is infinite for a wrapping side and an open top.
     for (const Wall w : box_.walls()) {
-        if (w == Wall::Lid && !box_.has_lid()) continue;
-        if (box_.wraps(wall_axis(w, dim))) continue;
         if (box_.gap(w, c, r_[i]) <= eps_) walls_[static_cast<std::size_t>(w)].push_back(static_cast<std::uint32_t>(i));
     }
 }

@@ -1,6 +1,5 @@
 #include "pourpack/packing_stream.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <exception>
