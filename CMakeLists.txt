@@ -55,21 +55,27 @@ add_library(pourpack
   src/deposition/rsa.cpp
   src/contacts/contact_graph.cpp
   src/contacts/contact_finder.cpp
+  src/streaming/reachable_floor.cpp
   src/geometry/disc_rectangle_area.cpp
   src/geometry/sphere_box_volume.cpp
   src/analysis/coordination.cpp
+  src/analysis/packing_figures.cpp
   src/analysis/packing_analysis.cpp
   src/analysis/bond_order.cpp
   src/analysis/rdf.cpp
   src/analysis/statistics.cpp
   src/analysis/ensemble.cpp
   src/analysis/validate.cpp
+  src/analysis/validate_streamed.cpp
+  src/io/packing_file_stream.cpp
   src/analysis/summary_checks.cpp
   src/io/atomic_file.cpp
   src/io/particles_csv.cpp
   src/io/matrix_market.cpp
+  src/io/mtx_parsing.cpp
   src/io/connectivity_txt.cpp
   src/io/npy.cpp
+  src/io/npy_parsing.cpp
   src/io/trace_csv.cpp
   src/io/folder.cpp
   src/io/output_folder.cpp
@@ -110,6 +116,12 @@ target_link_libraries(pourpack PRIVATE ${POURPACK_VORONOI_LIBRARIES})
 if(POURPACK_UNITY)
   set_target_properties(pourpack PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
 endif()
+# Position-independent for the Python module, the library's functions would
+# be interposable, and GCC inlines none of them into the drops
+# ([[gnu::flatten]]): the stability rule and the choice of motion stayed
+# calls, 11 % more instructions per drop. The library is static: nothing is
+# interposed.
+target_compile_options(pourpack PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
 
 # Pictures (cairo) in a library of their own, so the core needs no graphics.
 include(src/render/sources.cmake)

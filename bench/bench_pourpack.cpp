@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <limits>
 #include <vector>
 
 #include "deposition/exact_engine.hpp"
@@ -16,6 +17,7 @@
 #include "pourpack/deposition.hpp"
 #include "pourpack/io.hpp"
 #include "pourpack/random.hpp"
+#include "streaming/reachable_floor.hpp"
 
 using namespace pourpack;
 
@@ -124,6 +126,30 @@ void BM_WriteFiles(benchmark::State& state) {
 
 }  // namespace
 
+// The flood fill of a streaming pour (streaming/reachable_floor.hpp) over a
+// window of 200k spheres of R = 1 on a 400 x 400 base, from a fresh floor
+// (the whole band filled): its cost per particle of the window.
+void BM_ReachableFloorSpheres(benchmark::State& state) {
+    static const Packing pile = [] {
+        DepositionOptions o;
+        o.box.dimension = 3;
+        o.box.width = o.box.depth = 400.0;
+        o.box.height = std::numeric_limits<double>::infinity();
+        o.radii = RadiusDistribution::mono(1.0);
+        o.count = 400000;
+        Deposition d(o);
+        d.compute();
+        return d.packing();
+    }();
+    const std::size_t first = 200000, n = pile.size() - first;
+    for (auto _ : state) {
+        detail::ReachableFloor floor(pile.box, 1.0, 0.7);
+        benchmark::DoNotOptimize(
+            floor.update(n, pile.x.data() + first, pile.y.data() + first, pile.z.data() + first, pile.r.data() + first));
+    }
+    state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * n));
+}
+
 BENCHMARK(BM_DepositExactMono)->RangeMultiplier(10)->Range(10000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepositExactUniform)->RangeMultiplier(10)->Range(10000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepositStepMono)->Arg(10000)->Unit(benchmark::kMillisecond);
@@ -132,5 +158,6 @@ BENCHMARK(BM_RollEntryPoint);
 BENCHMARK(BM_StabilityRule);
 BENCHMARK(BM_ContactBuild)->RangeMultiplier(10)->Range(10000, 1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WriteFiles)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReachableFloorSpheres)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

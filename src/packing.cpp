@@ -1,7 +1,6 @@
 #include "pourpack/packing.hpp"
 
 #include <algorithm>
-#include <numbers>
 
 #include "memory/huge_pages.hpp"
 
@@ -32,17 +31,9 @@ double Packing::top() const noexcept {
 }
 
 double Packing::packing_fraction() const noexcept {
-    const double h = box.has_lid() ? box.height : top();
-    if (h <= 0.0 || box.width <= 0.0) return 0.0;
-    if (box.dimension == 3) {
-        double volume = 0.0;
-        for (double ri : r) volume += ri * ri * ri;
-        if (box.depth <= 0.0) return 0.0;
-        return 4.0 / 3.0 * std::numbers::pi * volume / (box.width * box.depth * h);
-    }
-    double area = 0.0;
-    for (double ri : r) area += ri * ri;
-    return std::numbers::pi * area / (box.width * h);
+    double sum = 0.0;
+    for (double ri : r) sum += fraction_term(ri, box.dimension);
+    return packing_fraction_of(box, sum, box.has_lid() ? 0.0 : top());
 }
 
 }  // namespace pourpack

@@ -41,6 +41,10 @@ set(POURPACK_TEST_FILES
   test_mpi
   test_rdf
   test_packing_stream
+  test_validate_streamed
+  test_reachable_floor
+  test_packing_figures
+  test_streaming
 )
 # Build time (CI runs two builds on two cores): GoogleTest and nlohmann-json
 # are parsed once, into a header precompiled by the first test and reused by
@@ -71,7 +75,7 @@ endforeach()
 # These run the `pourpack` program, so it is built with them. The byte-identity
 # test (its packing files against tests/data/packing-checksums.txt) names its
 # tests from that file: a change there rebuilds it and lists them again.
-foreach(name IN ITEMS test_cli test_cli_3d test_exact_engine test_packing_checksums test_export test_foreign_packings test_voronoi_cli
+foreach(name IN ITEMS test_cli test_cli_3d test_streaming test_validate_streamed test_exact_engine test_packing_checksums test_export test_foreign_packings test_voronoi_cli
                      test_rsa test_tapping test_rdf test_shards test_sweep test_mpi)
   if(TARGET ${name})
     add_dependencies(${name} pourpack_cli)

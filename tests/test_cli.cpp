@@ -256,7 +256,7 @@ TEST(Cli, FormatNoneWritesTheSummaryOnly) {
 
 TEST(Cli, ARunTooBigForMemoryIsRefusedUpFront) {
     const fs::path d = scratch("huge");
-    const Result r = run("generate --width 1e6 --radius 1 --count 2000000000 --out " + d.string());
+    const Result r = run("generate --width 1e6 --radius 1 --count 2000000000 --no-stream --out " + d.string());
     EXPECT_EQ(r.status, 2);
     EXPECT_NE(r.err.find("too big for memory"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("2000000000"), std::string::npos) << r.err;

@@ -61,7 +61,7 @@ void Progress::done() {
 
 int run_generate(const GenerateArgs& args) {
     // Every input is checked before anything is created on disk.
-    DepositionOptions options = make_deposition_options(args);
+    DepositionOptions options = make_deposition_options(args, /*for_generate=*/true);
     const double eps = contact_eps(args, options.radii);
     const double zone_width = zone(args);
     const char* const noun = options.box.dimension == 3 ? "spheres" : "discs";
@@ -73,28 +73,37 @@ int run_generate(const GenerateArgs& args) {
     // The contacts are found, and the csv / npy files written, on a second
     // thread while the deposition runs (packing_stream.hpp).
     const auto t0 = std::chrono::steady_clock::now();
+    const PackingStream::Eviction eviction{options.radii.rmin(), zone_width, stream_window(args)};
+    const bool streaming = generate_streams(args, options);
     PackingStream stream(folder, formats, options.box, eps, options.neck, options.radii.rmax(),
-                         expected_particles(options));
+                         expected_particles(options), streaming ? &eviction : nullptr);
     options.on_placed = [&stream](const PlacedBlock& block) { stream.add(block); };
     options.keep_particles = false;  // the stream's copy is the one kept
+    if (streaming) options.evictable = [&stream] { return stream.evictable(); };
     Deposition deposition(options);
     deposition.compute();
     progress.done();
     const double deposition_s = seconds_since(t0);
     const ContactGraph graph = stream.finish();
-    const Packing packing = stream.take_particles(deposition.packing().box);
+    // Streamed: the particles and the graph are in the files only (the
+    // summary's figures were kept as they went); else both are at hand.
+    const Packing packing = stream.evicted() ? deposition.packing() : stream.take_particles(deposition.packing().box);
+    const PackingRun run = packing_run(deposition, args.radii, eps, zone_width);
+    const PackingFigures figures = stream.evicted() ? stream.figures() : packing_figures(packing, graph, zone_width);
 
     PackingFiles files = packing_files(args, graph);
+    if (stream.evicted()) files.dense = false;  // more particles than dense_by_default allows (kMinWindow)
     files.streamed = &stream;
     if (!options.trace.empty()) {
         files.traces = &deposition.traces();
         for (const std::uint64_t i : options.trace)
-            if (i >= packing.size())
+            if (i >= figures.n)
                 std::fprintf(stderr, "pourpack: --trace: disc %llu was not placed (%zu discs), not traced\n",
-                             static_cast<unsigned long long>(i + 1), packing.size());
+                             static_cast<unsigned long long>(i + 1), figures.n);
     }
-    nlohmann::json s = nlohmann::json::parse(
-        packing_summary(packing, graph, packing_run(deposition, args.radii, eps, zone_width), files.dense));
+    nlohmann::json s = nlohmann::json::parse(packing_summary(figures, run, files.dense));
+    // How many particles a streamed run held at most (the finder's window).
+    if (stream.evicted()) s["streaming"] = {{"peak_window", stream.peak_window()}};
     // contacts_s and the streamed part of write_s ran on the second thread,
     // during deposition_s; write_packing_folder adds the other files' time.
     s["timings"] = {{"deposition_s", deposition_s},
@@ -112,13 +121,13 @@ int run_generate(const GenerateArgs& args) {
                      (rsa["target_reached"].get<bool>() ? " reached" : " not reached: a larger --max-failures gets closer");
         std::printf("%zu %s, packing fraction %.4f (rsa, %s), %llu attempts, stopped by %s after a run of %llu "
                     "rejections -> %s\n",
-                    packing.size(), noun, packing.packing_fraction(), target.c_str(),
+                    figures.n, noun, figures.packing_fraction, target.c_str(),
                     static_cast<unsigned long long>(deposition.stats().attempts),
                     rsa["stopped_by"].get<std::string>().c_str(),
                     static_cast<unsigned long long>(deposition.stats().last_rejections), args.out.c_str());
     } else if (!args.quiet)
         std::printf("%zu %s, packing fraction %.4f, mean coordination %.3f (interior %.3f over %zu %s) -> %s\n",
-                    packing.size(), noun, packing.packing_fraction(), s["mean_coordination"].get<double>(),
+                    figures.n, noun, figures.packing_fraction, s["mean_coordination"].get<double>(),
                     s["mean_coordination_interior"].get<double>(),
                     s["coordination_interior"]["count"].get<std::size_t>(), noun, args.out.c_str());
     return 0;

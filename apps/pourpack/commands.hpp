@@ -16,6 +16,8 @@ struct ValidateArgs {
     std::string dir;
     PackingInputArgs input;  // a packing from elsewhere
     bool quiet = false;
+    bool stream = false;     // read the files in chunks (validate_streamed.hpp)
+    bool no_stream = false;  // load them whole, whatever their size
 };
 void add_validate_options(CLI::App& cmd, ValidateArgs& args);
 int run_validate(const ValidateArgs& args);

@@ -62,6 +62,11 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
                    "none: no particle or contact files, summary.json only");
     cmd.add_flag("--dense", a.dense, "write connectivity.txt whatever the size");
     cmd.add_flag("--no-dense", a.no_dense, "never write connectivity.txt");
+    cmd.add_flag("--no-stream", a.no_stream,
+                 "keep every particle in memory: no streaming of a long pour (same files, more memory)");
+    cmd.add_option("--stream-window", a.stream_window,
+                   "particles a streaming run holds before it forgets any (>= 16384, default 1048576): more memory, "
+                   "less work for the second thread");
     cmd.add_flag("--quiet", a.quiet, "no progress on stderr");
     cmd.add_option("--out", a.out, "output folder")->required();
 }

@@ -33,6 +33,14 @@ struct PlacedBlock {
     const double* r = nullptr;
 };
 
+/// Streaming (issue 15, DepositionOptions::evictable): the particles with
+/// ids below `before` can never be reached by a later drop, and `floor` is at
+/// or below every other particle placed and every one to come.
+struct Evictable {
+    std::uint64_t before = 0;
+    double floor = 0.0;
+};
+
 struct DepositionOptions {
     Container box;
     RadiusDistribution radii = RadiusDistribution::mono(7.0);
@@ -65,6 +73,11 @@ struct DepositionOptions {
     /// handed over, so that the consumer's copy is the only whole one;
     /// Deposition::packing() then holds the box and no particles at the end.
     bool keep_particles = true;
+    /// Streaming: asked after each block handed to on_placed; the exact
+    /// engines then forget what it allows (their records and grid rows), so
+    /// that their memory follows the surface, not the count. Results do not
+    /// change. The consumer decides (packing_stream.hpp); may be empty.
+    std::function<Evictable()> evictable;
 };
 
 struct DepositionStats {

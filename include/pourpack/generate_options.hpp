@@ -39,14 +39,29 @@ struct GenerateOptions {
     std::string format = "csv";  ///< csv, npy or both (packing_writer.hpp)
     bool dense = false;     ///< connectivity.txt whatever the size
     bool no_dense = false;  ///< never connectivity.txt
+    /// Keep every particle in memory even where the run could stream (the
+    /// files are the same; for comparison and for tests).
+    bool no_stream = false;
+    /// Particles a streaming run holds before it forgets any (empty: 2^20).
+    std::string stream_window;
 };
 
 /// Checked deposition options (InputError naming the option and the value).
 /// Also checks format and the dense flags, so that nothing is written before
 /// every option is known to be good.
-DepositionOptions make_deposition_options(const GenerateOptions& options);
+/// for_generate: options of `pourpack generate`, which streams when it can
+/// (generate_streams): they then carry an evictable stand-in, checked for
+/// the memory of a window (check_options), to be replaced by the stream's.
+DepositionOptions make_deposition_options(const GenerateOptions& options, bool for_generate = false);
+/// Whether `generate` with these options streams (PackingStream::Eviction):
+/// nothing it writes needs the whole packing at once (the csv / npy files
+/// only, no dense matrix, no --no-stream), the pour is the exact method's,
+/// and the smallest contact radius is at least 1e-3 of Rmax.
+bool generate_streams(const GenerateOptions& options, const DepositionOptions& deposition);
 /// The contact gap: eps, or 1e-6 * Rmin.
 double contact_eps(const GenerateOptions& options, const RadiusDistribution& radii);
+/// The streaming window (--stream-window, >= 16384; default 2^20).
+std::size_t stream_window(const GenerateOptions& options);
 /// The boundary zone in units of Rmax (zone_text, default 4).
 double boundary_zone(const GenerateOptions& options);
 

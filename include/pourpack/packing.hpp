@@ -5,11 +5,30 @@
 #pragma once
 
 #include <cstddef>
+#include <numbers>
 #include <vector>
 
 #include "pourpack/container.hpp"
 
 namespace pourpack {
+
+/// What one particle of radius r adds to the packing fraction's sum: r^2 in
+/// 2D, r^3 in 3D (summed in id order).
+inline double fraction_term(double r, int dimension) noexcept { return dimension == 3 ? r * r * r : r * r; }
+
+/// The packing fraction from that sum: pi * sum / (L * H) in 2D, (4/3) pi *
+/// sum / (L * W * H) in 3D, H the lid's height or, open, `top`. The one
+/// expression of Packing::packing_fraction and StreamedFigures
+/// (packing_figures.hpp), so that the two agree bit for bit.
+inline double packing_fraction_of(const Container& box, double sum, double top) noexcept {
+    const double h = box.has_lid() ? box.height : top;
+    if (h <= 0.0 || box.width <= 0.0) return 0.0;
+    if (box.dimension == 3) {
+        if (box.depth <= 0.0) return 0.0;
+        return 4.0 / 3.0 * std::numbers::pi * sum / (box.width * box.depth * h);
+    }
+    return std::numbers::pi * sum / (box.width * h);
+}
 
 struct Packing {
     Container box;

@@ -11,6 +11,16 @@
 // bytes are those of write_packing_folder() (packing_writer.hpp) for the
 // same packing: one formatting (io/packing_rows.hpp) serves both.
 //
+// Streaming (evict()): a particle that no later drop can reach is final,
+// with its contacts; the stream then forgets it, once its rows are written,
+// and lets the deposition forget it too (Evictable), so that memory follows
+// the pile's surface, not the particle count. Which particles are final is
+// proven in docs/algorithm.md ("Streaming"): the free space a particle of
+// the smallest size can reach from above, flood-filled on voxels
+// (streaming/reachable_floor.hpp), bounds every later centre from below.
+// summary.json's figures then come from StreamedFigures
+// (packing_figures.hpp), equal to those of the whole packing.
+//
 // The headers are reserved at the start from a guess of the counts: a .npy
 // header has room for any count (numpy's growth padding), a Matrix Market
 // size line is as long as its numbers, so a guess with the wrong number of
@@ -27,6 +37,7 @@
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/output_folder.hpp"
+#include "pourpack/packing_figures.hpp"
 
 namespace pourpack {
 
@@ -38,8 +49,20 @@ public:
     /// particles of radius <= rmax in `box` whose contacts are those within
     /// eps (contact radii for `neck`, contacts.hpp). expected_particles: a
     /// guess of their number, for the headers (0: unknown).
+    /// evict: stream (evict() below), for particles of radius >= rmin and
+    /// a summary whose interior zone is `zone` (units of Rmax).
+    struct Eviction {
+        double rmin = 0.0;
+        double zone = 4.0;
+        /// Particles held before any is forgotten (at least
+        /// kMinStreamWindow): memory for less work on the second thread.
+        std::size_t min_window = std::size_t{1} << 20;
+    };
+    /// The smallest window: more particles than a dense matrix is written
+    /// for (dense_by_default), so a run that forgets any has none.
+    static constexpr std::size_t kMinStreamWindow = 16384;
     PackingStream(OutputFolder& folder, std::span<const std::string> formats, const Container& box, double eps,
-                  double neck, double rmax, std::uint64_t expected_particles);
+                  double neck, double rmax, std::uint64_t expected_particles, const Eviction* evict = nullptr);
     /// Without finish(): stops the writer and removes the temporary files.
     ~PackingStream();
     PackingStream(const PackingStream&) = delete;
@@ -51,8 +74,19 @@ public:
     void add(const PlacedBlock& block);
 
     /// Ends the files (the walls' edges, the headers, the renames) and
-    /// returns the contacts of all the particles added.
+    /// returns the contacts of all the particles added; when particles were
+    /// evicted (evicted()), an empty graph: figures() has the summary's.
     ContactGraph finish();
+    /// Streaming: the particles the deposition may forget now (thread-safe;
+    /// DepositionOptions::evictable).
+    Evictable evictable() const;
+    /// Whether any particle was evicted (then take_particles() is refused).
+    bool evicted() const noexcept;
+    /// After finish() with evicted(): the figures of summary.json.
+    const PackingFigures& figures() const;
+    /// The most particles held at once (the finder's window; all of them
+    /// without eviction).
+    std::size_t peak_window() const noexcept;
     /// After finish(): the particles added, in a packing of box `box` (the
     /// stream's copy, moved out: the only whole one when the deposition
     /// keeps none, DepositionOptions::keep_particles).

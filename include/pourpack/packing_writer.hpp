@@ -19,6 +19,7 @@
 #include "pourpack/distribution.hpp"
 #include "pourpack/output_folder.hpp"
 #include "pourpack/packing.hpp"
+#include "pourpack/packing_figures.hpp"
 #include "pourpack/packing_stream.hpp"
 #include "pourpack/trace.hpp"
 
@@ -50,6 +51,9 @@ DistributionSpec distribution_spec_from_json(std::string_view object_json);
 /// packing fraction, contact and coordination counts. `dense`: whether the
 /// folder holds connectivity.txt.
 std::string packing_summary(const Packing& packing, const ContactGraph& graph, const PackingRun& run, bool dense);
+/// The same from the packing's figures (packing_figures.hpp: of a whole
+/// packing, or accumulated while it streamed).
+std::string packing_summary(const PackingFigures& figures, const PackingRun& run, bool dense);
 
 /// The names of the formats write_packing_folder() knows, in table order.
 std::vector<std::string> packing_formats();

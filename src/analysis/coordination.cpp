@@ -7,112 +7,111 @@
 
 namespace pourpack {
 
-namespace {
+ParticleArrays ParticleArrays::of(const Packing& p) noexcept {
+    return {p.size(), {p.x.data(), p.y.data(), p.dimension() == 3 ? p.z.data() : nullptr}, p.r.data()};
+}
 
-// The top surface sampled in columns of side >= 2 Rmax over the base (x in
-// 2D; x and y in 3D): the highest particle top whose centre lies in each
-// column.
-struct Surface {
-    std::array<std::size_t, 2> count{1, 1};
-    std::array<double, 2> side{1.0, 1.0};
-    std::vector<double> height;
-    std::size_t along(int a, double v) const noexcept {
-        const auto k = static_cast<std::size_t>(a);
-        return static_cast<std::size_t>(std::clamp(v / side[k], 0.0, static_cast<double>(count[k] - 1)));
-    }
-    double at(std::size_t cx, std::size_t cy) const noexcept { return height[cy * count[0] + cx]; }
-};
+std::size_t TopSurface::along(int a, double v) const noexcept {
+    const auto k = static_cast<std::size_t>(a);
+    return static_cast<std::size_t>(std::clamp(v / side[k], 0.0, static_cast<double>(count[k] - 1)));
+}
+
+double TopSurface::lowest() const noexcept { return *std::min_element(height.begin(), height.end()); }
 
 // At most a few columns per particle, so that a sparse packing in a very wide
 // box does not get a surface array that grows with the box.
-Surface top_surface(const Packing& p) {
-    const int base_axes = p.dimension() - 1;
-    const double cap = 4.0 * static_cast<double>(p.size()) + 16.0;
+TopSurface top_surface(const Container& box, double max_radius, std::size_t n, const ParticleArrays& p) {
+    const int base_axes = box.dimension - 1;
+    const double cap = 4.0 * static_cast<double>(n) + 16.0;
     std::array<double, 2> fit{1.0, 1.0};
     for (int a = 0; a < base_axes; ++a)
-        fit[static_cast<std::size_t>(a)] = std::clamp(std::floor(p.box.extent(a) / (2.0 * p.max_radius())), 1.0, cap);
+        fit[static_cast<std::size_t>(a)] = std::clamp(std::floor(box.extent(a) / (2.0 * max_radius)), 1.0, cap);
     while (fit[0] * fit[1] > cap) {
         double& larger = fit[0] >= fit[1] ? fit[0] : fit[1];
         larger = std::max(1.0, std::floor(larger / 2.0));
     }
-    Surface s;
+    TopSurface s;
     for (int a = 0; a < base_axes; ++a) {
         const auto k = static_cast<std::size_t>(a);
         s.count[k] = static_cast<std::size_t>(fit[k]);
-        s.side[k] = p.box.extent(a) / fit[k];
+        s.side[k] = box.extent(a) / fit[k];
     }
     s.height.assign(s.count[0] * s.count[1], 0.0);
-    const std::vector<double>& h = p.height();
-    for (std::size_t i = 0; i < p.size(); ++i) {
-        const std::size_t cy = base_axes == 2 ? s.along(1, p.y[i]) : 0;
-        double& top = s.height[cy * s.count[0] + s.along(0, p.x[i])];
+    const double* h = p.coord[static_cast<std::size_t>(base_axes)];
+    for (std::size_t i = 0; i < p.count; ++i) {
+        const std::size_t cy = base_axes == 2 ? s.along(1, p.coord[1][i]) : 0;
+        double& top = s.height[cy * s.count[0] + s.along(0, p.coord[0][i])];
         top = std::max(top, h[i] + p.r[i]);
     }
     return s;
 }
 
-}  // namespace
-
 double lowest_surface(const Packing& p) {
     if (p.size() == 0) return 0.0;
-    const Surface s = top_surface(p);
-    const double low = *std::min_element(s.height.begin(), s.height.end());
+    const double low = top_surface(p.box, p.max_radius(), p.size(), ParticleArrays::of(p)).lowest();
     return p.box.has_lid() ? std::min(low, p.box.height) : low;
+}
+
+bool near_wall(const Container& box, double band, const double* c) noexcept {
+    const int up = box.dimension - 1;
+    const double lid = box.has_lid() ? box.height : std::numeric_limits<double>::infinity();
+    bool near = c[up] < band || c[up] > lid - band;
+    for (int a = 0; a < up; ++a)
+        if (!box.wraps(a)) near = near || c[a] < band || c[a] > box.extent(a) - band;
+    return near;
+}
+
+// Below the lowest point of the surface by the band, a particle is below
+// every column's (the same test, decided without the columns: the many
+// particles deep in the pile cost one comparison).
+InteriorTest::InteriorTest(const Container& box, double band, const TopSurface& surface)
+    : box_(box), band_(band), surface_(surface), lowest_(surface.lowest()) {}
+
+// The columns within the band of a base coordinate along axis a: a range,
+// wrapping around a periodic axis (all columns when the band is that wide).
+void InteriorTest::columns(int a, double v, std::vector<std::size_t>& out) const {
+    out.clear();
+    const auto k = static_cast<std::size_t>(a);
+    const std::size_t m = surface_.count[k];
+    if (a >= box_.dimension - 1) {
+        out.push_back(0);
+        return;
+    }
+    if (!box_.wraps(a)) {
+        for (std::size_t c = surface_.along(a, v - band_); c <= surface_.along(a, v + band_); ++c) out.push_back(c);
+        return;
+    }
+    const double reach = std::ceil(band_ / surface_.side[k]);
+    if (2.0 * reach + 1.0 >= static_cast<double>(m)) {
+        for (std::size_t c = 0; c < m; ++c) out.push_back(c);
+        return;
+    }
+    const std::size_t c0 = surface_.along(a, v), r = static_cast<std::size_t>(reach);
+    for (std::size_t q = 0; q <= 2 * r; ++q) out.push_back((c0 + m - r + q) % m);
+}
+
+bool InteriorTest::operator()(const double* c) {
+    if (near_wall(box_, band_, c)) return false;
+    const double h = c[box_.dimension - 1];
+    if (h <= lowest_ - band_) return true;
+    columns(0, c[0], cxs_);
+    columns(1, box_.dimension == 3 ? c[1] : 0.0, cys_);
+    double top = std::numeric_limits<double>::infinity();
+    for (std::size_t cy : cys_)
+        for (std::size_t cx : cxs_) top = std::min(top, surface_.at(cx, cy));
+    return h <= top - band_;
 }
 
 std::vector<std::uint8_t> interior_mask(const Packing& p, double zone) {
     const std::size_t n = p.size();
     std::vector<std::uint8_t> mask(n, 0);
     if (n == 0) return mask;
-    const int up = p.dimension() - 1;
-    const double band = zone * p.max_radius();
-    const Surface surface = top_surface(p);
-    const double lid = p.box.has_lid() ? p.box.height : std::numeric_limits<double>::infinity();
-    const std::vector<double>& h = p.height();
-    // The columns within the band of a base coordinate along axis a: a range,
-    // wrapping around a periodic axis (all columns when the band is that wide).
-    auto columns = [&](int a, double v, std::vector<std::size_t>& out) {
-        out.clear();
-        const auto k = static_cast<std::size_t>(a);
-        const std::size_t m = surface.count[k];
-        if (a >= up) {
-            out.push_back(0);
-            return;
-        }
-        if (!p.box.wraps(a)) {
-            for (std::size_t c = surface.along(a, v - band); c <= surface.along(a, v + band); ++c) out.push_back(c);
-            return;
-        }
-        const double reach = std::ceil(band / surface.side[k]);
-        if (2.0 * reach + 1.0 >= static_cast<double>(m)) {
-            for (std::size_t c = 0; c < m; ++c) out.push_back(c);
-            return;
-        }
-        const std::size_t c0 = surface.along(a, v), r = static_cast<std::size_t>(reach);
-        for (std::size_t q = 0; q <= 2 * r; ++q) out.push_back((c0 + m - r + q) % m);
-    };
-    // Below the lowest point of the surface by the band, a particle is
-    // below every column's (the same test, decided without the columns: the
-    // many particles deep in the pile cost one comparison).
-    const double lowest = *std::min_element(surface.height.begin(), surface.height.end());
-    std::vector<std::size_t> cxs, cys;
+    const TopSurface surface = top_surface(p.box, p.max_radius(), n, ParticleArrays::of(p));
+    InteriorTest interior(p.box, zone * p.max_radius(), surface);
     for (std::size_t i = 0; i < n; ++i) {
         double c[3];
         p.centre(i, c);
-        bool near_wall = h[i] < band || h[i] > lid - band;
-        for (int a = 0; a < up; ++a)
-            if (!p.box.wraps(a)) near_wall = near_wall || c[a] < band || c[a] > p.box.extent(a) - band;
-        if (near_wall) continue;
-        if (h[i] <= lowest - band) {
-            mask[i] = 1;
-            continue;
-        }
-        columns(0, c[0], cxs);
-        columns(1, up == 2 ? c[1] : 0.0, cys);
-        double top = std::numeric_limits<double>::infinity();
-        for (std::size_t cy : cys)
-            for (std::size_t cx : cxs) top = std::min(top, surface.at(cx, cy));
-        if (h[i] <= top - band) mask[i] = 1;
+        mask[i] = interior(c) ? 1 : 0;
     }
     return mask;
 }

@@ -26,42 +26,16 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/validate_parts.hpp"
 #include "deposition/engine.hpp"
-#include "deposition/sphere_engine.hpp"
-#include "geometry/sphere_support.hpp"
-#include "geometry/support.hpp"
-#include "geometry/vec3.hpp"
 #include "pourpack/container.hpp"
 #include "pourpack/error.hpp"
-#include "io/number_text.hpp"
 
 namespace pourpack {
 
 namespace {
 
-constexpr std::size_t kMaxExamples = 10;
-/// Pairs whose distance is this many rounding units (relative to the size of
-/// the numbers involved) from the contact threshold may be listed or not:
-/// whether a computed sqrt lands on one side or the other of r_i + r_j + eps
-/// depends on the formula, not on the packing.
-constexpr double kBandUlps = 8.0 * DBL_EPSILON;
-/// Tolerance of the 2D cone test for stability (two normals).
-constexpr double kConeTol = 1e-9;
-/// Tolerance of the 3D cone test: the sphere engine's own (dimensionless), so
-/// that "strictly inside the cone" means the same to both (SPEC section 6,
-/// item 4).
-constexpr double kConeTol3d = detail::SphereEngine::kEps;
-/// At most this many support normals go into the 3D cone test (it is cubic
-/// in their number); a sphere of a sane packing has a dozen. Beyond that (a
-/// heap of overlaps) the most upward ones are kept.
-constexpr std::size_t kMaxNormals3d = 64;
-
-constexpr const char* kAxisName[3] = {"x", "y", "z"};
-
-std::string num(double v) { return pourpack::detail::text_10g(v); }
-
-const char* particle_noun(int dimension) { return dimension == 3 ? "sphere" : "disc"; }
-const char* particles_noun(int dimension) { return dimension == 3 ? "spheres" : "discs"; }
+using namespace detail::validation;
 
 /// A packing's centres as D coordinate arrays, read safely (a hand-built
 /// packing may lack some: they read as NaN and the particle fails "inside").
@@ -82,41 +56,14 @@ struct Centres {
         return i < size[a] ? c[a][i] : std::numeric_limits<double>::quiet_NaN();
     }
     /// The particle's name and numbers, for the examples.
-    std::string name(std::size_t i) const { return std::string(particle_noun(D)) + " " + std::to_string(i + 1); }
+    std::string name(std::size_t i) const { return particle_name(D, i); }
     std::string desc(std::size_t i) const {
-        std::string s = name(i) + " (";
-        for (int a = 0; a < D; ++a) s += std::string(kAxisName[a]) + "=" + num(at(a, i)) + ", ";
-        return s + "r=" + num(p.r[i]) + ")";
+        double c[D];
+        for (int a = 0; a < D; ++a) c[a] = at(a, i);
+        return particle_desc(D, i, c, p.r[i]);
     }
-    std::string node_name(std::uint64_t v, std::size_t n) const {
-        if (v < n) return name(static_cast<std::size_t>(v));
-        if (v < n + static_cast<std::size_t>(wall_count(D)))
-            return std::string(wall_name(wall_at(static_cast<int>(v - n), D))) + " wall";
-        return "node " + std::to_string(v + 1);
-    }
+    std::string node_name(std::uint64_t v, std::size_t n) const { return detail::validation::node_name(D, v, n); }
 };
-
-class CheckBuilder {
-public:
-    explicit CheckBuilder(std::string name) { check_.name = std::move(name); }
-    /// Counts a failure; `describe()` gives its example, called only while
-    /// fewer than kMaxExamples are kept.
-    template <class Describe>
-    void fail(Describe&& describe) {
-        ++check_.failures;
-        if (check_.examples.size() < kMaxExamples) check_.examples.push_back(describe());
-    }
-    ValidationReport::Check& get() noexcept { return check_; }
-
-private:
-    ValidationReport::Check check_;
-};
-
-/// An edge as one sortable number: (row, col) order.
-constexpr std::uint64_t key_of(std::uint64_t row, std::uint64_t col) noexcept { return (row << 32) | col; }
-constexpr Edge edge_of(std::uint64_t key) noexcept {
-    return Edge{static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu)};
-}
 
 /// A possible support: particle `disc` touches `other`, an earlier particle
 /// or a side wall (node n + wall index). The normal is recomputed when needed.
@@ -131,12 +78,6 @@ struct Overlap {
     std::uint64_t key;  // key_of(later, earlier)
     double depth;
 };
-
-/// The displacement b - a along axis `axis`: the minimum image on a periodic
-/// axis.
-inline double displacement(const Container& box, int axis, double a, double b) noexcept {
-    return box.wraps(axis) && std::isfinite(box.extent(axis)) ? box.min_image(axis, b - a) : b - a;
-}
 
 /// Calls visit(a, b), a < b, once for every pair of particles whose centres
 /// are within `window` of each other along every axis (the minimum image on
@@ -262,37 +203,6 @@ void for_each_close_pair(const Centres<D>& cs, const std::vector<char>& usable, 
     }
 }
 
-/// Kolmogorov-Smirnov statistic of `sorted` against a continuous CDF.
-double ks_statistic(const std::vector<double>& sorted, const RadiusDistribution& dist) {
-    const double n = static_cast<double>(sorted.size());
-    double d = 0.0;
-    for (std::size_t i = 0; i < sorted.size(); ++i) {
-        const double f = dist.cdf(sorted[i]);
-        d = std::max(d, std::max(f - static_cast<double>(i) / n, static_cast<double>(i + 1) / n - f));
-    }
-    return d;
-}
-
-/// Whether these support normals (partner -> centre, unit) hold the particle
-/// at rest under gravity; the floor is the caller's.
-bool held_up(const std::vector<std::array<double, 3>>& normals, int dimension) {
-    if (dimension == 3) {
-        std::vector<detail::Vec3> v;
-        v.reserve(normals.size());
-        for (const auto& n : normals) v.push_back(detail::Vec3{n[0], n[1], n[2]});
-        if (v.size() > kMaxNormals3d) {
-            std::partial_sort(v.begin(), v.begin() + kMaxNormals3d, v.end(),
-                              [](const detail::Vec3& a, const detail::Vec3& b) { return a.z > b.z; });
-            v.resize(kMaxNormals3d);
-        }
-        return detail::is_supported_3d(v.data(), static_cast<int>(v.size()), kConeTol3d);
-    }
-    std::vector<detail::Normal> v;
-    v.reserve(normals.size());
-    for (const auto& n : normals) v.push_back(detail::Normal{n[0], n[1]});
-    return detail::is_supported(v.data(), v.size(), kConeTol);
-}
-
 template <int D>
 ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix, const ValidationOptions& options) {
     const Packing& p = packing;
@@ -322,12 +232,7 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
             inside.fail([&] { return cs.desc(i) + " has a non-finite coordinate or a non-positive radius"; });
         }
     }
-    const double tol = options.tolerance * rmax;
-    const double support_reach = eps + tol;  // a support within this gap holds the particle
-    // Size of the numbers in a wall gap, for the rounding band.
-    double box_scale = (std::isfinite(box.width) ? std::fabs(box.width) : 0.0) +
-                       (box.has_lid() && std::isfinite(box.height) ? std::fabs(box.height) : 0.0);
-    if constexpr (D == 3) box_scale += std::isfinite(box.depth) ? std::fabs(box.depth) : 0.0;
+    const Reach reach = reach_of(box, D, options, rmax);
 
     // ---------------------------------------------------------- walls
     std::vector<std::uint64_t> definite;   // contacts the matrix must have
@@ -339,84 +244,44 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
     for (std::size_t i = 0; i < n; ++i) {
         if (!usable[i]) continue;
         double c[D];
-        double scale = box_scale;
-        for (int a = 0; a < D; ++a) {
-            c[a] = cs.c[a][i];
-            scale = std::max(scale, std::fabs(c[a]));
-        }
-        const double r = p.r[i];
-        const double band = kBandUlps * (scale + r + std::fabs(eps));
-        // A periodic axis has no walls: the centre lies in [0, L).
-        for (int a = 0; a < D; ++a) {
-            if (!box.wraps(a)) continue;
-            const double L = box.extent(a);
-            if (!(c[a] >= 0.0 && c[a] < L))
-                inside.fail([&] {
-                    return cs.desc(i) + " has its centre outside [0, " + num(L) + ") along the periodic " +
-                           kAxisName[a] + " axis";
-                });
-        }
-        for (Wall w : box.walls()) {
-            if (w == Wall::Lid && !box.has_lid()) continue;
-            if (box.wraps(wall_axis(w, D))) continue;
-            const double g = box.gap(w, c, r);
-            if (!(g >= -tol))
-                inside.fail([&] { return cs.desc(i) + " crosses the " + wall_name(w) + " wall by " + num(-g); });
-            const auto node = static_cast<std::uint32_t>(n + static_cast<std::size_t>(box.offset(w)));
-            if (g <= eps - band)
-                definite.push_back(key_of(node, i));
-            else if (g <= eps + band)
-                ambiguous.push_back(key_of(node, i));
-            if (g <= support_reach) {
-                if (w == Wall::Floor) {
-                    on_floor[i] = 1;
-                } else if (w != Wall::Lid) {
-                    supports.push_back(Support{static_cast<std::uint32_t>(i), node});
+        for (int a = 0; a < D; ++a) c[a] = cs.c[a][i];
+        wall_tests<D>(
+            box, c, p.r[i], reach, [&](auto&& what) { inside.fail([&] { return cs.desc(i) + what(); }); },
+            [&](Wall w, int offset, double, Contact k, bool reaches) {
+                const auto node = static_cast<std::uint32_t>(n + static_cast<std::size_t>(offset));
+                if (k == Contact::Definite) definite.push_back(key_of(node, i));
+                if (k == Contact::Ambiguous) ambiguous.push_back(key_of(node, i));
+                if (reaches) {
+                    if (w == Wall::Floor) {
+                        on_floor[i] = 1;
+                    } else if (w != Wall::Lid) {
+                        supports.push_back(Support{static_cast<std::uint32_t>(i), node});
+                    }
                 }
-            }
-        }
+            });
     }
 
     // Contact radii: the radii themselves for hard particles.
     std::vector<double> rho(p.r.begin(), p.r.end());
     if (options.neck > 0.0)
         for (std::size_t i = 0; i < n; ++i) rho[i] = usable[i] ? contact_radius(p.r[i], options.neck) : p.r[i];
-
-    // The displacement from particle a to b (minimum image when periodic).
-    auto delta = [&](std::size_t a, std::size_t b, double* d) {
-        for (int ax = 0; ax < D; ++ax) d[ax] = displacement(box, ax, cs.c[ax][a], cs.c[ax][b]);
-    };
-    auto length = [](const double* d) {
-        double s = 0.0;
-        for (int ax = 0; ax < D; ++ax) s += d[ax] * d[ax];
-        return std::sqrt(s);
+    auto centre = [&](std::size_t i, double* c) {
+        for (int a = 0; a < D; ++a) c[a] = cs.c[a][i];
     };
 
     // ---------------------------------------------------------- particle pairs
-    // Every pair that can be a contact (within rho_i + rho_j + eps, plus
-    // rounding) or a support (within rho_i + rho_j + eps + tol) is closer
-    // than this along every axis; the generous factor absorbs the rounding of
-    // the cell index.
-    const double window =
-        (2.0 * rmax + std::max(eps, 0.0) + std::max(tol, 0.0)) * 1.01 + kBandUlps * (box_scale + rmax);
     std::vector<Overlap> overlaps;
     if (rmax > 0.0) {
-        for_each_close_pair<D>(cs, usable, window, [&](std::uint32_t a, std::uint32_t b) {
-            double dv[D];
-            delta(a, b, dv);
-            const double d = length(dv);
+        for_each_close_pair<D>(cs, usable, reach.window, [&](std::uint32_t a, std::uint32_t b) {
+            double ca[D], cb[D];
+            centre(a, ca);
+            centre(b, cb);
             const double s = rho[a] + rho[b];
-            if (d < s - tol) overlaps.push_back(Overlap{key_of(b, a), s - d});
-            double scale = 0.0;
-            for (int ax = 0; ax < D; ++ax)
-                scale = std::max({scale, std::fabs(cs.c[ax][a]), std::fabs(cs.c[ax][b])});
-            const double band = kBandUlps * (scale + s + std::fabs(eps));
-            const double threshold = s + eps;
-            if (d <= threshold - band)
-                definite.push_back(key_of(b, a));
-            else if (d <= threshold + band)
-                ambiguous.push_back(key_of(b, a));
-            if (d <= s + support_reach && d > 0.0) supports.push_back(Support{b, a});
+            const PairTest t = pair_test<D>(box, ca, cb, s, reach);
+            if (t.overlap) overlaps.push_back(Overlap{key_of(b, a), s - t.d});
+            if (t.contact == Contact::Definite) definite.push_back(key_of(b, a));
+            if (t.contact == Contact::Ambiguous) ambiguous.push_back(key_of(b, a));
+            if (t.support) supports.push_back(Support{b, a});
         });
     }
     std::sort(overlaps.begin(), overlaps.end(), [](const Overlap& x, const Overlap& y) { return x.key < y.key; });
@@ -451,15 +316,13 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
             const std::size_t k = start[i + 1];
             if (!usable[i] || on_floor[i]) continue;
             normals.clear();
+            double ci[D], co[D];
+            centre(i, ci);
             for (std::size_t t = first; t < k; ++t) {
                 const std::uint32_t o = others[t];
                 if (o < n) {
-                    double dv[D];
-                    delta(o, i, dv);  // from the support towards the centre
-                    const double d = length(dv);  // d > 0: checked when listed
-                    std::array<double, 3> nn{0.0, 0.0, 0.0};
-                    for (int ax = 0; ax < D; ++ax) nn[static_cast<std::size_t>(ax)] = dv[ax] / d;
-                    normals.push_back(nn);
+                    centre(o, co);
+                    normals.push_back(support_normal<D>(box, co, ci));
                 } else {
                     normals.push_back(inward_normal(wall_at(static_cast<int>(o - n), D), D));
                 }
@@ -468,18 +331,7 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
             stable.fail([&] {
                 std::sort(others.begin() + static_cast<std::ptrdiff_t>(first),
                           others.begin() + static_cast<std::ptrdiff_t>(k));
-                std::string msg = cs.desc(i) + " is not held up by the floor, a side wall or earlier " + nouns;
-                if (first == k) {
-                    msg += std::string(" (no earlier ") + noun + " or side wall touches it)";
-                } else {
-                    msg += " (earlier contacts: ";
-                    for (std::size_t t = first; t < k; ++t) {
-                        if (t > first) msg += ", ";
-                        msg += cs.node_name(others[t], n);
-                    }
-                    msg += ")";
-                }
-                return msg;
+                return unstable_text(D, cs.desc(i), others.data() + first, k - first, n);
             });
         }
     }
@@ -488,13 +340,14 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
     auto gap_of = [&](const Edge& e, std::string& where) -> double {
         where = cs.node_name(e.row, n) + " - " + cs.node_name(e.col, n);
         if (e.row < n && e.col < n) {
-            double dv[D];
-            delta(e.col, e.row, dv);
-            return length(dv) - rho[e.row] - rho[e.col];
+            double ca[D], cb[D], dv[D];
+            centre(e.col, ca);
+            centre(e.row, cb);
+            return delta<D>(box, ca, cb, dv) - rho[e.row] - rho[e.col];
         }
         if (e.row >= n && e.row < n + static_cast<std::size_t>(box.wall_count()) && e.col < n) {
             double c[D];
-            for (int a = 0; a < D; ++a) c[a] = cs.c[a][e.col];
+            centre(e.col, c);
             return box.gap(wall_at(static_cast<int>(e.row - n), D), c, p.r[e.col]);
         }
         return NAN;
@@ -544,7 +397,7 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
                 ++missing;
                 if (missing_ex.size() < kMaxExamples) {
                     const double g = gap_of(edge_of(definite[a]), where);
-                    missing_ex.push_back("missing contact " + where + " (gap " + num(g) + " <= eps " + num(eps) + ")");
+                    missing_ex.push_back(missing_text(where, g, eps));
                 }
                 ++a;
             } else if (a < definite.size() && definite[a] == listed[b]) {
@@ -556,34 +409,13 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
                     ++extra;
                     if (extra_ex.size() < kMaxExamples) {
                         const double g = gap_of(edge_of(listed[b]), where);
-                        extra_ex.push_back("extra contact " + where + " (gap " + num(g) + " > eps " + num(eps) + ")");
+                        extra_ex.push_back(extra_text(where, g, eps));
                     }
                 }
                 ++b;
             }
         }
-        ValidationReport::Check& check = contacts.get();
-        check.failures = missing + extra + malformed_count + duplicates;
-        if (check.failures > 0) {
-            std::string summary = "differs from the geometry: " + std::to_string(missing) + " missing, " +
-                                  std::to_string(extra) + " extra";
-            if (malformed_count) summary += ", " + std::to_string(malformed_count) + " malformed entries";
-            if (duplicates) summary += ", " + std::to_string(duplicates) + " duplicate entries";
-            check.examples.push_back(summary);
-            // Share the remaining room fairly between the kinds.
-            std::vector<std::string>* kinds[3] = {&missing_ex, &extra_ex, &malformed};
-            std::size_t taken[3] = {0, 0, 0};
-            bool progress = true;
-            while (check.examples.size() < kMaxExamples && progress) {
-                progress = false;
-                for (int kind = 0; kind < 3 && check.examples.size() < kMaxExamples; ++kind) {
-                    if (taken[kind] < kinds[kind]->size()) {
-                        check.examples.push_back((*kinds[kind])[taken[kind]++]);
-                        progress = true;
-                    }
-                }
-            }
-        }
+        matrix_check(contacts.get(), missing, extra, malformed_count, duplicates, missing_ex, extra_ex, malformed);
     }
 
     ValidationReport report;
@@ -598,22 +430,11 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
     if (options.radii != nullptr) {
         const RadiusDistribution& dist = *options.radii;
         CheckBuilder radii("radii");
-        constexpr double rel = 1e-12;
-        const double lo = dist.rmin() * (1.0 - rel);
-        const double hi = dist.rmax() * (1.0 + rel);
-        const bool mixture = dist.kind() == RadiusDistribution::Kind::Mixture;
         for (std::size_t i = 0; i < n; ++i) {
-            const double r = p.r[i];
-            if (!(r >= lo && r <= hi)) {
-                radii.fail([&] {
-                    return cs.desc(i) + " has a radius outside [" + num(dist.rmin()) + ", " + num(dist.rmax()) + "]";
-                });
-            } else if (mixture && !(dist.cdf(r * (1.0 + rel)) - dist.cdf(r * (1.0 - rel)) > 0.0)) {
-                radii.fail([&] { return cs.desc(i) + " has a radius that is none of the mixture's radii"; });
-            }
+            const std::string problem = radius_problem(dist, p.r[i]);
+            if (!problem.empty()) radii.fail([&] { return cs.desc(i) + problem; });
         }
-        const bool continuous = dist.kind() != RadiusDistribution::Kind::Mono && !mixture &&
-                                !dist.is_monodisperse();
+        const bool ks = continuous(dist);
         std::vector<double> sorted;  // the sample of the KS test
         if (options.draws_known) {
             // The placed radii, in order, among the attempts' draws.
@@ -622,33 +443,21 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
             std::size_t i = 0;
             for (; k < options.attempts; ++k) {
                 const double drawn = detail::attempt_radius(dist, options.seed, k);
-                if (continuous) sorted.push_back(drawn);
+                if (ks) sorted.push_back(drawn);
                 if (i < n && drawn == p.r[i]) ++i;
             }
-            if (i < n)
-                radii.fail([&] {
-                    return cs.desc(i) + " has a radius that no attempt after the previous " + noun +
-                           "'s drew (seed " + std::to_string(options.seed) + ", " +
-                           std::to_string(options.attempts) + " attempts)";
-                });
-        } else if (continuous) {
+            if (i < n) radii.fail([&] { return undrawn_text(D, cs.desc(i), options); });
+        } else if (ks) {
             sorted.reserve(n);
             // (Non-finite radii were reported above and are left out here.)
             for (std::size_t i = 0; i < n; ++i)
                 if (std::isfinite(p.r[i])) sorted.push_back(p.r[i]);
         }
         const std::size_t m = sorted.size();
-        if (continuous && m >= 50) {
+        if (ks && m >= 50) {
             std::sort(sorted.begin(), sorted.end());
-            const double d = ks_statistic(sorted, dist);
-            const double critical = 2.5 / std::sqrt(static_cast<double>(m));
-            if (!(d <= critical)) {
-                radii.fail([&] {
-                    return "Kolmogorov-Smirnov statistic D = " + num(d) + " exceeds 2.5/sqrt(n) = " + num(critical) +
-                           " (n = " + std::to_string(m) + (options.draws_known ? " attempts" : std::string(" ") + nouns) +
-                           ") against " + dist.describe();
-                });
-            }
+            const std::string failure = ks_failure(ks_statistic(sorted.data(), m, 0, m, dist), m, D, dist, options);
+            if (!failure.empty()) radii.fail([&] { return failure; });
         }
         report.checks.push_back(std::move(radii.get()));
     }

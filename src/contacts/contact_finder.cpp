@@ -1,6 +1,7 @@
 #include "contacts/contact_finder.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "deposition/growing_grid.hpp"
 #include "deposition/sphere_grid.hpp"
@@ -14,7 +15,8 @@ struct ContactFinder::Grids {
     std::unique_ptr<SphereGrid> spheres;
 };
 
-ContactFinder::ContactFinder(const Container& box, double eps, double neck, double rmax, std::uint64_t expected)
+ContactFinder::ContactFinder(const Container& box, double eps, double neck, double rmax, std::uint64_t expected,
+                             bool reserve)
     : box_(box),
       eps_(eps),
       neck_(neck),
@@ -27,11 +29,12 @@ ContactFinder::ContactFinder(const Container& box, double eps, double neck, doub
     else
         grids_->discs = std::make_unique<GrowingGrid>(box_.width, reach_, columns);
     if (expected) {
-        const auto n = static_cast<std::size_t>(expected);
-        x_.reserve(n), y_.reserve(n), r_.reserve(n);
+        // A streaming run: room for twice the default window.
+        const auto n = static_cast<std::size_t>(reserve ? expected : std::min<std::uint64_t>(expected, 1 << 21));
+        x_.reserve(n), y_.reserve(n), r_.reserve(n), degree_.reserve(n);
         if (box_.dimension == 3) z_.reserve(n);
         edges_.reserve(n * (box_.dimension == 3 ? 4 : 3));
-        for (const std::vector<double>* v : {&x_, &y_, &z_, &r_}) prefault_async(v->data(), v->capacity() * sizeof(double));
+        for (const Doubles* v : {&x_, &y_, &z_, &r_}) prefault_async(v->origin(), v->capacity() * sizeof(double));
     }
 }
 
@@ -44,14 +47,19 @@ void ContactFinder::add(std::size_t count, const double* x, const double* y, con
         y_.push_back(y[k]);
         if (box_.dimension == 3) z_.push_back(z[k]);
         r_.push_back(r[k]);
+        degree_.push_back(0);
         add_one(i);
     }
 }
 
 void ContactFinder::add_one(std::size_t i) {
     const int dim = box_.dimension;
-    const double c[3] = {x_[i], y_[i], dim == 3 ? z_[i] : 0.0};
-    const double rho = contact_radius(r_[i], neck_);
+    const double* const xs = x_.origin();
+    const double* const ys = y_.origin();
+    const double* const zs = z_.origin();
+    const double* const rs = r_.origin();
+    const double c[3] = {xs[i], ys[i], dim == 3 ? zs[i] : 0.0};
+    const double rho = contact_radius(rs[i], neck_);
     // NeighbourGrid::difference2's arithmetic, axis by axis, in its order
     // (the minimum image on a wrapping axis: Container::min_image).
     auto difference2 = [&](int axis, double a, double b) {
@@ -61,9 +69,9 @@ void ContactFinder::add_one(std::size_t i) {
     found_.clear();
     auto test = [&](std::int32_t id) {
         const auto j = static_cast<std::size_t>(id);
-        double d2 = difference2(0, c[0], x_[j]) + difference2(1, c[1], y_[j]);
-        if (dim == 3) d2 += difference2(2, c[2], z_[j]);
-        const double reach = rho + contact_radius(r_[j], neck_) + eps_;
+        double d2 = difference2(0, c[0], xs[j]) + difference2(1, c[1], ys[j]);
+        if (dim == 3) d2 += difference2(2, c[2], zs[j]);
+        const double reach = rho + contact_radius(rs[j], neck_) + eps_;
         if (d2 <= reach * reach) found_.push_back(static_cast<std::uint32_t>(j));
     };
     // The candidates: every column and row within the reach (a wrapping
@@ -103,31 +111,62 @@ void ContactFinder::add_one(std::size_t i) {
     }
     std::sort(found_.begin(), found_.end());
     found_.erase(std::unique(found_.begin(), found_.end()), found_.end());
-    for (const std::uint32_t j : found_) edges_.push_back({static_cast<std::uint32_t>(i), j});
+    std::uint32_t* const degree = degree_.origin();
+    for (const std::uint32_t j : found_) {
+        edges_.push_back({static_cast<std::uint32_t>(i), j});
+        ++degree[j];
+    }
+    degree[i] += static_cast<std::uint32_t>(found_.size());
     // Container::gap is infinite for a wrapping side and an open top.
     for (const Wall w : box_.walls()) {
-        if (box_.gap(w, c, r_[i]) <= eps_) walls_[static_cast<std::size_t>(w)].push_back(static_cast<std::uint32_t>(i));
+        if (box_.gap(w, c, rs[i]) <= eps_) walls_[static_cast<std::size_t>(w)].push_back(static_cast<std::uint32_t>(i));
     }
 }
 
-ContactGraph ContactFinder::finish() {
+void ContactFinder::drop_edges() noexcept {
+    dropped_edges_ += edges_.size();
+    edges_.clear();
+}
+
+std::vector<Edge> ContactFinder::wall_edges() const {
     const std::size_t n = x_.size();
-    std::vector<Edge> all = std::move(edges_);
+    std::vector<Edge> out;
     for (const Wall w : box_.walls()) {
         const auto node = static_cast<std::uint32_t>(n + static_cast<std::size_t>(box_.offset(w)));
-        for (const std::uint32_t i : walls_[static_cast<std::size_t>(w)]) all.push_back({node, i});
-        walls_[static_cast<std::size_t>(w)].clear();
+        for (const std::uint32_t i : walls_[static_cast<std::size_t>(w)]) out.push_back({node, i});
     }
+    return out;
+}
+
+WallCounts ContactFinder::wall_counts() const noexcept {
+    WallCounts counts{};
+    for (const Wall w : box_.walls()) counts[static_cast<std::size_t>(w)] = walls_[static_cast<std::size_t>(w)].size();
+    return counts;
+}
+
+void ContactFinder::evict_before(std::size_t k, double floor) {
+    for (Doubles* v : {&x_, &y_, &z_, &r_}) v->drop_before(k);
+    degree_.drop_before(k);
+    if (grids_->spheres) grids_->spheres->evict_before(static_cast<std::int32_t>(k), floor);
+    else grids_->discs->evict_before(static_cast<std::int32_t>(k), floor);
+}
+
+ContactGraph ContactFinder::finish() {
+    if (dropped_edges_ || kept_from()) throw std::logic_error("ContactFinder::finish after streaming");
+    const std::size_t n = x_.size();
+    std::vector<Edge> all = std::move(edges_);
+    const std::vector<Edge> walls = wall_edges();
+    all.insert(all.end(), walls.begin(), walls.end());
+    for (std::vector<std::uint32_t>& w : walls_) w.clear();
     edges_.clear();
     return ContactGraph(n, std::move(all), box_.dimension);
 }
 
 void ContactFinder::take_particles(Packing& out) {
-    out.x = std::move(x_);
-    out.y = std::move(y_);
-    out.z = std::move(z_);
-    out.r = std::move(r_);
-    x_.clear(), y_.clear(), z_.clear(), r_.clear();
+    out.x = x_.take();
+    out.y = y_.take();
+    out.z = z_.take();
+    out.r = r_.take();
 }
 
 }  // namespace pourpack::detail

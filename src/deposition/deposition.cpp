@@ -139,7 +139,10 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
     Engine engine(o.box, o.radii.rmax(), o);
     if (o.count) {
         packing.reserve(o.keep_particles ? o.count : std::min<std::uint64_t>(o.count, kPlacedBlock));
-        if constexpr (requires { engine.reserve(o.count); }) engine.reserve(o.count);
+        // A streaming pour keeps a window of particles: room for twice the
+        // default window (the arrays grow beyond if need be), not the count.
+        if constexpr (requires { engine.reserve(o.count); })
+            engine.reserve(o.evictable ? std::min<std::uint64_t>(o.count, std::uint64_t{1} << 21) : o.count);
         // The packing's arrays (the engine's sit on HugeVector, which does
         // this itself) faulted in on another core ahead of the pour.
         for (const std::vector<double>* v : {&packing.x, &packing.y, &packing.z, &packing.r})
@@ -157,6 +160,7 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
     // Particles handed to on_placed; the packing holds particles offset..
     // (0.. unless keep_particles is off), `placed` of them in all.
     std::size_t sent = 0, offset = 0, placed = 0;
+    std::uint64_t evicted = 0;  // particles the engine forgot (evictable)
     DrawsAhead<Engine> ahead;
     for (std::uint64_t k = 0;; ++k) {
         if (o.count && placed >= o.count) break;
@@ -185,7 +189,14 @@ void run_engine(const DepositionOptions& o, Packing& packing, DepositionStats& s
             packing.push_back(p.c[0], p.c[1], p.radius);
         }
         ++placed;
-        if (o.on_placed && placed - sent >= kPlacedBlock) hand_over(o, packing, offset, sent);
+        if (o.on_placed && placed - sent >= kPlacedBlock) {
+            hand_over(o, packing, offset, sent);
+            if constexpr (requires { engine.evict_before(std::size_t{}, 0.0); })
+                if (o.evictable) {
+                    const Evictable e = o.evictable();
+                    if (e.before > evicted) engine.evict_before(evicted = e.before, e.floor);
+                }
+        }
         if (o.progress && (k & 0xFFFF) == 0) o.progress(placed, stats.attempts);
     }
     if (o.progress) o.progress(placed, stats.attempts);
@@ -272,6 +283,16 @@ void check_options(const DepositionOptions& o) {
     const double grid_rows = o.box.has_lid() ? H / (2.0 * rmax) + 2.0 : 2.0;
     // Rsa's grid has at most 4 cells per particle that fits (deposition/rsa.cpp), 4 bytes each.
     const double grid_bytes = o.method == Method::Rsa ? 4.0 * (4.0 * count + 64.0) : columns * (8.0 + 4.0 * grid_rows);
+    // A streaming pour keeps a window of particles near the surface: at
+    // most twice those of a band some tens of Rmax deep (docs/algorithm.md,
+    // "Streaming"); this allows four times a band of 64 Rmax, at the
+    // densest packing of the smallest size.
+    if (o.evictable && o.method == Method::Exact) {
+        const double band = 64.0 * rmax;
+        const double per_height = spheres ? 0.7405 * base / (4.0 / 3.0 * std::numbers::pi * rmin * rmin * rmin)
+                                          : 0.9069 * base / (std::numbers::pi * rmin * rmin);
+        count = std::min(count, 4.0 * band * per_height);
+    }
     const double need = count * (spheres ? kBytesPerSphere : kBytesPerDisc) + grid_bytes;
     const double have = physical_memory_bytes();
     if (have > 0.0 && need > 0.8 * have) {

@@ -67,7 +67,7 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
     if (from_y != kAboveEverything) row = std::min(row, grid_.row_of(from_y));
     const double cell = grid_.cell();
     const double below = from_y - tol_, cap = from_y + tol_;
-    const Disc* const discs = discs_.data();
+    const Disc* const discs = discs_.origin();
     auto consider = [&](std::int32_t id, double shift) {
         const Disc& d = discs[id];
         const double dx = Periodic ? d.x + shift - x : d.x - x;
@@ -104,7 +104,7 @@ ExactEngine::FallHit ExactEngine::fall(double x, double from_y, double r, double
 template <bool Periodic>
 ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32_t pivot, int dir,
                                        Near& near) const {
-    const Disc& pd = discs_[static_cast<std::size_t>(pivot)];
+    const Disc& pd = discs_.origin()[pivot];
     const Vec2 c = centre_near<Periodic>(pivot, p0.x);
     const double d = rho + pd.rho;
     if (p0.y <= c.y) return {RollEnd::Detach, pivot, p0};
@@ -136,7 +136,7 @@ ExactEngine::RollEnd ExactEngine::roll(Vec2 p0, double r, double rho, std::int32
     // annulus around the pivot.
     const double bx0 = xa - rho - rmax_ - tol_, bx1 = xb + rho + rmax_ + tol_;
     const double by0 = c.y - rho - rmax_ - tol_, by1 = p0.y + rho + rmax_ + tol_;
-    const Disc* const discs = discs_.data();
+    const Disc* const discs = discs_.origin();
     const double inv_d = 1.0 / d;
     const double y_cap = p0.y + tol_;
     double best_x = best.at.x, best_y = best.at.y;
@@ -198,7 +198,7 @@ ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, c
                 cs.add(wall_partner(w), {n[0], n[1]});
             }
     auto consider = [&](std::int32_t id) {
-        const Disc& d = discs_[static_cast<std::size_t>(id)];
+        const Disc& d = discs_.origin()[id];
         const Vec2 v = Periodic ? Vec2{box_.min_image(0, p.x - d.x), p.y - d.y} : p - Vec2{d.x, d.y};
         const double s = rho + d.rho + tol_;
         const double v2 = norm2(v);
@@ -278,7 +278,7 @@ ExactEngine::Motion ExactEngine::choose_motion(Vec2 p, const ContactSet& cs, std
         if (cs.ids[k] != preferred && try_pivot(k, m)) return m;
     bool nothing_below = true;
     for (int k = 0; k < cs.count; ++k)
-        if (cs.ids[k] >= 0 && discs_[static_cast<std::size_t>(cs.ids[k])].y < p.y - tol_) nothing_below = false;
+        if (cs.ids[k] >= 0 && discs_.origin()[cs.ids[k]].y < p.y - tol_) nothing_below = false;
     if (nothing_below) m.kind = Motion::Fall;
     return m;
 }
@@ -296,7 +296,7 @@ double ExactEngine::raise_until_free(double x, double y, double rho) const {
     for (;;) {
         double lifted = y;
         auto consider = [&](std::int32_t id, double shift) {
-            const Disc& d = discs_[static_cast<std::size_t>(id)];
+            const Disc& d = discs_.origin()[id];
             const double dx = d.x + shift - x, dy = d.y - lifted;
             const double s = rho + d.rho, lim = s - tol_;
             if (dx * dx + dy * dy >= lim * lim) return;
@@ -360,7 +360,7 @@ template <bool Trace, bool Periodic>
             if constexpr (Trace) {
                 // Periodic: the arc in the frame of its start (the pivot's
                 // image nearest it), so the end may lie outside [0, L).
-                const Disc& pd = discs_[static_cast<std::size_t>(pivot)];
+                const Disc& pd = discs_.origin()[pivot];
                 const Vec2 c = centre_near<Periodic>(pivot, p.x);
                 trace->push_back({TraceSegment::Kind::Roll, p.x, p.y, end.at.x, end.at.y, pivot, c.x, c.y,
                                   rho + pd.rho, dir});

@@ -25,6 +25,7 @@
 #include "geometry/support.hpp"
 #include "geometry/vec2.hpp"
 #include "memory/huge_pages.hpp"
+#include "memory/sliding_vector.hpp"
 #include "pourpack/trace.hpp"
 
 namespace pourpack::detail {
@@ -49,6 +50,14 @@ public:
     Placement settle(double r, double x0, double y0, SplitMix64& coins) const;
     void insert(double x, double y, double r);
     void reserve(std::size_t n);
+    /// Streaming (issue 15): forgets the particles with ids below k, which no
+    /// later drop can reach, and the grid rows below `floor` (at or below
+    /// every particle kept and every one placed later). Drops give the same
+    /// results bit for bit: they never reach what was forgotten.
+    void evict_before(std::size_t k, double floor) {
+        discs_.drop_before(k);
+        grid_.evict_before(static_cast<std::int32_t>(k), floor);
+    }
 
 private:
     static constexpr int kMaxContacts = 24;
@@ -121,7 +130,7 @@ private:
     /// Centre of disc id; in a periodic box its image nearest abscissa x.
     template <bool Periodic>
     Vec2 centre_near(std::int32_t id, double x) const noexcept {
-        const Disc& d = discs_[static_cast<std::size_t>(id)];
+        const Disc& d = discs_.origin()[id];
         if constexpr (Periodic) return {x + box_.min_image(0, d.x - x), d.y};
         return {d.x, d.y};
     }
@@ -148,7 +157,7 @@ private:
     struct Disc {
         double x, y, rho;  // rho: contact radius (the radius, for hard discs)
     };
-    HugeVector<Disc> discs_;
+    SlidingVector<Disc> discs_;
 };
 
 }  // namespace pourpack::detail

@@ -13,6 +13,8 @@
 #include <vector>
 
 #include "memory/huge_pages.hpp"
+#include "deposition/cell_lists.hpp"
+#include "memory/sliding_vector.hpp"
 
 namespace pourpack::detail {
 
@@ -73,10 +75,11 @@ public:
     }
 
     /// Adds disc `id` with centre (x, y); ids are consecutive from 0 (id is
-    /// the number of discs added before).
+    /// the number of discs added before). After evict_before, y must be at
+    /// or above the floor given there.
     void insert(std::int32_t id, double x, double y) {
         const std::int64_t c = column_of(x);
-        const auto r = static_cast<std::int64_t>(std::max(0.0, y) * inv_cell_);
+        const auto r = std::max(static_cast<std::int64_t>(std::max(0.0, y) * inv_cell_), row_base_);
         if (r >= rows_) {
             rows_ = r + 1;
             head_.resize(static_cast<std::size_t>(rows_ * columns_), -1);
@@ -89,13 +92,26 @@ public:
         top = std::max<std::int64_t>(top, r);
     }
 
+    /// Forgets the discs with ids below k (streaming, issue 15: they are
+    /// never looked at again) and the rows of cells below height `floor`,
+    /// which must be at or below every disc kept and every disc inserted
+    /// later. Scans see the grid as if those discs had never been added.
+    void evict_before(std::int32_t k, double floor) {
+        cut_cell_lists(head_, next_, row_base_ * columns_, rows_ * columns_, k);
+        next_.drop_before(static_cast<std::size_t>(k));
+        const auto low = static_cast<std::int64_t>(std::max(0.0, floor) * inv_cell_);
+        row_base_ = std::clamp(low, row_base_, rows_);
+        head_.drop_before(static_cast<std::size_t>(row_base_ * columns_));
+    }
+
     /// Calls f(id) for every disc in the cells [c0, c1] x [r0, r1].
     template <class F>
     void for_each(std::int64_t c0, std::int64_t c1, std::int64_t r0, std::int64_t r1, F&& f) const {
         // Local copies of the array pointers: f may store through int32
         // pointers, after which the compiler would reload the members.
-        const std::int32_t* const next = next_.data();
-        const std::int32_t* row = head_.data() + r0 * columns_;
+        r0 = std::max(r0, row_base_);
+        const std::int32_t* const next = next_.origin();
+        const std::int32_t* row = head_.origin() + r0 * columns_;
         for (std::int64_t r = r0; r <= r1; ++r, row += columns_)
             for (std::int64_t c = c0; c <= c1; ++c)
                 for (std::int32_t id = row[c]; id >= 0; id = next[id]) f(id);
@@ -107,8 +123,9 @@ public:
     /// column once per image it covers.
     template <class F>
     void for_each_wrapped(std::int64_t c0, std::int64_t c1, std::int64_t row, double period, F&& f) const {
-        const std::int32_t* const next = next_.data();
-        const std::int32_t* const line = head_.data() + row * columns_;
+        if (row < row_base_) return;  // evicted: empty
+        const std::int32_t* const next = next_.origin();
+        const std::int32_t* const line = head_.origin() + row * columns_;
         std::int64_t c = wrap(c0), k = (c0 - c) / columns_;
         double shift = static_cast<double>(k) * period;
         for (std::int64_t u = c0; u <= c1; ++u) {
@@ -126,11 +143,12 @@ private:
 
     std::int64_t columns_ = 1;
     std::int64_t rows_ = 0;
+    std::int64_t row_base_ = 0;  // rows below it were evicted (empty)
     double cell_ = 1.0;
     double inv_cell_ = 1.0;
     double last_column_ = 0.0;
-    HugeVector<std::int32_t> head_;         // rows_ * columns_, row-major
-    HugeVector<std::int32_t> next_;         // per disc
+    SlidingVector<std::int32_t> head_;      // rows_ * columns_, row-major
+    SlidingVector<std::int32_t> next_;      // per disc
     std::vector<std::int64_t> column_top_;  // per column, highest occupied row
 };
 

@@ -98,7 +98,7 @@ SphereEngine::FallHit SphereEngine::fall(Vec3 p, double r, double rho, Near& nea
     if (row < 0) return best;
     if (p.z != kInf) row = std::min(row, grid_.row_of(p.z));
     const double below = p.z - tol_;
-    const Sphere* const s = spheres_.data();
+    const Sphere* const s = spheres_.origin();
     // (sx, sy): the image shift of a periodic box (zero otherwise). Only one
     // image can be within reach horizontally (reach <= 2 Rmax < L / 2).
     // Each candidate met by the scan is filtered at once, without branches,
@@ -147,11 +147,11 @@ template <bool Periodic>
 bool SphereEngine::make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& arc) const {
     // The supports touch p: in a periodic box, through their images nearest p.
     auto centre = [&](std::int32_t id) {
-        const Sphere& q = spheres_[static_cast<std::size_t>(id)];
+        const Sphere& q = spheres_.origin()[id];
         if constexpr (Periodic) return Vec3{image_near(q.x, p.x, 0), image_near(q.y, p.y, 1), q.z};
         return Vec3{q.x, q.y, q.z};
     };
-    const Sphere& sa = spheres_[static_cast<std::size_t>(m.a)];
+    const Sphere& sa = spheres_.origin()[m.a];
     const Vec3 ca = centre(m.a);
     const double da = rho + sa.rho;
     if (m.kind == Motion::Meridian) {
@@ -181,7 +181,7 @@ bool SphereEngine::make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& 
     double db = 0.0;
     const bool wall = m.b < 0;
     if (!wall) {
-        const Sphere& sb = spheres_[static_cast<std::size_t>(m.b)];
+        const Sphere& sb = spheres_.origin()[m.b];
         cb = centre(m.b);
         db = rho + sb.rho;
         const Vec3 dv = cb - ca;
@@ -307,7 +307,7 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
     const double mz = 0.5 * (p0.z + p1.z), hz = 0.5 * std::abs(p0.z - p1.z) + reach + tol_;
     const double rad2 = rad * rad;
     double z_best = best.t < arc.t_end ? arc.at(best.t).z : p1.z;
-    const Sphere* const s = spheres_.data();
+    const Sphere* const s = spheres_.origin();
     // The supports themselves need no exclusion: their gap is identically
     // zero along the arc (K = A = B = 0), never an entry (a periodic box
     // sees them through the same image shift as make_arc). A periodic box
@@ -383,7 +383,7 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
         add_wall(kBack, box_.depth - r - p.y);
     }
     auto consider = [&](std::int32_t id) {
-        const Sphere& q = spheres_[static_cast<std::size_t>(id)];
+        const Sphere& q = spheres_.origin()[id];
         Vec3 v{p.x - q.x, p.y - q.y, p.z - q.z};
         if constexpr (Periodic) v.x = p.x - image_near(q.x, p.x, 0), v.y = p.y - image_near(q.y, p.y, 1);
         const double lim = rho + q.rho + tol_;
@@ -561,7 +561,7 @@ double SphereEngine::raise_until_free(double x, double y, double z, double rho) 
     for (;;) {
         double lifted = z;
         auto consider = [&](std::int32_t id, double sx, double sy) {
-            const Sphere& q = spheres_[static_cast<std::size_t>(id)];
+            const Sphere& q = spheres_.origin()[id];
             const double dx = q.x + sx - x, dy = q.y + sy - y, dz = q.z - lifted;
             const double d = rho + q.rho, lim = d - tol_;
             const double h2 = dx * dx + dy * dy;

@@ -44,6 +44,7 @@
 #include "geometry/sphere_support.hpp"
 #include "geometry/vec3.hpp"
 #include "memory/huge_pages.hpp"
+#include "memory/sliding_vector.hpp"
 #include "pourpack/trace.hpp"
 
 namespace pourpack::detail {
@@ -139,11 +140,19 @@ public:
     void prefetch(double r, double x0, double y0, int stage) const noexcept {
         const double w = contact_radius(r, neck_) + rmax_ + rmax_;
         grid_.prefetch_top(grid_.column_x(x0 - w), grid_.column_x(x0 + w), grid_.column_y(y0 - w),
-                           grid_.column_y(y0 + w), stage, spheres_.data(), sizeof(Sphere));
+                           grid_.column_y(y0 + w), stage, spheres_.origin(), sizeof(Sphere));
     }
     /// Adds a sphere at rest (after an accepted drop).
     void insert(double x, double y, double z, double r);
     void reserve(std::size_t n);
+    /// Streaming (issue 15): forgets the particles with ids below k, which no
+    /// later drop can reach, and the grid rows below `floor` (at or below
+    /// every particle kept and every one placed later). Drops give the same
+    /// results bit for bit: they never reach what was forgotten.
+    void evict_before(std::size_t k, double floor) {
+        spheres_.drop_before(k);
+        grid_.evict_before(static_cast<std::int32_t>(k), floor);
+    }
     std::size_t size() const noexcept { return spheres_.size(); }
 
     static constexpr double kEps = 1e-10;
@@ -179,7 +188,7 @@ private:
         if constexpr (Periodic)
             grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth, visit);
         else
-            grid_.for_each_prefetched(x0, x1, y0, y1, row, spheres_.data(),
+            grid_.for_each_prefetched(x0, x1, y0, y1, row, spheres_.origin(),
                                       [&](std::int32_t id) { visit(id, 0.0, 0.0); });
     }
     struct Motion {
@@ -255,7 +264,7 @@ private:
     double seam_;  // periodic: widening of a scan's unwrapped range (tol plus rounding of u / cell width)
     double neck_;
     SphereGrid grid_;
-    HugeVector<Sphere> spheres_;
+    SlidingVector<Sphere> spheres_;
 };
 
 /// A whole deposition of spheres by the driver (Deposition, SPEC sections 1,

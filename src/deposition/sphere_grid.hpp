@@ -23,6 +23,8 @@
 #endif
 
 #include "memory/huge_pages.hpp"
+#include "deposition/cell_lists.hpp"
+#include "memory/sliding_vector.hpp"
 
 namespace pourpack::detail {
 
@@ -114,7 +116,7 @@ public:
     void insert(std::int32_t id, double x, double y, double z) {
         const std::int64_t c = column_y(y) * nx_ + column_x(x);
         const double v = std::max(0.0, z) * inv_z_;
-        const auto r = static_cast<std::int64_t>(std::min(v, 4e18));
+        const auto r = std::max(static_cast<std::int64_t>(std::min(v, 4e18)), row_base_);
         if (r >= rows_) {
             rows_ = r + 1;
             head_.resize(static_cast<std::size_t>(rows_ * columns_), -1);
@@ -127,14 +129,29 @@ public:
         top = std::max<std::int32_t>(top, static_cast<std::int32_t>(r));
     }
 
+    /// Forgets the spheres with ids below k (streaming, issue 15: they are
+    /// never looked at again) and the rows of cells below height `floor`,
+    /// which must be at or below every sphere kept and every sphere inserted
+    /// later. Scans see the grid as if those spheres had never been added.
+    void evict_before(std::int32_t k, double floor) {
+        cut_cell_lists(head_, next_, row_base_ * columns_, rows_ * columns_, k);
+        next_.drop_before(static_cast<std::size_t>(k));
+        const double v = std::max(0.0, floor) * inv_z_;
+        row_base_ = std::clamp(static_cast<std::int64_t>(std::min(v, 4e18)), row_base_, rows_);
+        head_.drop_before(static_cast<std::size_t>(row_base_ * columns_));
+    }
+    /// The first row kept (rows below it were evicted and are empty).
+    std::int64_t row_base() const noexcept { return row_base_; }
+
     /// Calls f(id) for every sphere in the cells [x0, x1] x [y0, y1] of row `row`.
     template <class F>
     void for_each(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
                   F&& f) const {
+        if (row < row_base_) return;  // evicted: empty
         // Local copies of the array pointers: f may store through int32
         // pointers, after which the compiler would reload the members.
-        const std::int32_t* const next = next_.data();
-        const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
+        const std::int32_t* const next = next_.origin();
+        const std::int32_t* line = head_.origin() + row * columns_ + y0 * nx_;
         for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_)
             for (std::int64_t cx = x0; cx <= x1; ++cx)
                 for (std::int32_t id = line[cx]; id >= 0; id = next[id]) f(id);
@@ -147,15 +164,15 @@ public:
     void for_each_prefetched(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
                              const Record* records, F&& f) const {
         constexpr std::int64_t kBatch = 64;
-        if ((y1 - y0 + 1) * (x1 - x0 + 1) > kBatch) return for_each(x0, x1, y0, y1, row, f);
+        if ((y1 - y0 + 1) * (x1 - x0 + 1) > kBatch || row < row_base_) return for_each(x0, x1, y0, y1, row, f);
         std::int32_t first[kBatch];
-        const std::int32_t* const next = next_.data();
+        const std::int32_t* const next = next_.origin();
         // Addresses as integers: an empty cell (id -1) prefetches the slot
         // just before each array, which is harmless (a prefetch never faults)
         // and cheaper than selecting a valid one; no pointer is formed.
         const auto base = reinterpret_cast<std::uintptr_t>(records);
         const auto link = reinterpret_cast<std::uintptr_t>(next);
-        const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
+        const std::int32_t* line = head_.origin() + row * columns_ + y0 * nx_;
         int n = 0;
 #if defined(__SSE2__)
         // Up to 4 cells of a line at once (never past the line's end): a
@@ -202,9 +219,9 @@ public:
         const std::int64_t top = top_row(x0, x1, y0, y1);
         if (top < 0) return;
         const char* const base = static_cast<const char*>(records);
-        const std::int32_t* const next = next_.data();
-        for (std::int64_t row = top; row >= std::max<std::int64_t>(0, top - 1); --row) {
-            const std::int32_t* line = head_.data() + row * columns_ + y0 * nx_;
+        const std::int32_t* const next = next_.origin();
+        for (std::int64_t row = top; row >= std::max<std::int64_t>(row_base_, top - 1); --row) {
+            const std::int32_t* line = head_.origin() + row * columns_ + y0 * nx_;
             for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_) {
                 if (stage == 0) {
                     __builtin_prefetch(line + x0);
@@ -228,8 +245,9 @@ public:
     template <class F>
     void for_each_wrapped(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
                           double period_x, double period_y, F&& f) const {
-        const std::int32_t* const next = next_.data();
-        const std::int32_t* const plane = head_.data() + row * columns_;
+        if (row < row_base_) return;  // evicted: empty
+        const std::int32_t* const next = next_.origin();
+        const std::int32_t* const plane = head_.origin() + row * columns_;
         for (std::int64_t uy = y0; uy <= y1; ++uy) {
             const std::int64_t cy = wrap(uy, ny_);
             const double sy = static_cast<double>((uy - cy) / ny_) * period_y;
@@ -252,11 +270,12 @@ private:
 
     std::int64_t nx_ = 1, ny_ = 1, columns_ = 1;
     std::int64_t rows_ = 0;
+    std::int64_t row_base_ = 0;  // rows below it were evicted (empty)
     double inv_x_ = 1.0, inv_y_ = 1.0;
     double cell_z_ = 1.0, inv_z_ = 1.0;
     double last_x_ = 0.0, last_y_ = 0.0;
-    HugeVector<std::int32_t> head_;         // rows_ * columns_, row-major, x fastest
-    HugeVector<std::int32_t> next_;         // per sphere
+    SlidingVector<std::int32_t> head_;      // rows_ * columns_, row-major, x fastest
+    SlidingVector<std::int32_t> next_;      // per sphere
     std::vector<std::int32_t> column_top_;  // per column, highest occupied row
 };
 

@@ -1,6 +1,8 @@
 #include "pourpack/packing_stream.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <exception>
 #include <mutex>
@@ -11,6 +13,7 @@
 #include "io/atomic_file.hpp"
 #include "io/packing_rows.hpp"
 #include "pourpack/npy.hpp"
+#include "streaming/reachable_floor.hpp"
 
 namespace pourpack {
 
@@ -52,6 +55,79 @@ struct PackingStream::Impl {
     double busy_s = 0.0, contacts_s = 0.0, finish_s = 0.0;  // contacts_s: part of busy_s
     std::thread writer;
 
+    // Streaming (evict()): the writer's state, and what it publishes.
+    bool evicting = false;
+    double rmax = 0.0, eps = 0.0, neck = 0.0;
+    std::unique_ptr<detail::ReachableFloor> reach;
+    std::unique_ptr<StreamedFigures> streamed;
+    PackingFigures figures;
+    std::vector<double> rho;  // the window's contact radii, reused
+    // Which particles are final is asked each time the window of particles
+    // kept has doubled since and holds at least min_window: the flood fill
+    // then costs O(1) per particle, and little, as it marks only the band
+    // above the last floor, a small part of a large window.
+    std::size_t min_window = 0, next_check = 0, peak = 0;
+    bool evicted_any = false;
+    Evictable published;  // under mutex
+
+    // Forgets the longest run of particles from the first kept on that no
+    // later particle can reach, with the floor below everything else.
+    void evict() {
+        const std::size_t base = finder->kept_from(), n = finder->size();
+        const int up = dimension - 1;
+        const double* const c[3] = {finder->x(), finder->y(), finder->z()};
+        const double* const r = finder->r();
+        if (streamed->arrived() < n)  // the first time: every particle so far, in id order
+            for (std::size_t i = streamed->arrived(); i < n; ++i) {
+                const double ci[3] = {c[0][i], c[1][i], dimension == 3 ? c[2][i] : 0.0};
+                streamed->arrive(ci, r[i]);
+            }
+        rho.resize(n - base);
+        for (std::size_t i = base; i < n; ++i) rho[i - base] = contact_radius(r[i], neck);
+        const double top_free = reach->update(n - base, c[0] + base, c[1] + base,
+                                              dimension == 3 ? c[2] + base : nullptr, rho.data());
+        // Every later centre lies at or above top_free: a particle whose top
+        // is 2 Rmax + eps below it is beyond every later particle's reach
+        // and contact test, with a rounding margin.
+        const double limit = top_free - 2.0 * rmax - eps - 1e-9 * (rmax + std::abs(top_free));
+        std::size_t k = base;
+        for (; k < n; ++k) {
+            const double ck[3] = {c[0][k], c[1][k], dimension == 3 ? c[2][k] : 0.0};
+            if (!(ck[up] + r[k] < limit) || !streamed->can_finalise(ck, r[k])) break;
+            streamed->finalise(ck, r[k], finder->degree()[k]);
+        }
+        if (k == base) return;
+        double floor = top_free;
+        for (std::size_t i = k; i < n; ++i) floor = std::min(floor, c[up][i]);
+        if (!evicted_any) finder->drop_edges();  // written: the graph is not kept from now on
+        evicted_any = true;
+        finder->evict_before(k, floor);
+        std::lock_guard lock(mutex);
+        published = {k, floor};
+    }
+
+    // After a block: the streamed figures' arrivals, the edges written, and
+    // an eviction when the window has doubled.
+    void stream_block(const Block& b) {
+        if (!evicting) {
+            peak = finder->size();
+            return;
+        }
+        // The figures see each particle once eviction has begun; before,
+        // the finder holds them all, and the first eviction hands them over.
+        if (evicted_any)
+            for (std::size_t k = 0; k < b.count; ++k) {
+                const double ck[3] = {b.x[k], b.y[k], dimension == 3 ? b.z[k] : 0.0};
+                streamed->arrive(ck, b.r[k]);
+            }
+        if (evicted_any) finder->drop_edges();
+        const std::size_t window = finder->size() - finder->kept_from();
+        peak = std::max(peak, window);
+        if (window < next_check) return;
+        evict();
+        next_check = std::max(min_window, 2 * (finder->size() - finder->kept_from()));
+    }
+
     void write(const Block& b) {
         const double* z = dimension == 3 ? b.z.data() : nullptr;
         const std::size_t e0 = finder->edges().size();
@@ -73,6 +149,7 @@ struct PackingStream::Impl {
                 case StreamFile::ContactsNpy: io::detail::put_edge_rows_npy(out, edges, new_edges); break;
             }
         }
+        stream_block(b);
     }
 
     void run() {
@@ -116,13 +193,26 @@ struct PackingStream::Impl {
 };
 
 PackingStream::PackingStream(OutputFolder& folder, std::span<const std::string> formats, const Container& box,
-                             double eps, double neck, double rmax, std::uint64_t expected_particles)
+                             double eps, double neck, double rmax, std::uint64_t expected_particles,
+                             const Eviction* evict)
     : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     using StreamFile = Impl::StreamFile;
     const int dimension = box.dimension;
     s.dimension = dimension;
-    s.finder = std::make_unique<detail::ContactFinder>(box, eps, neck, rmax, expected_particles);
+    s.finder = std::make_unique<detail::ContactFinder>(box, eps, neck, rmax, expected_particles, !evict);
+    if (evict) {
+        s.evicting = true;
+        s.rmax = rmax, s.eps = eps, s.neck = neck;
+        if (evict->min_window < kMinStreamWindow)
+            throw std::invalid_argument("PackingStream: a window below kMinStreamWindow particles");
+        s.min_window = s.next_check = evict->min_window;
+        const double rho_min = contact_radius(evict->rmin, neck);
+        // Voxels of 0.7 of the smallest contact radius: fine enough that
+        // the inflated particles close every gap too narrow to pass.
+        s.reach = std::make_unique<detail::ReachableFloor>(box, rho_min, 0.7 * rho_min);
+        s.streamed = std::make_unique<StreamedFigures>(box, evict->zone, evict->rmin, rmax);
+    }
     // About 2 contacts per disc and 3 per sphere (mean coordination 4 and 6).
     const std::uint64_t expected_edges = expected_particles * (dimension == 3 ? 3 : 2);
     const std::uint64_t nodes = expected_particles + static_cast<std::uint64_t>(wall_count(dimension));
@@ -181,38 +271,58 @@ ContactGraph PackingStream::finish() {
     s.stop(true);
     if (s.error) std::rethrow_exception(s.error);
     const auto t0 = std::chrono::steady_clock::now();
-    const std::size_t particle_edges = s.finder->edges().size();
-    ContactGraph graph = s.finder->finish();
-    const std::vector<Edge>& all = graph.edges();
-    const Edge* const walls = all.data() + particle_edges;
-    const std::size_t wall_edges = all.size() - particle_edges;
-    const std::size_t n = graph.discs();
+    detail::ContactFinder& finder = *s.finder;
+    const std::vector<Edge> walls = finder.wall_edges();
+    const std::size_t n = finder.size();
+    const std::size_t nodes = n + static_cast<std::size_t>(wall_count(s.dimension));
+    const std::size_t edges = finder.edge_count() + walls.size();
     using StreamFile = Impl::StreamFile;
     for (StreamFile& f : s.files) {
         io::detail::AtomicFile& out = *f.file;
         switch (f.kind) {
             case StreamFile::ParticlesCsv: break;
             case StreamFile::ContactsMtx:
-                io::detail::put_edge_rows_mtx(out, walls, wall_edges);
-                out.rewrite_head(f.head, io::detail::mtx_header(n, graph.nodes(), all.size(), s.dimension));
+                io::detail::put_edge_rows_mtx(out, walls.data(), walls.size());
+                out.rewrite_head(f.head, io::detail::mtx_header(n, nodes, edges, s.dimension));
                 break;
             case StreamFile::ParticlesNpy:
                 out.rewrite_head(f.head, io::npy_header("<f8", n, s.dimension == 3 ? 5 : 4));
                 break;
             case StreamFile::ContactsNpy:
-                io::detail::put_edge_rows_npy(out, walls, wall_edges);
-                out.rewrite_head(f.head,
-                                 io::npy_header(io::detail::contacts_npy_descr(graph.nodes()), all.size(), 2));
+                io::detail::put_edge_rows_npy(out, walls.data(), walls.size());
+                out.rewrite_head(f.head, io::npy_header(io::detail::contacts_npy_descr(nodes), edges, 2));
                 break;
         }
     }
+    ContactGraph graph;
+    if (s.evicted_any) {
+        const std::size_t k = finder.kept_from();
+        s.figures = s.streamed->finish(n - k, finder.x() + k, finder.y() + k, s.dimension == 3 ? finder.z() + k : nullptr,
+                                       finder.r() + k, finder.degree() + k, edges, finder.wall_counts());
+    } else
+        graph = finder.finish();
     for (StreamFile& f : s.files) f.file->commit();
     s.finish_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return graph;
 }
 
+Evictable PackingStream::evictable() const {
+    std::lock_guard lock(impl_->mutex);
+    return impl_->published;
+}
+
+bool PackingStream::evicted() const noexcept { return impl_->evicted_any; }
+
+const PackingFigures& PackingStream::figures() const {
+    if (!impl_->evicted_any) throw std::logic_error("PackingStream::figures without eviction");
+    return impl_->figures;
+}
+
+std::size_t PackingStream::peak_window() const noexcept { return impl_->peak; }
+
 Packing PackingStream::take_particles(const Container& box) {
     if (impl_->writer.joinable()) throw std::logic_error("PackingStream::take_particles before finish()");
+    if (impl_->evicted_any) throw std::logic_error("PackingStream::take_particles after eviction");
     Packing p;
     p.box = box;
     impl_->finder->take_particles(p);

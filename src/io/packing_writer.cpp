@@ -125,11 +125,13 @@ DistributionSpec distribution_spec_from_json(std::string_view object_json) {
 }
 
 std::string packing_summary(const Packing& packing, const ContactGraph& graph, const PackingRun& run, bool dense) {
+    return packing_summary(packing_figures(packing, graph, run.zone), run, dense);
+}
+
+std::string packing_summary(const PackingFigures& figures, const PackingRun& run, bool dense) {
     const DepositionOptions& options = run.options;
-    const std::vector<std::uint32_t> f = graph.coordination();
-    const CoordinationStats all = coordination_stats(f, {});
-    const CoordinationStats interior = coordination_stats(f, interior_mask(packing, run.zone));
-    const auto walls = graph.wall_contacts();
+    const CoordinationStats& all = figures.all;
+    const CoordinationStats& interior = figures.interior;
     nlohmann::json s;
     s["version"] = version;
     s["dimension"] = options.box.dimension;
@@ -152,7 +154,7 @@ std::string packing_summary(const Packing& packing, const ContactGraph& graph, c
     };
     if (options.box.dimension == 3) s["parameters"]["depth"] = options.box.depth;
     if (options.box.periodic) s["parameters"]["periodic"] = true;
-    s["n"] = packing.size();
+    s["n"] = figures.n;
     s["attempts"] = run.stats.attempts;
     s["discards"] = run.stats.discards;
     s["locked"] = run.stats.locked;
@@ -161,7 +163,7 @@ std::string packing_summary(const Packing& packing, const ContactGraph& graph, c
     if (options.method == Method::Rsa) {
         // Random sequential addition (deposition/rsa.hpp): how it stopped.
         const double target = options.target_fraction;
-        const double eta = packing.packing_fraction();
+        const double eta = figures.packing_fraction;
         const bool reached = target > 0.0 && eta >= target;
         s["parameters"]["target_fraction"] = target > 0.0 ? nlohmann::json(target) : nlohmann::json(nullptr);
         s["rsa"] = {
@@ -172,15 +174,16 @@ std::string packing_summary(const Packing& packing, const ContactGraph& graph, c
             {"rejections", run.stats.discards},
             {"last_rejections", run.stats.last_rejections},
             {"stopped_by", reached                                         ? "target"
-                           : options.count && packing.size() >= options.count ? "count"
+                           : options.count && figures.n >= options.count ? "count"
                                                                               : "max_failures"},
         };
     }
-    s["top"] = packing.top();
-    s["packing_fraction"] = packing.packing_fraction();
-    s["contacts"] = graph.edges().size();
+    s["top"] = figures.top;
+    s["packing_fraction"] = figures.packing_fraction;
+    s["contacts"] = figures.contacts;
     s["wall_contacts"] = nlohmann::json::object();
-    for (const Wall w : packing.box.walls()) s["wall_contacts"][wall_name(w)] = walls[static_cast<std::size_t>(w)];
+    for (const Wall w : options.box.walls())
+        s["wall_contacts"][wall_name(w)] = figures.walls[static_cast<std::size_t>(w)];
     s["coordination_all"] = stats_json(all);
     s["coordination_interior"] = stats_json(interior);
     s["mean_coordination"] = all.mean;

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <limits>
 
+#include "pourpack/contacts.hpp"
 #include "pourpack/error.hpp"
 
 namespace pourpack {
@@ -32,7 +33,16 @@ std::vector<std::uint64_t> parse_disc_ids(std::string_view text, std::string_vie
     return ids;
 }
 
-DepositionOptions make_deposition_options(const GenerateOptions& a) {
+bool generate_streams(const GenerateOptions& a, const DepositionOptions& o) {
+    if (o.method != Method::Exact || a.dense || a.no_stream) return false;
+    for (const std::string& f : format_list(a.format))
+        if (f != "csv" && f != "npy") return false;
+    // The flood fill's margin (1e-6 of the smallest contact radius) must
+    // exceed the engines' tolerance (1e-10 Rmax; streaming/reachable_floor.hpp).
+    return contact_radius(o.radii.rmin(), o.neck) >= 1e-3 * o.radii.rmax();
+}
+
+DepositionOptions make_deposition_options(const GenerateOptions& a, bool for_generate) {
     DepositionOptions o;
     if (a.dim != 2 && a.dim != 3) throw InputError("--dim must be 2 or 3, got " + std::to_string(a.dim));
     o.box.dimension = static_cast<int>(a.dim);
@@ -72,7 +82,11 @@ DepositionOptions make_deposition_options(const GenerateOptions& a) {
     if (!a.trace.empty())
         for (const std::uint64_t id : parse_disc_ids(a.trace, "--trace")) o.trace.push_back(id - 1);
     format_list(a.format);  // checked here, so nothing is written before
+    stream_window(a);
     if (a.dense && a.no_dense) throw InputError("give --dense or --no-dense, not both");
+    // A streaming run is checked for the memory of its window: a stand-in
+    // that evicts nothing, until `generate` sets its stream's.
+    if (for_generate && generate_streams(a, o)) o.evictable = [] { return Evictable{}; };
     check_options(o);
     return o;
 }
@@ -82,6 +96,14 @@ double contact_eps(const GenerateOptions& a, const RadiusDistribution& radii) {
     const double eps = parse_option_number(a.eps, "--eps");
     if (eps < 0.0) throw InputError("--eps must be >= 0, got " + a.eps);
     return eps;
+}
+
+std::size_t stream_window(const GenerateOptions& a) {
+    if (a.stream_window.empty()) return std::size_t{1} << 20;
+    const std::uint64_t w = parse_unsigned(a.stream_window, "--stream-window");
+    if (w < 16384 || w > (std::uint64_t{1} << 31))
+        throw InputError("--stream-window must be between 16384 and 2^31 particles, got " + a.stream_window);
+    return static_cast<std::size_t>(w);
 }
 
 double boundary_zone(const GenerateOptions& a) {

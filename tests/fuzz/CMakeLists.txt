@@ -41,6 +41,7 @@ set(POURPACK_FUZZERS
   taps_csv
   voronoi_files
   percolation_sums
+  packing_file_stream
 )
 add_custom_target(fuzzers)
 foreach(name IN LISTS POURPACK_FUZZERS)
