@@ -316,4 +316,17 @@ INSTANTIATE_TEST_SUITE_P(
                       Pour{"spheres_poly_periodic", 3, 12, true, 0.6, 1, 8000, 0.25}),
     [](const ::testing::TestParamInfo<Pour>& info) { return std::string(info.param.name); });
 
+// A base too wide for a layer of voxels (a box 1e12 wide) is refused up
+// front, never converted out of range: the stream then does not evict.
+TEST(ReachableFloor, ABaseTooWideIsRefused) {
+    pourpack::Container wide;
+    wide.width = 1e12;
+    wide.height = std::numeric_limits<double>::infinity();
+    EXPECT_FALSE(ReachableFloor::fits(wide, 0.7));
+    EXPECT_THROW(ReachableFloor(wide, 1.0, 0.7), std::invalid_argument);
+    pourpack::Container fine;
+    fine.width = 2000.0;
+    EXPECT_TRUE(ReachableFloor::fits(fine, 0.7));
+}
+
 }  // namespace

@@ -99,7 +99,7 @@ public:
     void evict_before(std::int32_t k, double floor) {
         cut_cell_lists(head_, next_, row_base_ * columns_, rows_ * columns_, k);
         next_.drop_before(static_cast<std::size_t>(k));
-        const auto low = static_cast<std::int64_t>(std::max(0.0, floor) * inv_cell_);
+        const auto low = static_cast<std::int64_t>(std::min(std::max(0.0, floor) * inv_cell_, 4e18));
         row_base_ = std::clamp(low, row_base_, rows_);
         head_.drop_before(static_cast<std::size_t>(row_base_ * columns_));
     }

@@ -200,6 +200,11 @@ PackingStream::PackingStream(OutputFolder& folder, std::span<const std::string> 
     using StreamFile = Impl::StreamFile;
     const int dimension = box.dimension;
     s.dimension = dimension;
+    // Voxels of 0.7 of the smallest contact radius: fine enough that the
+    // inflated particles close every gap too narrow to pass. A base too wide
+    // for a layer of them (1e12 wide) is not streamed: it holds few layers.
+    const double rho_min = evict ? contact_radius(evict->rmin, neck) : 0.0;
+    if (evict && !detail::ReachableFloor::fits(box, 0.7 * rho_min)) evict = nullptr;
     s.finder = std::make_unique<detail::ContactFinder>(box, eps, neck, rmax, expected_particles, !evict);
     if (evict) {
         s.evicting = true;
@@ -207,9 +212,6 @@ PackingStream::PackingStream(OutputFolder& folder, std::span<const std::string> 
         if (evict->min_window < kMinStreamWindow)
             throw std::invalid_argument("PackingStream: a window below kMinStreamWindow particles");
         s.min_window = s.next_check = evict->min_window;
-        const double rho_min = contact_radius(evict->rmin, neck);
-        // Voxels of 0.7 of the smallest contact radius: fine enough that
-        // the inflated particles close every gap too narrow to pass.
         s.reach = std::make_unique<detail::ReachableFloor>(box, rho_min, 0.7 * rho_min);
         s.streamed = std::make_unique<StreamedFigures>(box, evict->zone, evict->rmin, rmax);
     }

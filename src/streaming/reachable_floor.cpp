@@ -10,9 +10,13 @@ namespace pourpack::detail {
 // A named namespace: the library is compiled in unity batches.
 namespace reach_floor {
 
-int voxels_along(double extent, double voxel) {
+double voxels_along(double extent, double voxel) { return std::max(1.0, std::ceil(extent / voxel)); }
+
+int checked_voxels_along(double extent, double voxel) {
     if (!(extent > 0.0) || !std::isfinite(extent)) throw std::invalid_argument("ReachableFloor: bad box extent");
-    return static_cast<int>(std::max(1.0, std::ceil(extent / voxel)));
+    const double n = voxels_along(extent, voxel);
+    if (!(n <= ReachableFloor::kMaxLayerVoxels)) throw std::invalid_argument("ReachableFloor: too many voxels a layer");
+    return static_cast<int>(n);
 }
 
 // floor and ceil as integers without a libm call (the marking's inner loop).
@@ -34,15 +38,23 @@ long wrap_near(long a, long n) { return a < 0 ? a + n : a >= n ? a - n : a; }
 
 }  // namespace reach_floor
 
+bool ReachableFloor::fits(const Container& box, double voxel) noexcept {
+    const double depth = box.depth > 0.0 ? box.depth : box.width;
+    const double layer =
+        reach_floor::voxels_along(box.width, voxel) * (box.dimension == 3 ? reach_floor::voxels_along(depth, voxel) : 1.0);
+    return layer <= kMaxLayerVoxels;  // false for NaN
+}
+
 ReachableFloor::ReachableFloor(const Container& box, double rho_min, double voxel)
     : wrap0_(box.wraps(0)), wrap1_(box.dimension == 3 && box.wraps(1)), dim_(box.dimension) {
     if (dim_ != 2 && dim_ != 3) throw std::invalid_argument("ReachableFloor: dimension must be 2 or 3");
     if (!(rho_min > 0.0) || !(voxel > 0.0))
         throw std::invalid_argument("ReachableFloor: rho_min and voxel must be > 0");
-    n0_ = reach_floor::voxels_along(box.width, voxel);
+    if (!fits(box, voxel)) throw std::invalid_argument("ReachableFloor: too many voxels a layer");
+    n0_ = reach_floor::checked_voxels_along(box.width, voxel);
     h0_ = box.width / n0_;
     const double depth = box.depth > 0.0 ? box.depth : box.width;
-    n1_ = dim_ == 3 ? reach_floor::voxels_along(depth, voxel) : 1;
+    n1_ = dim_ == 3 ? reach_floor::checked_voxels_along(depth, voxel) : 1;
     h1_ = dim_ == 3 ? depth / n1_ : 0.0;
     inv_h0_ = 1.0 / h0_;
     inv_h1_ = dim_ == 3 ? 1.0 / h1_ : 0.0;

@@ -47,6 +47,12 @@ public:
     /// extent / ceil(extent / voxel).
     ReachableFloor(const Container& box, double rho_min, double voxel);
 
+    /// Voxels a layer can hold at most (a box whose base needs more, 1e12
+    /// wide, say, is refused: std::invalid_argument), and whether `box`'s
+    /// base fits at that voxel side.
+    static constexpr double kMaxLayerVoxels = 1 << 24;
+    static bool fits(const Container& box, double voxel) noexcept;
+
     /// n particles that can still matter (any superset of those whose
     /// inflated ball reaches above floor()): centres c0 (x), c1 (2D: height;
     /// 3D: depth), c2 (3D: height; nullptr in 2D), contact radii rho.
