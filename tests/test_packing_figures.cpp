@@ -108,17 +108,30 @@ void expect_same(const PackingFigures& streamed, const PackingFigures& whole, co
     EXPECT_TRUE(streamed == whole) << name;
 }
 
+// A case poured, its contacts (the CLI's eps) and the whole packing's figures.
+struct Poured {
+    explicit Poured(const Case& c) : d(options_of(c)) {
+        d.compute();
+        g = ContactGraph::build(d.packing(), 1e-6 * d.options().radii.rmin());
+        f = g.coordination();
+        whole = packing_figures(d.packing(), g, c.zone);
+    }
+    Deposition d;
+    ContactGraph g;
+    std::vector<std::uint32_t> f;
+    PackingFigures whole;
+};
+
 class Streamed : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Streamed, GivesTheWholePackingsFigures) {
     const Case& c = GetParam();
-    Deposition d(options_of(c));
-    d.compute();
-    const Packing& p = d.packing();
-    const ContactGraph g = ContactGraph::build(p, 1e-6 * d.options().radii.rmin());
-    const std::vector<std::uint32_t> f = g.coordination();
-    const PackingFigures whole = packing_figures(p, g, c.zone);
-    const StreamRun run = stream(p, g, f, c, d.options().radii.rmin(), d.options().radii.rmax(), true);
+    const Poured poured(c);
+    const Packing& p = poured.d.packing();
+    const ContactGraph& g = poured.g;
+    const std::vector<std::uint32_t>& f = poured.f;
+    const PackingFigures& whole = poured.whole;
+    const StreamRun run = stream(p, g, f, c, poured.d.options().radii.rmin(), poured.d.options().radii.rmax(), true);
     expect_same(run.figures, whole, c.name);
 
     std::cout << c.name << ": n " << p.size() << ", finalised " << run.done << " (" << 100.0 * run.fraction
@@ -151,13 +164,12 @@ class LayoutBound : public ::testing::TestWithParam<Case> {};
 
 TEST_P(LayoutBound, FinalisesMoreWithTheSameFigures) {
     const Case& c = GetParam();
-    Deposition d(options_of(c));
-    d.compute();
-    const Packing& p = d.packing();
-    const ContactGraph g = ContactGraph::build(p, 1e-6 * d.options().radii.rmin());
-    const std::vector<std::uint32_t> f = g.coordination();
-    const PackingFigures whole = packing_figures(p, g, c.zone);
-    const double rmin = d.options().radii.rmin(), rmax = d.options().radii.rmax();
+    const Poured poured(c);
+    const Packing& p = poured.d.packing();
+    const ContactGraph& g = poured.g;
+    const std::vector<std::uint32_t>& f = poured.f;
+    const PackingFigures& whole = poured.whole;
+    const double rmin = poured.d.options().radii.rmin(), rmax = poured.d.options().radii.rmax();
     const StreamRun sub = stream(p, g, f, c, rmin, rmax, false), both = stream(p, g, f, c, rmin, rmax, true);
     expect_same(sub.figures, whole, c.name);
     expect_same(both.figures, whole, c.name);
