@@ -315,6 +315,40 @@ TEST(RadiusDistribution, TruncatedNormalTailIsAccurate) {
     for (const auto& [u, r] : ref_ln) EXPECT_NEAR(ln.sample(u), r, 1e-13 * r) << "u=" << u;
 }
 
+TEST(RadiusDistribution, NarrowTruncationIsMonotoneAndAccurate) {
+    // A range 1.3e-10 sd wide, 2.6 sd into the upper tail (found by the
+    // radius_option fuzzer): the erfc differences keep only ~6 digits there
+    // and the quantile's rounding noise exceeded the spread, so sample(0.999999)
+    // came out above sample(1 - 1e-16).
+    const auto d = RadiusDistribution::lognormal(0.021396718554798078, 2.2357154077762784, 7.569021971531429,
+                                                 7.569021973774645);
+    // mpmath, 50 digits, the root of the exact truncated CDF, for the
+    // doubles nearest the decimal parameters
+    const double ref[][2] = {{0.25, 7.5690219720922329304}, {0.5, 7.5690219726530370002}, {0.9, 7.569021973550323512}};
+    for (const auto& [u, r] : ref) EXPECT_NEAR(d.sample(u), r, 1e-14 * r) << "u=" << u;
+    EXPECT_NEAR(d.cdf(7.5690219725), 0.43177780504468015299, 1e-9);
+    double prev = d.rmin();
+    for (const double u : {0.0, 1e-9, 0.5, 0.999999, 0.9999999999999999}) {
+        EXPECT_GE(d.sample(u), prev) << "u=" << u;
+        prev = d.sample(u);
+    }
+    // The mirror image (mass piling up towards rmax) and a range centred on
+    // the mean (no tilt at all) as well.
+    const auto below = RadiusDistribution::normal(10, 1, 7.0, 7.0 + 1e-9);
+    const auto centred = RadiusDistribution::normal(10, 1, 10.0 - 1e-9, 10.0 + 1e-9);
+    for (const auto* n : {&below, &centred}) {
+        double last = n->rmin();
+        for (int k = 0; k <= 1000; ++k) {
+            const double r = n->sample(k / 1000.0 * 0.9999999999999999);
+            ASSERT_GE(r, last);
+            last = r;
+        }
+        const double mid = 0.5 * (n->rmin() + n->rmax());
+        EXPECT_NEAR(n->sample(0.5), mid, 1e-6 * (n->rmax() - n->rmin()));
+        EXPECT_NEAR(n->cdf(mid), 0.5, 1e-5);
+    }
+}
+
 TEST(RadiusDistribution, KolmogorovSmirnovAgainstCdfForEveryKind) {
     const int n = 100000;
     // sqrt(n) D above 1.95 has probability 0.001 for a continuous law (less

@@ -64,6 +64,66 @@ double normal_mass(double a, double b) {
     return normal_cdf(b) - normal_cdf(a);
 }
 
+// The truncation range in sd units, [a, b], with its width h taken from the
+// radii directly: b - a would keep only the digits the two ends do not share.
+struct SdRange {
+    double a, b, h;
+};
+
+// A range narrower than this is sampled through its exponential tilt: the
+// density exp(-z^2/2) on [a, b] is exp(-m t) times a constant, t = z - a,
+// m = (a + b)/2, up to a factor within exp(h^2/8) of 1 (1 + 1.3e-11 here).
+// There the erfc differences below lose their digits (two nearly equal tail
+// masses), and the quantile's rounding noise, larger than the spread of z,
+// would make sample() decrease in u (found by the radius_option fuzzer); the
+// tilt's formulas are compositions of monotone functions and keep every digit.
+constexpr double kNarrowRange = 1e-5;
+
+bool narrow(const SdRange& w) { return w.h <= kNarrowRange; }
+
+SdRange normal_range(double rmin, double rmax, double mean, double sd) {
+    return {(rmin - mean) / sd, (rmax - mean) / sd, (rmax - rmin) / sd};
+}
+
+// ln(x / m) for x within a factor 2 of m, every digit kept: x - m is exact
+// there (Sterbenz), where the rounding of x / m would cost those of the log.
+double log_of_near_ratio(double x, double m) { return std::log1p((x - m) / m); }
+
+// The range of ln R for a log-normal law.
+SdRange lognormal_range(double rmin, double rmax, double median, double sigma) {
+    const double width = rmax <= 2.0 * rmin ? log_of_near_ratio(rmax, rmin) : log_of_ratio(rmax, rmin);
+    return {log_of_ratio(rmin, median) / sigma, log_of_ratio(rmax, median) / sigma, width / sigma};
+}
+
+// t in [0, h] with (1 - exp(-m t)) / (1 - exp(-m h)) = u, for m >= 0.
+double tilted_offset(double m, double h, double u) {
+    if (!(u > 0.0)) return 0.0;
+    const double mh = m * h;
+    const double t = mh < 1e-300 ? u * h : -std::log1p(u * std::expm1(-mh)) / m;
+    return std::clamp(t, 0.0, h);
+}
+
+// The inverse of tilted_offset: the tilted mass below t, as a fraction.
+double tilted_fraction(double m, double h, double t) {
+    const double mh = m * h;
+    return mh < 1e-300 ? t / h : std::expm1(-m * t) / std::expm1(-mh);
+}
+
+// The offset from a (in sd units) of the u-quantile of a narrow range, and the
+// fraction of its mass below the offset t. A negative slope is the mirror
+// image: the mass piles up towards b.
+double narrow_offset(const SdRange& w, double u) {
+    if (w.h == 0.0) return 0.0;
+    const double m = 0.5 * w.a + 0.5 * w.b;
+    return m >= 0.0 ? tilted_offset(m, w.h, u) : w.h - tilted_offset(-m, w.h, 1.0 - u);
+}
+
+double narrow_fraction(const SdRange& w, double t) {
+    const double m = 0.5 * w.a + 0.5 * w.b;
+    const double f = m >= 0.0 ? tilted_fraction(m, w.h, t) : 1.0 - tilted_fraction(-m, w.h, w.h - t);
+    return std::clamp(f, 0.0, 1.0);
+}
+
 // x in [a, b] with P(a < Z <= x) = u P(a < Z <= b).
 double truncated_normal_quantile(double a, double b, double u) {
     if (a > 0.0) {
@@ -406,17 +466,17 @@ double RadiusDistribution::sample(double u) const {
             return it == cum_.end() ? rmax_ : radii_[static_cast<std::size_t>(it - cum_.begin())];
         }
         case Kind::Normal: {
-            const double a = (rmin_ - p1_) / p2_;
-            const double b = (rmax_ - p1_) / p2_;
-            const double r = p1_ + p2_ * truncated_normal_quantile(a, b, u);
+            const SdRange w = normal_range(rmin_, rmax_, p1_, p2_);
+            if (narrow(w)) return std::clamp(rmin_ + p2_ * narrow_offset(w, u), rmin_, rmax_);
+            const double r = p1_ + p2_ * truncated_normal_quantile(w.a, w.b, u);
             // At u -> 1 the tail probability may round to 0 (x = inf); the
             // NaN guard only keeps std::clamp from passing a NaN through.
             return std::isnan(r) ? rmax_ : std::clamp(r, rmin_, rmax_);
         }
         case Kind::LogNormal: {
-            const double a = log_of_ratio(rmin_, p1_) / p2_;
-            const double b = log_of_ratio(rmax_, p1_) / p2_;
-            const double r = p1_ * std::exp(p2_ * truncated_normal_quantile(a, b, u));
+            const SdRange w = lognormal_range(rmin_, rmax_, p1_, p2_);
+            if (narrow(w)) return std::clamp(rmin_ + rmin_ * std::expm1(p2_ * narrow_offset(w, u)), rmin_, rmax_);
+            const double r = p1_ * std::exp(p2_ * truncated_normal_quantile(w.a, w.b, u));
             return std::isnan(r) ? rmax_ : std::clamp(r, rmin_, rmax_);
         }
         case Kind::Tabulated: {
@@ -450,11 +510,16 @@ double RadiusDistribution::cdf(double r) const {
             const auto it = std::upper_bound(radii_.begin(), radii_.end(), r);
             return it == radii_.begin() ? 0.0 : cum_[static_cast<std::size_t>(it - radii_.begin()) - 1];
         }
-        case Kind::Normal:
-            return truncated_normal_cdf((rmin_ - p1_) / p2_, (rmax_ - p1_) / p2_, (r - p1_) / p2_);
-        case Kind::LogNormal:
-            return truncated_normal_cdf(log_of_ratio(rmin_, p1_) / p2_, log_of_ratio(rmax_, p1_) / p2_,
-                                        log_of_ratio(r, p1_) / p2_);
+        case Kind::Normal: {
+            const SdRange w = normal_range(rmin_, rmax_, p1_, p2_);
+            if (narrow(w)) return narrow_fraction(w, (r - rmin_) / p2_);
+            return truncated_normal_cdf(w.a, w.b, (r - p1_) / p2_);
+        }
+        case Kind::LogNormal: {
+            const SdRange w = lognormal_range(rmin_, rmax_, p1_, p2_);
+            if (narrow(w)) return narrow_fraction(w, log_of_near_ratio(r, rmin_) / p2_);
+            return truncated_normal_cdf(w.a, w.b, log_of_ratio(r, p1_) / p2_);
+        }
         case Kind::Tabulated: {
             const std::size_t k =
                 static_cast<std::size_t>(std::upper_bound(radii_.begin(), radii_.end(), r) - radii_.begin()) - 1;
