@@ -9,6 +9,7 @@ set(POURPACK_TEST_FILES
   test_validate
   test_stepped_engine
   test_exact_engine
+  test_tall_columns
   test_sphere_engine
   test_sphere_stepped
   test_contacts

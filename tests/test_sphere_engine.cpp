@@ -367,6 +367,98 @@ TEST(SphereEngine, PlanarBoxReproducesTheDiscEngine) {
     }
 }
 
+namespace {
+
+/// Whether the spheres at `c` (R = 1) within `reach` of the rest p hold it
+/// up strictly (is_supported_3d), and the largest overlap.
+struct PocketRest {
+    bool strict = false;    // contacts within the engine's 1e-10
+    bool validate = false;  // contacts within validate's 1e-9, cone tolerance 0.5e-10 (check_packing)
+    double overlap = 0.0;
+};
+PocketRest pocket_rest(const SpherePlacement& p, const double (*c)[3], int n) {
+    std::vector<pourpack::detail::Vec3> strict, loose;
+    PocketRest out;
+    for (int k = 0; k < n; ++k) {
+        const double dx = p.x - c[k][0], dy = p.y - c[k][1], dz = p.z - c[k][2];
+        const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+        out.overlap = std::max(out.overlap, 2.0 - d);
+        if (d - 2.0 <= 1e-10) strict.push_back({dx / d, dy / d, dz / d});
+        if (d - 2.0 <= 1e-9) loose.push_back({dx / d, dy / d, dz / d});
+    }
+    out.strict = pourpack::detail::is_supported_3d(strict.data(), static_cast<int>(strict.size()), 1e-10);
+    out.validate = pourpack::detail::is_supported_3d(loose.data(), static_cast<int>(loose.size()), 0.5e-10);
+    return out;
+}
+
+}  // namespace
+
+TEST(SphereEngine, PocketOfFourMissedByAboutTheToleranceIsARestNotACycle) {
+    // Regression (a crystalline pile over a square raft, tests/test_tall_columns.cpp):
+    // four spheres in a square, two opposite ones (13, 11) and (15, 13) moved
+    // outwards along their diagonal by d17 and d21 (each a gap of about d at
+    // the pocket's centre (14, 12, 1 + sqrt 2)). A sphere rolls in on the
+    // circle of (13, 11) and (15, 11) and meets (13, 13) at A, just short of
+    // the top of the circle of the diagonal pair (15, 11), (13, 13): a balance
+    // by the tolerance (|v| ~ d < 1e-10), whose only free direction (free by
+    // the tolerance) climbs over that top and down into (15, 13) at B, where
+    // (13, 11) is left by d17 + d21 > 1e-10: the mirror image of A. Before
+    // the fix it rolled A -> B -> A ... to the guard of 100000 segments
+    // (locked); a circle roll that at once entered a contact it was touching
+    // locked at once. Now it rests in the pocket (where all four are within
+    // 1e-10, when they can be), or held where it came to (exactly held: all
+    // forces positive, its fourth within validate's 1e-9) when they cannot.
+    const double ds[] = {0.0, 3e-11, 7.5e-11, 1.2e-10, 2e-10, 1e-9};
+    const double starts[][2] = {{13.7, 11.1}, {14.3, 12.9}, {13.1, 11.7}, {14.9, 12.3}, {13.95, 12.02}, {14.6, 11.4}};
+    for (const double d17 : ds)
+        for (const double d21 : ds)
+            for (const auto& st : starts) {
+                Scene s(16, 16, 1);
+                const double c[4][3] = {{13 - d17, 11 - d17, 1}, {15, 11, 1}, {13, 13, 1}, {15 + d21, 13 + d21, 1}};
+                for (const auto& q : c) s.put(q[0], q[1], q[2], 1);
+                const SpherePlacement p = s.drop(1.0, st[0], st[1]);
+                const PocketRest rest = pocket_rest(p, c, 4);
+                SCOPED_TRACE(testing::Message() << "d17 " << d17 << " d21 " << d21 << " start " << st[0] << ","
+                                                << st[1]);
+                EXPECT_FALSE(p.locked);
+                EXPECT_LE(p.events, 6u);
+                EXPECT_LE(rest.overlap, 1e-12);
+                EXPECT_NEAR(p.x, 14.0, 1e-8);
+                EXPECT_NEAR(p.y, 12.0, 1e-8);
+                EXPECT_NEAR(p.z, 1.0 + std::sqrt(2.0), 1e-8);
+                // Held: by validate's rule always, by the engine's own (its
+                // contacts within 1e-10) whenever a point within 1e-10 of all
+                // four exists (d17 + d21 <= 2e-10) or the fourth is far.
+                EXPECT_TRUE(rest.validate || d17 + d21 > 5e-10);
+                if (d17 + d21 < 1.9e-10 || d17 + d21 > 5e-10) {
+                    EXPECT_TRUE(rest.strict);
+                }
+            }
+}
+
+TEST(SphereEngine, PocketOfFourFromTheCrystallinePileRestsInFourSegments) {
+    // The four spheres around the drop that locked in the pour over a square
+    // raft (TallColumns, drop 1468), as they were placed there: the pocket's
+    // fourth sphere is missed by 1.5e-10 at the three-contact points. Fall,
+    // meridian, circle into a balance at A, then the roll-off stops where
+    // the gaps of the two side spheres are equal (7.5e-11): a rest on four.
+    Scene s(16, 16, 1);
+    const double c[4][3] = {{15, 13.000000000057046, 37.769552621749355},
+                            {14.999999999948477, 11.000000000057046, 37.76955262186673},
+                            {12.999999999976296, 13.000000000028228, 37.76955262175143},
+                            {12.999999999948477, 11.000000000015055, 37.769552621762635}};
+    for (const auto& q : c) s.put(q[0], q[1], q[2], 1);
+    const SpherePlacement p = s.drop(1.0, 13.667527686404688, 11.054064910583243);
+    const PocketRest rest = pocket_rest(p, c, 4);
+    EXPECT_FALSE(p.locked);
+    EXPECT_EQ(p.events, 4u);
+    EXPECT_EQ(p.balances, 1u);
+    EXPECT_TRUE(rest.strict);
+    EXPECT_LE(rest.overlap, 1e-12);
+    EXPECT_NEAR(p.x, 14.0, 1e-9);
+    EXPECT_NEAR(p.y, 12.0, 1e-9);
+}
+
 // ---- an independent checker of the invariants (SPEC section 5 in 3D) ---------------------
 
 namespace {

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "geometry/circle_intersection.hpp"
+#include "geometry/coordinate_rounding.hpp"
 #include "geometry/support.hpp"
 #include "pourpack/contacts.hpp"
 
@@ -45,6 +46,8 @@ void ExactEngine::insert(double x, double y, double r) {
     const auto id = static_cast<std::int32_t>(discs_.size());
     discs_.push_back({x, y, contact_radius(r, neck_)});
     grid_.insert(id, x, y);
+    // A later disc's centre lies within 2 Rmax of the highest one so far.
+    tol_ = tolerance_for_height(tol_, y + 2.0 * rmax_);
 }
 
 // Highest contact of a vertical fall at abscissa x from height from_y (a disc

@@ -148,7 +148,7 @@ private:
 
     Container box_;
     double rmax_;
-    double tol_;  // absolute geometric tolerance: 1e-10 * Rmax
+    double tol_;  // absolute geometric tolerance: 1e-10 * Rmax, raised in tall columns (coordinate_rounding.hpp)
     double neck_;
     GrowingGrid grid_;
     // The engine's own copy of the placed discs, one record each so that a

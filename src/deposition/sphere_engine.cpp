@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "geometry/coordinate_rounding.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/error.hpp"
@@ -31,6 +32,16 @@ constexpr std::int32_t kBack = wall_partner(Wall::Back);
 Vec3 wall_normal(std::int32_t partner) noexcept {
     const auto n = inward_normal(partner_wall(partner), 3);
     return {n[0], n[1], n[2]};
+}
+
+/// Whether up = la na + lb nb + lc nc with all three multipliers strictly
+/// positive: the three contacts hold the sphere in exact arithmetic (though
+/// perhaps by a margin below the tolerance).
+bool held_by_three(Vec3 na, Vec3 nb, Vec3 nc) noexcept {
+    const double det = dot(cross(na, nb), nc);
+    if (!(std::abs(det) > 0.0)) return false;
+    const double la = cross(nb, nc).z / det, lb = cross(nc, na).z / det, lc = cross(na, nb).z / det;
+    return la > 0.0 && lb > 0.0 && lc > 0.0;
 }
 }  // namespace
 
@@ -64,6 +75,9 @@ void SphereEngine::insert(double x, double y, double z, double r) {
     const auto id = static_cast<std::int32_t>(spheres_.size());
     spheres_.push_back({x, y, z, contact_radius(r, neck_)});
     grid_.insert(id, x, y, z);
+    // A later sphere's centre lies within 2 Rmax of the highest one so far.
+    const double tol = tolerance_for_height(tol_, z + 2.0 * rmax_);
+    if (tol != tol_) tol_ = tol, seam_ = tol_ + 1e-14 * std::max(box_.width, box_.depth);
 }
 
 void SphereEngine::wall_plane(std::int32_t partner, double r, int& axis, double& at) const noexcept {
@@ -453,8 +467,14 @@ SphereEngine::Motion SphereEngine::decide(const Contacts& cs, SplitMix64& coins,
         m.dir = g.v;
         return m;
     }
-    // Balanced: at rest if no horizontal direction is free, else an exact
-    // balance to roll off from along a free direction drawn at random.
+    return balance(cs, g, coins, balances);
+}
+
+// Balanced: at rest if no horizontal direction is free, else an exact
+// balance to roll off from along a free direction drawn at random.
+SphereEngine::Motion SphereEngine::balance(const Contacts& cs, const GravityProjection& g, SplitMix64& coins,
+                                           std::uint32_t& balances) const {
+    Motion m;
     if (strictly_held_by_three(g, kEps)) {
         m.kind = Motion::Rest;
         return m;
@@ -539,6 +559,69 @@ SphereEngine::Motion SphereEngine::roll_off(const Contacts& cs, Vec3 w) const {
     return m;
 }
 
+std::int32_t SphereEngine::held_against(const Contacts& cs, const Motion& m) noexcept {
+    int ia = -1, ib = -1;
+    for (int k = 0; k < cs.count; ++k) {
+        if (cs.ids[k] == m.a) ia = k;
+        if (cs.ids[k] == m.b) ib = k;
+    }
+    if (ia < 0 || ib < 0) return kNoPartner;
+    for (int k = 0; k < cs.count; ++k) {
+        if (k == ia || k == ib || !(dot(m.dir, cs.normals[k]) > kTangent)) continue;
+        if (held_by_three(cs.normals[ia], cs.normals[ib], cs.normals[k])) return cs.ids[k];
+    }
+    return kNoPartner;
+}
+
+template <bool Periodic>
+void SphereEngine::gap_along(const Arc& arc, std::int32_t id, Vec3 near_to, double r, double rho, double& K, double& A,
+                             double& B) const {
+    const Vec3 C = arc.C, e1 = arc.e1, e2 = arc.e2;
+    const double rad = arc.rad;
+    if (id < 0) {
+        // A side wall: the gap to its plane, linear in cos s, sin s (as roll).
+        int axis;
+        double at;
+        wall_plane(id, r, axis, at);
+        const double sign = component(wall_normal(id), axis);
+        K = sign * (component(C, axis) - at);
+        A = sign * rad * component(e1, axis);
+        B = sign * rad * component(e2, axis);
+        return;
+    }
+    const Sphere& q = spheres_.origin()[id];
+    double qx = q.x, qy = q.y;
+    if constexpr (Periodic) qx = image_near(q.x, near_to.x, 0), qy = image_near(q.y, near_to.y, 1);
+    const double dq = rho + q.rho, inv = 1.0 / dq;
+    const Vec3 w{C.x - qx, C.y - qy, C.z - q.z};
+    K = 0.5 * (norm2(w) + rad * rad - dq * dq) * inv;
+    A = rad * dot(e1, w) * inv;
+    B = rad * dot(e2, w) * inv;
+}
+
+bool SphereEngine::balance_on(const Contacts& cs, std::int32_t a, std::int32_t b, std::int32_t c,
+                              GravityProjection& g) noexcept {
+    int idx[3] = {-1, -1, -1};
+    for (int k = 0; k < cs.count; ++k) {
+        if (cs.ids[k] == a) idx[0] = k;
+        if (cs.ids[k] == b) idx[1] = k;
+        if (cs.ids[k] == c) idx[2] = k;
+    }
+    if (idx[0] < 0 || idx[1] < 0 || idx[2] < 0) return false;
+    const Vec3 na = cs.normals[idx[0]], nb = cs.normals[idx[1]], nc = cs.normals[idx[2]];
+    if (!held_by_three(na, nb, nc)) return false;
+    const double det = dot(cross(na, nb), nc);
+    g.size = 3;
+    for (int j = 0; j < 3; ++j) g.active[j] = idx[j];
+    g.lambda[0] = cross(nb, nc).z / det;
+    g.lambda[1] = cross(nc, na).z / det;
+    g.lambda[2] = cross(na, nb).z / det;
+    g.v = {0.0, 0.0, 0.0};
+    g.balanced = true;
+    g.det = det;
+    return true;
+}
+
 SpherePlacement SphereEngine::drop(double r, double x0, double y0, SplitMix64& coins,
                                    std::vector<TraceSegment>* trace) const {
     if (trace)
@@ -604,6 +687,27 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         out.locked = locked;
         return out;
     };
+    // Whether the motion to come leaves an exact balance (a roll-off).
+    bool rolls_off = false;
+    // Tracing a roll: the arc in the frame of its start p (periodic: the
+    // supports' images nearest it), ending where the centre is put.
+    [[maybe_unused]] auto trace_roll = [&](const Arc& arc, double t, Vec3 from, const Motion& mo, bool floor) {
+        const Vec3 q = arc.at(t);
+        TraceSegment s;
+        s.kind = TraceSegment::Kind::Roll;
+        s.x0 = from.x, s.y0 = from.y, s.z0 = from.z;
+        s.x1 = q.x, s.y1 = q.y, s.z1 = floor ? r : q.z;
+        s.pivot = mo.a;
+        s.support2 = mo.kind == Motion::Circle ? mo.b : -1;
+        s.cx = arc.C.x, s.cy = arc.C.y, s.cz = arc.C.z;
+        s.radius = arc.rad;
+        s.e1 = {arc.e1.x, arc.e1.y, arc.e1.z};
+        s.e2 = {arc.e2.x, arc.e2.y, arc.e2.z};
+        s.angle = 2.0 * std::atan(t);
+        s.balance = rolls_off;
+        trace->push_back(s);
+        rolls_off = false;
+    };
     if (z0 != kInf) {
         // A start point (settle): free it, then its contacts there, found by
         // a grid search, decide the first motion as at the end of a segment.
@@ -617,8 +721,7 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         if (m.kind == Motion::Rest) return finish(false);
         if (m.kind == Motion::Locked) return finish(true);
     }
-    // Tracing: whether the motion to come leaves an exact balance.
-    [[maybe_unused]] bool rolls_off = false;
+    rolls_off = out.balances != 0;
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
         out.events = segment;
         Near near;
@@ -637,7 +740,52 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         } else {
             Arc arc;
             if (!make_arc<Periodic>(m, p, r, rho, arc)) return finish(true);
+            // A roll-off that climbs: the balance was one by the tolerance
+            // only, on the slope of the two supports' circle just short of
+            // its top (|v| <= tol), and the direction drawn is free by the
+            // tolerance only (both supports' normals point against it by less
+            // than tol). When a third contact L blocks the way down (the
+            // roll-off leaves it at first order) and the three hold the
+            // sphere in exact arithmetic, the roll-off climbs over the top and
+            // down the other side into the next contact E, where L is left by
+            // more than tol: in a square pocket of four spheres whose fourth
+            // is missed by about tol, that is the mirror image of this
+            // balance, which rolls back (a cycle up to the segment guard).
+            // So a roll-off of this kind that ends no lower than it starts (by
+            // tol) and not at a rest stops where the gaps of L and E are
+            // equal if that is a rest (the whole pocket within tol), else
+            // leaves the sphere held where it is; any other one goes on as
+            // before. Only a start more than tol / 4 along the arc from the
+            // top takes this path (never the rounding of a roll-off from the
+            // top itself).
+            std::int32_t left = kNoPartner;
+            if (rolls_off && m.kind == Motion::Circle && arc.e2.z > 0.0 &&
+                arc.rad * std::atan2(arc.e2.z, arc.e1.z) > 0.25 * tol_)
+                left = held_against(cs, m);
             const ArcEnd end = roll<Periodic>(arc, m, r, rho, near);
+            if (left != kNoPartner && (end.kind == ArcEnd::Sphere || end.kind == ArcEnd::Wall) &&
+                !(arc.at(end.t).z < p.z - tol_)) {
+                auto rests_at = [&](double t, Vec3& q) {
+                    q = arc.at(t);
+                    if constexpr (Periodic) q.x = wrap_into(q.x, box_.width), q.y = wrap_into(q.y, box_.depth);
+                    Contacts there;
+                    contacts_at<Periodic>(q, r, rho, near, there);
+                    return there.floor || is_supported_3d(there.normals, there.count, kEps);
+                };
+                Vec3 q;
+                if (!rests_at(end.t, q)) {
+                    // f_L - f_E rises from -f_E(0) < 0 to f_L(end) > 0.
+                    double kl, al, bl, ke, ae, be;
+                    gap_along<Periodic>(arc, left, p, r, rho, kl, al, bl);
+                    gap_along<Periodic>(arc, end.id, arc.at(end.t), r, rho, ke, ae, be);
+                    const double t = arc_entry(ke - kl, ae - al, be - bl, end.t, 0.0);
+                    if (t <= end.t && rests_at(t, q)) {
+                        if constexpr (Trace) trace_roll(arc, t, p, m, false);
+                        p = q;
+                    }
+                    return finish(false);
+                }
+            }
             if (end.t == 0.0 && end.touching && end.kind != ArcEnd::Floor) {
                 // A touching contact the arc enters at once (at second
                 // order): roll along the circle of the support and it.
@@ -645,27 +793,24 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
                     m = {Motion::Circle, m.a, end.id, arc.e2, end.id};
                     continue;
                 }
+                // On two supports: gravity, projected within the tolerance,
+                // pointed into a third contact (v . n >= -tol for it) that the
+                // circle then enters at once. If the three hold the sphere
+                // (all forces positive), it is a balance on them, decided as
+                // one: a rest, or a roll-off.
+                GravityProjection g3;
+                if (m.kind == Motion::Circle && (end.kind == ArcEnd::Sphere || end.kind == ArcEnd::Wall) &&
+                    balance_on(cs, m.a, m.b, end.id, g3)) {
+                    const std::uint32_t balances = out.balances;
+                    m = balance(cs, g3, coins, out.balances);
+                    rolls_off = out.balances != balances;
+                    if (m.kind == Motion::Rest) return finish(false);
+                    if (m.kind == Motion::Locked) return finish(true);
+                    continue;
+                }
                 return finish(true);
             }
-            if constexpr (Trace) {
-                // The arc in the frame of its start (periodic: the supports'
-                // images nearest it), ending where the centre is put.
-                const Vec3 q = arc.at(end.t);
-                TraceSegment s;
-                s.kind = TraceSegment::Kind::Roll;
-                s.x0 = p.x, s.y0 = p.y, s.z0 = p.z;
-                s.x1 = q.x, s.y1 = q.y, s.z1 = end.kind == ArcEnd::Floor ? r : q.z;
-                s.pivot = m.a;
-                s.support2 = m.kind == Motion::Circle ? m.b : -1;
-                s.cx = arc.C.x, s.cy = arc.C.y, s.cz = arc.C.z;
-                s.radius = arc.rad;
-                s.e1 = {arc.e1.x, arc.e1.y, arc.e1.z};
-                s.e2 = {arc.e2.x, arc.e2.y, arc.e2.z};
-                s.angle = 2.0 * std::atan(end.t);
-                s.balance = rolls_off;
-                trace->push_back(s);
-                rolls_off = false;
-            }
+            if constexpr (Trace) trace_roll(arc, end.t, p, m, end.kind == ArcEnd::Floor);
             p = arc.at(end.t);
             if constexpr (Periodic) p.x = wrap_into(p.x, box_.width), p.y = wrap_into(p.y, box_.depth);
             if (end.kind == ArcEnd::Floor) {
@@ -677,9 +822,9 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         }
         contacts_at<Periodic>(p, r, rho, near, cs);
         if (cs.floor) return finish(false);
-        [[maybe_unused]] const std::uint32_t balances = out.balances;
+        const std::uint32_t balances = out.balances;
         m = decide(cs, coins, out.balances);
-        if constexpr (Trace) rolls_off = out.balances != balances;
+        rolls_off = out.balances != balances;
         if (m.kind == Motion::Rest) return finish(false);
         if (m.kind == Motion::Locked) return finish(true);
     }

@@ -18,6 +18,12 @@
 // exact balance (a zero force: a dead-centre landing, the 2:1 coincidence of
 // SPEC section 6 item 4), from which the sphere rolls off along a horizontal
 // direction drawn from its random stream among those its contacts leave free.
+// A balance by the tolerance only, next to the top of the circle of two
+// supports and against a third contact that holds it in exact arithmetic,
+// whose roll-off would climb over that top and come to no lower point that is
+// not a rest (a square pocket of four missed by about the tolerance: the
+// mirror balance, and back), stops where the gaps of the contact it leaves
+// and the one it meets are equal if that is a rest, else stays (drop_in).
 //
 // Tolerance: one number, kEps = 1e-10. Lengths (touching, events) use
 // kEps * Rmax, directions and multipliers (the cone tests) use kEps.
@@ -251,7 +257,27 @@ private:
         return w >= 0.0 && w < period ? w : 0.0;  // -tiny + period rounds to period
     }
     Motion decide(const Contacts& cs, SplitMix64& coins, std::uint32_t& balances) const;
+    /// The motion from a balance (gravity projection g balanced): rest, or a
+    /// roll-off along a free direction drawn from coins.
+    Motion balance(const Contacts& cs, const GravityProjection& g, SplitMix64& coins, std::uint32_t& balances) const;
     Motion roll_off(const Contacts& cs, Vec3 w) const;
+    /// The balance on the contacts a, b, c (ids) when the three hold the
+    /// sphere in exact arithmetic (all forces positive), as a projection of
+    /// size 3; false otherwise.
+    static bool balance_on(const Contacts& cs, std::int32_t a, std::int32_t b, std::int32_t c,
+                           GravityProjection& g) noexcept;
+    /// A roll-off on the circle of m.a and m.b along m.dir: whether a third
+    /// contact, which the roll-off leaves at first order, holds the sphere
+    /// with the two in exact arithmetic (all three forces positive).
+    /// (Returns that contact's partner id, or kNoPartner.)
+    static std::int32_t held_against(const Contacts& cs, const Motion& m) noexcept;
+    static constexpr std::int32_t kNoPartner = std::numeric_limits<std::int32_t>::min();
+    /// The gap-like function f(s) = K + A cos s + B sin s of partner id
+    /// (sphere: (|c(s) - q|^2 - D^2) / 2D, its image nearest near_to in a
+    /// periodic box; side wall: the distance to its plane) along the arc.
+    template <bool Periodic>
+    void gap_along(const Arc& arc, std::int32_t id, Vec3 near_to, double r, double rho, double& K, double& A,
+                   double& B) const;
     /// Plane of a side wall for a sphere of radius r: axis and coordinate.
     void wall_plane(std::int32_t partner, double r, int& axis, double& at) const noexcept;
     bool rows_below_cannot_matter(double best_z, std::int64_t row, double reach) const noexcept {
@@ -260,7 +286,7 @@ private:
 
     Container box_;
     double rmax_;
-    double tol_;  // absolute geometric tolerance: kEps * Rmax
+    double tol_;  // absolute geometric tolerance: kEps * Rmax, raised in tall columns (coordinate_rounding.hpp)
     double seam_;  // periodic: widening of a scan's unwrapped range (tol plus rounding of u / cell width)
     double neck_;
     SphereGrid grid_;
