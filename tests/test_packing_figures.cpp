@@ -39,11 +39,7 @@ struct Case {
 
 DepositionOptions options_of(const Case& c) {
     DepositionOptions o;
-    o.box.dimension = c.dim;
-    o.box.width = c.width;
-    o.box.depth = c.depth;
-    o.box.height = c.height;
-    o.box.periodic = c.periodic;
+    o.box = pourpack::Container{c.width, c.height, c.depth, c.dim, c.periodic};
     o.radii = c.radii == Radii::Mono      ? RadiusDistribution::mono(1.0)
               : c.radii == Radii::Uniform ? RadiusDistribution::uniform(0.5, 1.0)
                                           : RadiusDistribution::mixture({0.5, 1.0}, {0.6, 0.4});
@@ -116,6 +112,11 @@ struct Poured {
         f = g.coordination();
         whole = packing_figures(d.packing(), g, c.zone);
     }
+    /// The figures of this pour streamed (layouts: with the candidate-layout bound).
+    StreamRun streamed(const Case& c, bool layouts) const {
+        return stream(d.packing(), g, f, c, d.options().radii.rmin(), d.options().radii.rmax(), layouts);
+    }
+    std::size_t size() const { return d.packing().size(); }
     Deposition d;
     ContactGraph g;
     std::vector<std::uint32_t> f;
@@ -127,14 +128,11 @@ class Streamed : public ::testing::TestWithParam<Case> {};
 TEST_P(Streamed, GivesTheWholePackingsFigures) {
     const Case& c = GetParam();
     const Poured poured(c);
-    const Packing& p = poured.d.packing();
-    const ContactGraph& g = poured.g;
-    const std::vector<std::uint32_t>& f = poured.f;
     const PackingFigures& whole = poured.whole;
-    const StreamRun run = stream(p, g, f, c, poured.d.options().radii.rmin(), poured.d.options().radii.rmax(), true);
+    const StreamRun run = poured.streamed(c, true);
     expect_same(run.figures, whole, c.name);
 
-    std::cout << c.name << ": n " << p.size() << ", finalised " << run.done << " (" << 100.0 * run.fraction
+    std::cout << c.name << ": n " << poured.size() << ", finalised " << run.done << " (" << 100.0 * run.fraction
               << "%), side list " << run.side_list << ", interior " << whole.interior.count << '\n';
     EXPECT_GT(run.fraction, 0.5) << c.name;
     if (c.rmax_factor > 1.0) {
@@ -165,15 +163,10 @@ class LayoutBound : public ::testing::TestWithParam<Case> {};
 TEST_P(LayoutBound, FinalisesMoreWithTheSameFigures) {
     const Case& c = GetParam();
     const Poured poured(c);
-    const Packing& p = poured.d.packing();
-    const ContactGraph& g = poured.g;
-    const std::vector<std::uint32_t>& f = poured.f;
-    const PackingFigures& whole = poured.whole;
-    const double rmin = poured.d.options().radii.rmin(), rmax = poured.d.options().radii.rmax();
-    const StreamRun sub = stream(p, g, f, c, rmin, rmax, false), both = stream(p, g, f, c, rmin, rmax, true);
-    expect_same(sub.figures, whole, c.name);
-    expect_same(both.figures, whole, c.name);
-    std::cout << c.name << ": n " << p.size() << ", finalised with the sub-cells alone " << sub.done << " ("
+    const StreamRun sub = poured.streamed(c, false), both = poured.streamed(c, true);
+    expect_same(sub.figures, poured.whole, c.name);
+    expect_same(both.figures, poured.whole, c.name);
+    std::cout << c.name << ": n " << poured.size() << ", finalised with the sub-cells alone " << sub.done << " ("
               << 100.0 * sub.fraction << "%), with the layouts " << both.done << " (" << 100.0 * both.fraction
               << "%)\n";
     EXPECT_GT(both.done, sub.done) << c.name;

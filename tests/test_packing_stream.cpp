@@ -36,11 +36,7 @@ struct Case {
 
 DepositionOptions options_of(const Case& c, std::uint64_t seed) {
     DepositionOptions o;
-    o.box.dimension = c.dim;
-    o.box.width = c.width;
-    o.box.depth = c.depth;
-    o.box.height = c.height;
-    o.box.periodic = c.periodic;
+    o.box = pourpack::Container{c.width, c.height, c.depth, c.dim, c.periodic};
     o.radii = c.rmin == c.rmax ? RadiusDistribution::mono(c.rmax) : RadiusDistribution::uniform(c.rmin, c.rmax);
     o.neck = c.neck;
     o.count = c.count;

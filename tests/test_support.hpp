@@ -30,9 +30,33 @@ inline std::string slurp(const std::filesystem::path& p) {
     return s.str();
 }
 
+namespace detail {
+/// The scratch folders of this test process, removed when it exits with
+/// every test passed (a failure keeps them to look at, as does
+/// POURPACK_KEEP_SCRATCH=1). Constructed after GoogleTest's UnitTest, so
+/// destroyed before it.
+struct ScratchRoots {
+    std::vector<std::filesystem::path> roots;
+    ~ScratchRoots() {
+        if (std::getenv("POURPACK_KEEP_SCRATCH") != nullptr || !::testing::UnitTest::GetInstance()->Passed()) return;
+        for (const auto& r : roots) {
+            std::error_code ec;
+            std::filesystem::remove_all(r, ec);
+        }
+    }
+};
+inline ScratchRoots& scratch_roots() {
+    static ScratchRoots roots;
+    return roots;
+}
+}  // namespace detail
+
 /// An empty path TMP/pourpack-SUITE-PID/NAME (its parent exists, it does not).
 inline std::filesystem::path scratch(const std::string& suite, const std::string& name) {
-    const auto d = std::filesystem::temp_directory_path() / ("pourpack-" + suite + "-" + std::to_string(getpid())) / name;
+    const auto root = std::filesystem::temp_directory_path() / ("pourpack-" + suite + "-" + std::to_string(getpid()));
+    auto& roots = detail::scratch_roots().roots;
+    if (std::find(roots.begin(), roots.end(), root) == roots.end()) roots.push_back(root);
+    const auto d = root / name;
     std::filesystem::remove_all(d);
     std::filesystem::create_directories(d.parent_path());
     return d;

@@ -72,16 +72,25 @@ struct PackingStream::Impl {
 
     // Forgets the longest run of particles from the first kept on that no
     // later particle can reach, with the floor below everything else.
+    // Hands the streamed figures every particle the finder holds that they
+    // have not seen, in id order: all of them at the first eviction, a block
+    // at a time after it (a particle stays in the finder until it is evicted,
+    // and evict() catches up first).
+    void catch_up_arrivals() {
+        const double* const c[3] = {finder->x(), finder->y(), finder->z()};
+        const double* const r = finder->r();
+        for (std::size_t i = streamed->arrived(), n = finder->size(); i < n; ++i) {
+            const double ci[3] = {c[0][i], c[1][i], dimension == 3 ? c[2][i] : 0.0};
+            streamed->arrive(ci, r[i]);
+        }
+    }
+
     void evict() {
         const std::size_t base = finder->kept_from(), n = finder->size();
         const int up = dimension - 1;
         const double* const c[3] = {finder->x(), finder->y(), finder->z()};
         const double* const r = finder->r();
-        if (streamed->arrived() < n)  // the first time: every particle so far, in id order
-            for (std::size_t i = streamed->arrived(); i < n; ++i) {
-                const double ci[3] = {c[0][i], c[1][i], dimension == 3 ? c[2][i] : 0.0};
-                streamed->arrive(ci, r[i]);
-            }
+        catch_up_arrivals();
         rho.resize(n - base);
         for (std::size_t i = base; i < n; ++i) rho[i - base] = contact_radius(r[i], neck);
         const double top_free = reach->update(n - base, c[0] + base, c[1] + base,
@@ -108,19 +117,18 @@ struct PackingStream::Impl {
 
     // After a block: the streamed figures' arrivals, the edges written, and
     // an eviction when the window has doubled.
-    void stream_block(const Block& b) {
+    void stream_block() {
         if (!evicting) {
             peak = finder->size();
             return;
         }
-        // The figures see each particle once eviction has begun; before,
-        // the finder holds them all, and the first eviction hands them over.
-        if (evicted_any)
-            for (std::size_t k = 0; k < b.count; ++k) {
-                const double ck[3] = {b.x[k], b.y[k], dimension == 3 ? b.z[k] : 0.0};
-                streamed->arrive(ck, b.r[k]);
-            }
-        if (evicted_any) finder->drop_edges();
+        // The figures see each particle once eviction has begun (before, the
+        // finder holds them all, and the first eviction hands them over), and
+        // the edges written are dropped.
+        if (evicted_any) {
+            catch_up_arrivals();
+            finder->drop_edges();
+        }
         const std::size_t window = finder->size() - finder->kept_from();
         peak = std::max(peak, window);
         if (window < next_check) return;
@@ -149,7 +157,7 @@ struct PackingStream::Impl {
                 case StreamFile::ContactsNpy: io::detail::put_edge_rows_npy(out, edges, new_edges); break;
             }
         }
-        stream_block(b);
+        stream_block();
     }
 
     void run() {
