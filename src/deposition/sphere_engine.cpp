@@ -36,12 +36,14 @@ Vec3 wall_normal(std::int32_t partner) noexcept {
 
 /// Whether up = la na + lb nb + lc nc with all three multipliers strictly
 /// positive: the three contacts hold the sphere in exact arithmetic (though
-/// perhaps by a margin below the tolerance).
-bool held_by_three(Vec3 na, Vec3 nb, Vec3 nc) noexcept {
-    const double det = dot(cross(na, nb), nc);
+/// perhaps by a margin below the tolerance). The multipliers and the triple
+/// product det go to lambda and det.
+bool held_by_three(Vec3 na, Vec3 nb, Vec3 nc, double (&lambda)[3], double& det) noexcept {
+    const Vec3 ab = cross(na, nb);
+    det = dot(ab, nc);
     if (!(std::abs(det) > 0.0)) return false;
-    const double la = cross(nb, nc).z / det, lb = cross(nc, na).z / det, lc = cross(na, nb).z / det;
-    return la > 0.0 && lb > 0.0 && lc > 0.0;
+    multipliers_of_three(na, nb, nc, ab, det, lambda);
+    return lambda[0] > 0.0 && lambda[1] > 0.0 && lambda[2] > 0.0;
 }
 }  // namespace
 
@@ -560,15 +562,12 @@ SphereEngine::Motion SphereEngine::roll_off(const Contacts& cs, Vec3 w) const {
 }
 
 std::int32_t SphereEngine::held_against(const Contacts& cs, const Motion& m) noexcept {
-    int ia = -1, ib = -1;
-    for (int k = 0; k < cs.count; ++k) {
-        if (cs.ids[k] == m.a) ia = k;
-        if (cs.ids[k] == m.b) ib = k;
-    }
+    const int ia = cs.index_of(m.a), ib = cs.index_of(m.b);
     if (ia < 0 || ib < 0) return kNoPartner;
     for (int k = 0; k < cs.count; ++k) {
         if (k == ia || k == ib || !(dot(m.dir, cs.normals[k]) > kTangent)) continue;
-        if (held_by_three(cs.normals[ia], cs.normals[ib], cs.normals[k])) return cs.ids[k];
+        double lambda[3], det;
+        if (held_by_three(cs.normals[ia], cs.normals[ib], cs.normals[k], lambda, det)) return cs.ids[k];
     }
     return kNoPartner;
 }
@@ -601,24 +600,13 @@ void SphereEngine::gap_along(const Arc& arc, std::int32_t id, Vec3 near_to, doub
 
 bool SphereEngine::balance_on(const Contacts& cs, std::int32_t a, std::int32_t b, std::int32_t c,
                               GravityProjection& g) noexcept {
-    int idx[3] = {-1, -1, -1};
-    for (int k = 0; k < cs.count; ++k) {
-        if (cs.ids[k] == a) idx[0] = k;
-        if (cs.ids[k] == b) idx[1] = k;
-        if (cs.ids[k] == c) idx[2] = k;
-    }
+    const int idx[3] = {cs.index_of(a), cs.index_of(b), cs.index_of(c)};
     if (idx[0] < 0 || idx[1] < 0 || idx[2] < 0) return false;
-    const Vec3 na = cs.normals[idx[0]], nb = cs.normals[idx[1]], nc = cs.normals[idx[2]];
-    if (!held_by_three(na, nb, nc)) return false;
-    const double det = dot(cross(na, nb), nc);
+    if (!held_by_three(cs.normals[idx[0]], cs.normals[idx[1]], cs.normals[idx[2]], g.lambda, g.det)) return false;
     g.size = 3;
     for (int j = 0; j < 3; ++j) g.active[j] = idx[j];
-    g.lambda[0] = cross(nb, nc).z / det;
-    g.lambda[1] = cross(nc, na).z / det;
-    g.lambda[2] = cross(na, nb).z / det;
     g.v = {0.0, 0.0, 0.0};
     g.balanced = true;
-    g.det = det;
     return true;
 }
 

@@ -178,6 +178,14 @@ private:
         int count = 0;
         std::int32_t ids[kMaxContacts + 1];
         Vec3 normals[kMaxContacts + 1];
+        /// The index of partner id (its last, should a tiny periodic box list
+        /// two images of it), or -1.
+        int index_of(std::int32_t id) const noexcept {
+            int at = -1;
+            for (int k = 0; k < count; ++k)
+                if (ids[k] == id) at = k;
+            return at;
+        }
     };
     /// The spheres a segment looked at that could touch its end point (engine.hpp).
     using Near = NearList<kMaxNear>;

@@ -48,6 +48,16 @@ struct GravityProjection {
     double det = 0.0;       ///< size 3: the triple product of the three normals
 };
 
+/// Cramer's rule for up = l_k n_k + l_l n_l + l_m n_m, given kl = n_k x n_l
+/// (hoisted by loops over m) and det = kl . n_m != 0.
+[[gnu::always_inline]] inline void multipliers_of_three(Vec3 nk, Vec3 nl, Vec3 nm, Vec3 kl, double det,
+                                                        double (&lambda)[3]) noexcept {
+    const Vec3 up{0.0, 0.0, 1.0};
+    lambda[0] = dot(up, cross(nl, nm)) / det;
+    lambda[1] = dot(up, cross(nm, nk)) / det;
+    lambda[2] = dot(up, kl) / det;
+}
+
 /// Projects g = (0, 0, -1) onto {v : v . n_k >= 0}; n: `count` unit normals.
 /// Among valid sets of the same size, the one with the largest smallest
 /// multiplier is taken (the most robust one at near-ties).
@@ -131,26 +141,22 @@ struct GravityProjection {
     }
     // Size 3: up = lambda_k n_k + lambda_l n_l + lambda_m n_m (Cramer); v = 0.
     best = -tol;
-    const Vec3 up{0.0, 0.0, 1.0};
     for (int k = 0; k < count; ++k) {
         for (int l = k + 1; l < count; ++l) {
             const Vec3 kl = cross(n[k], n[l]);
             for (int m = l + 1; m < count; ++m) {
                 const double det = dot(kl, n[m]);
                 if (std::abs(det) <= tol) continue;
-                const double lk = dot(up, cross(n[l], n[m])) / det;
-                const double ll = dot(up, cross(n[m], n[k])) / det;
-                const double lm = dot(up, kl) / det;
-                const double low = std::min({lk, ll, lm});
+                double lambda[3];
+                multipliers_of_three(n[k], n[l], n[m], kl, det, lambda);
+                const double low = std::min({lambda[0], lambda[1], lambda[2]});
                 if (low < best) continue;
                 best = low;
                 out.size = 3;
                 out.active[0] = k;
                 out.active[1] = l;
                 out.active[2] = m;
-                out.lambda[0] = lk;
-                out.lambda[1] = ll;
-                out.lambda[2] = lm;
+                for (int j = 0; j < 3; ++j) out.lambda[j] = lambda[j];
                 out.v = {0.0, 0.0, 0.0};
                 out.balanced = true;
                 out.det = det;

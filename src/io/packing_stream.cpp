@@ -70,8 +70,6 @@ struct PackingStream::Impl {
     bool evicted_any = false;
     Evictable published;  // under mutex
 
-    // Forgets the longest run of particles from the first kept on that no
-    // later particle can reach, with the floor below everything else.
     // Hands the streamed figures every particle the finder holds that they
     // have not seen, in id order: all of them at the first eviction, a block
     // at a time after it (a particle stays in the finder until it is evicted,
@@ -85,6 +83,8 @@ struct PackingStream::Impl {
         }
     }
 
+    // Forgets the longest run of particles from the first kept on that no
+    // later particle can reach, with the floor below everything else.
     void evict() {
         const std::size_t base = finder->kept_from(), n = finder->size();
         const int up = dimension - 1;

@@ -12,11 +12,10 @@ namespace reach_floor {
 
 double voxels_along(double extent, double voxel) { return std::max(1.0, std::ceil(extent / voxel)); }
 
+// Only after ReachableFloor::fits: each axis holds at most kMaxLayerVoxels.
 int checked_voxels_along(double extent, double voxel) {
     if (!(extent > 0.0) || !std::isfinite(extent)) throw std::invalid_argument("ReachableFloor: bad box extent");
-    const double n = voxels_along(extent, voxel);
-    if (!(n <= ReachableFloor::kMaxLayerVoxels)) throw std::invalid_argument("ReachableFloor: too many voxels a layer");
-    return static_cast<int>(n);
+    return static_cast<int>(voxels_along(extent, voxel));
 }
 
 // floor and ceil as integers without a libm call (the marking's inner loop).
