@@ -97,7 +97,7 @@ PyPacking generate(const GenerateOptions& args) {
         const auto t1 = std::chrono::steady_clock::now();
         out.graph = ContactGraph::build(deposition->packing(), eps, options.neck);
         const double contacts_s = seconds_since(t1);
-        const bool dense = packing_files(args, out.graph).dense;
+        const bool dense = packing_files(args, out.graph.nodes()).dense;
         nlohmann::json s = nlohmann::json::parse(packing_summary(
             deposition->packing(), out.graph, packing_run(*deposition, args.radii, eps, zone), dense));
         s["timings"] = {{"deposition_s", deposition_s}, {"contacts_s", contacts_s}};

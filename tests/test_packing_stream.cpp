@@ -145,8 +145,15 @@ void both_folders(const Case& c, std::uint64_t seed, const std::vector<std::stri
     Deposition d(o);
     d.compute();
     EXPECT_EQ(d.packing().size(), 0u) << c.name;
-    const ContactGraph g = stream.finish();
+    stream.finish();
     const Packing p = stream.take_particles(d.packing().box);
+    const std::vector<std::uint32_t> f(stream.coordination().begin(), stream.coordination().end());
+    const WallCounts walls = stream.wall_counts();
+    const std::size_t contacts = stream.contact_count();
+    const ContactGraph g = stream.graph();  // after take_particles: the finder keeps the count
+    EXPECT_EQ(f, g.coordination()) << c.name;
+    EXPECT_EQ(walls, g.wall_contacts()) << c.name;
+    EXPECT_EQ(contacts, g.edges().size()) << c.name;
     EXPECT_EQ(g.edges(), ContactGraph::build(p, c.eps, c.neck).edges()) << c.name;
     PackingFiles files;
     files.formats = formats;

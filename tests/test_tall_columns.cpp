@@ -124,6 +124,19 @@ TEST(TallColumns, ThresholdOfTheRaisedTolerance) {
     EXPECT_EQ(tolerance_for_height(1e-10, kOpen), 1e-10);
 }
 
+TEST(TallColumns, RoundingMarginIsEightSpacingsAsNextafterGivesThem) {
+    // rounding_margin steps the bits instead of calling std::nextafter: the
+    // same double for every sign and magnitude, subnormal, zero and largest.
+    SplitMix64 rng(7);
+    std::vector<double> xs = {0.0, -0.0, 1.0, -1.0, 0x1.0p-1074, 0x1.0p-1022, 0x1.fffffffffffffp-1023,
+                              std::numeric_limits<double>::max(), 65536.0, 3.0 * 1048576.0, 1e300};
+    for (int k = 0; k < 100000; ++k) xs.push_back(std::ldexp(static_cast<double>(rng.next() >> 11), int(k % 200) - 150));
+    for (const double x : xs) {
+        const double a = std::abs(x);
+        EXPECT_EQ(pourpack::detail::rounding_margin(x), 8.0 * (std::nextafter(a, kOpen) - a)) << x;
+    }
+}
+
 TEST(TallColumns, DiscsPourOntoAHighRaftAsOntoTheFloor) { expect_as_on_the_floor(pour_discs); }
 
 TEST(TallColumns, SpheresPourOntoAHighRaftAsOntoTheFloor) { expect_as_on_the_floor(pour_spheres); }

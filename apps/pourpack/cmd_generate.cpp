@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <numbers>
@@ -84,16 +85,26 @@ int run_generate(const GenerateArgs& args) {
     deposition.compute();
     progress.done();
     const double deposition_s = seconds_since(t0);
-    const ContactGraph graph = stream.finish();
+    stream.finish();
     // Streamed: the particles and the graph are in the files only (the
     // summary's figures were kept as they went); else both are at hand.
     const Packing packing = stream.evicted() ? deposition.packing() : stream.take_particles(deposition.packing().box);
     const PackingRun run = packing_run(deposition, args.radii, eps, zone_width);
-    const PackingFigures figures = stream.evicted() ? stream.figures() : packing_figures(packing, graph, zone_width);
+    const PackingFigures figures =
+        stream.evicted() ? stream.figures()
+                         : packing_figures(packing, stream.coordination(), stream.contact_count(), stream.wall_counts(),
+                                           zone_width);
 
-    PackingFiles files = packing_files(args, graph);
+    PackingFiles files = packing_files(args, figures.n + static_cast<std::size_t>(wall_count(options.box.dimension)));
     if (stream.evicted()) files.dense = false;  // more particles than dense_by_default allows (kMinWindow)
     files.streamed = &stream;
+    // The graph is built only for the files that need it: connectivity.txt
+    // and the exchange formats (the stream wrote csv and npy itself).
+    const bool graph_needed =
+        !stream.evicted() && (files.dense || std::any_of(files.formats.begin(), files.formats.end(), [&](const std::string& f) {
+                                   return stream.names(f).empty();
+                               }));
+    const ContactGraph graph = graph_needed ? stream.graph() : ContactGraph{};
     if (!options.trace.empty()) {
         files.traces = &deposition.traces();
         for (const std::uint64_t i : options.trace)

@@ -6,6 +6,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "pourpack/contacts.hpp"
@@ -83,6 +84,6 @@ struct CoordinationStats {
 
 /// Statistics of f_i (disc-disc contacts) over the discs with mask[i] != 0,
 /// or over all discs when mask is empty.
-CoordinationStats coordination_stats(const std::vector<std::uint32_t>& f, const std::vector<std::uint8_t>& mask);
+CoordinationStats coordination_stats(std::span<const std::uint32_t> f, const std::vector<std::uint8_t>& mask);
 
 }  // namespace pourpack

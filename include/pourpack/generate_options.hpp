@@ -66,9 +66,9 @@ std::size_t stream_window(const GenerateOptions& options);
 double boundary_zone(const GenerateOptions& options);
 
 /// The files of a packing folder these options ask for: the formats of
-/// `format`, and connectivity.txt by dense / no_dense, else while small
-/// (dense_by_default).
-PackingFiles packing_files(const GenerateOptions& options, const ContactGraph& graph);
+/// `format`, and connectivity.txt by dense / no_dense, else while the
+/// matrix's nodes (particles and walls) are few (dense_by_default).
+PackingFiles packing_files(const GenerateOptions& options, std::size_t nodes);
 
 /// The options of an ensemble of `runs` packings (>= 1) on `threads` threads
 /// (1..1024), each made with `options`; InputError naming --runs / --threads.

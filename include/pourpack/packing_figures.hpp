@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "pourpack/container.hpp"
@@ -29,6 +30,11 @@ struct PackingFigures {
 
 /// The figures of a whole packing, its graph, and the interior zone (in Rmax).
 PackingFigures packing_figures(const Packing& packing, const ContactGraph& graph, double zone);
+/// The same from what a contact finder keeps instead of a graph: each
+/// particle's coordination (particle-particle contacts, in id order), the
+/// number of edges (walls' included) and the wall counts.
+PackingFigures packing_figures(const Packing& packing, std::span<const std::uint32_t> coordination,
+                               std::size_t contacts, const WallCounts& walls, double zone);
 
 /// The same figures from particles handed over one by one: each arrives (in
 /// id order) as it is placed and, once deep enough, is finalised (in id

@@ -6,8 +6,8 @@
 // it and with the walls (contacts/contact_finder.hpp: final once a particle
 // is placed) and formats and writes both, so the two cores work at once and
 // no contact pass follows the deposition. finish() appends the walls'
-// contacts, writes the headers' counts, known only then, renames the files
-// into place and returns the graph: ContactGraph::build's, bit for bit. The
+// contacts, writes the headers' counts, known only then, and renames the
+// files into place; graph() is then ContactGraph::build's, bit for bit. The
 // bytes are those of write_packing_folder() (packing_writer.hpp) for the
 // same packing: one formatting (io/packing_rows.hpp) serves both.
 //
@@ -73,10 +73,19 @@ public:
     /// bounded); rethrows the writer's error, if it had one.
     void add(const PlacedBlock& block);
 
-    /// Ends the files (the walls' edges, the headers, the renames) and
-    /// returns the contacts of all the particles added; when particles were
-    /// evicted (evicted()), an empty graph: figures() has the summary's.
-    ContactGraph finish();
+    /// Ends the files (the walls' edges, the headers, the renames).
+    void finish();
+    /// After finish() without eviction, once: the contacts of all the
+    /// particles added (built on demand: a caller that needs only the figures takes
+    /// coordination(), contact_count() and wall_counts() instead).
+    ContactGraph graph();
+    /// After finish() without eviction: each particle's coordination
+    /// (particle-particle contacts), in id order.
+    std::span<const std::uint32_t> coordination() const;
+    /// After finish(): the contacts, walls' included (the graph's edges).
+    std::size_t contact_count() const noexcept;
+    /// After finish(): the contacts with each wall.
+    WallCounts wall_counts() const noexcept;
     /// Streaming: the particles the deposition may forget now (thread-safe;
     /// DepositionOptions::evictable).
     Evictable evictable() const;

@@ -63,7 +63,9 @@ std::vector<std::string> packing_formats();
 std::vector<std::string> format_list(std::string_view format_option);
 
 /// Whether connectivity.txt (n + walls squared numbers) is written when
-/// neither --dense nor --no-dense is given: while n + walls <= 10000.
+/// neither --dense nor --no-dense is given: while the nodes, n + walls, are
+/// at most 10000.
+bool dense_by_default(std::size_t nodes);
 bool dense_by_default(const ContactGraph& graph);
 
 struct PackingFiles {

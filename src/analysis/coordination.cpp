@@ -116,7 +116,7 @@ std::vector<std::uint8_t> interior_mask(const Packing& p, double zone) {
     return mask;
 }
 
-CoordinationStats coordination_stats(const std::vector<std::uint32_t>& f, const std::vector<std::uint8_t>& mask) {
+CoordinationStats coordination_stats(std::span<const std::uint32_t> f, const std::vector<std::uint8_t>& mask) {
     CoordinationStats s;
     double sum = 0.0;
     s.min = std::numeric_limits<std::uint32_t>::max();

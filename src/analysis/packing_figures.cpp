@@ -71,14 +71,21 @@ constexpr double kMaxLayouts = 4.0, kMaxColumns = 4194304.0;
 
 PackingFigures packing_figures(const Packing& packing, const ContactGraph& graph, double zone) {
     const std::vector<std::uint32_t> f = graph.coordination();
+    return packing_figures(packing, f, graph.edges().size(), graph.wall_contacts(), zone);
+}
+
+PackingFigures packing_figures(const Packing& packing, std::span<const std::uint32_t> coordination,
+                               std::size_t contacts, const WallCounts& walls, double zone) {
+    if (coordination.size() != packing.size())
+        throw std::invalid_argument("packing_figures: one coordination per particle");
     PackingFigures out;
     out.n = packing.size();
     out.top = packing.top();
     out.packing_fraction = packing.packing_fraction();
-    out.contacts = graph.edges().size();
-    out.walls = graph.wall_contacts();
-    out.all = coordination_stats(f, {});
-    out.interior = coordination_stats(f, interior_mask(packing, zone));
+    out.contacts = contacts;
+    out.walls = walls;
+    out.all = coordination_stats(coordination, {});
+    out.interior = coordination_stats(coordination, interior_mask(packing, zone));
     return out;
 }
 

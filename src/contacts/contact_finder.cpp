@@ -129,7 +129,7 @@ void ContactFinder::drop_edges() noexcept {
 }
 
 std::vector<Edge> ContactFinder::wall_edges() const {
-    const std::size_t n = x_.size();
+    const std::size_t n = size();
     std::vector<Edge> out;
     for (const Wall w : box_.walls()) {
         const auto node = static_cast<std::uint32_t>(n + static_cast<std::size_t>(box_.offset(w)));
@@ -153,7 +153,7 @@ void ContactFinder::evict_before(std::size_t k, double floor) {
 
 ContactGraph ContactFinder::finish() {
     if (dropped_edges_ || kept_from()) throw std::logic_error("ContactFinder::finish after streaming");
-    const std::size_t n = x_.size();
+    const std::size_t n = size();
     std::vector<Edge> all = std::move(edges_);
     const std::vector<Edge> walls = wall_edges();
     all.insert(all.end(), walls.begin(), walls.end());

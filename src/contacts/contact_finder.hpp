@@ -40,7 +40,9 @@ public:
     /// particle before them and with the walls.
     void add(std::size_t count, const double* x, const double* y, const double* z, const double* r);
 
-    std::size_t size() const noexcept { return x_.size(); }
+    /// Particles added (their coordinations stay when take_particles() has
+    /// moved their centres out).
+    std::size_t size() const noexcept { return degree_.size(); }
     /// The particle-particle edges found since the last drop_edges(), sorted
     /// by (row, col).
     const std::vector<Edge>& edges() const noexcept { return edges_; }

@@ -10,7 +10,9 @@
 #pragma once
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace pourpack::detail {
@@ -18,9 +20,12 @@ namespace pourpack::detail {
 /// Eight spacings of doubles at |x|: a bound on the rounding of a position
 /// computed there (a centre from a support's centre plus a contact vector,
 /// then a distance from two such centres: a few ulps).
+/// (The next double above a >= 0 is the one whose bits are one more: what
+/// std::nextafter(a, inf) gives, without its library call on every insert.)
 inline double rounding_margin(double x) noexcept {
     const double a = std::abs(x);
-    return 8.0 * (std::nextafter(a, std::numeric_limits<double>::infinity()) - a);
+    const double next = std::bit_cast<double>(std::bit_cast<std::uint64_t>(a) + 1);
+    return 8.0 * (next - a);
 }
 
 /// The tolerance `tol` raised, if need be, for coordinates up to `top`

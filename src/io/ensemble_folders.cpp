@@ -19,7 +19,7 @@ void keep_run_folders(EnsembleOptions& options, const GenerateOptions& generate,
     options.on_run = [=](std::size_t run, std::uint64_t, const Deposition& d, const ContactGraph& g,
                          const AnalysisResult&) {
         OutputFolder run_folder((std::filesystem::path(folder) / run_folder_name(run)).string());
-        const PackingFiles files = packing_files(generate, g);
+        const PackingFiles files = packing_files(generate, g.nodes());
         const PackingRun record = packing_run(d, generate.radii, eps, zone);
         write_packing_folder(run_folder, d.packing(), g, packing_summary(d.packing(), g, record, files.dense), files);
         run_folder.keep();

@@ -53,6 +53,11 @@ struct PackingStream::Impl {
     bool closing = false;
     std::exception_ptr error;
     double busy_s = 0.0, contacts_s = 0.0, finish_s = 0.0;  // contacts_s: part of busy_s
+    // At finish(): the particles, the edges and the wall counts (the graph
+    // and take_particles() move the finder's own out).
+    bool finished = false, graph_taken = false;
+    std::size_t count = 0, contact_count = 0;
+    WallCounts walls{};
     std::thread writer;
 
     // Streaming (evict()): the writer's state, and what it publishes.
@@ -276,7 +281,7 @@ void PackingStream::add(const PlacedBlock& block) {
     s.changed.notify_all();
 }
 
-ContactGraph PackingStream::finish() {
+void PackingStream::finish() {
     Impl& s = *impl_;
     s.stop(true);
     if (s.error) std::rethrow_exception(s.error);
@@ -286,6 +291,7 @@ ContactGraph PackingStream::finish() {
     const std::size_t n = finder.size();
     const std::size_t nodes = n + static_cast<std::size_t>(wall_count(s.dimension));
     const std::size_t edges = finder.edge_count() + walls.size();
+    s.count = n, s.contact_count = edges, s.walls = finder.wall_counts();
     using StreamFile = Impl::StreamFile;
     for (StreamFile& f : s.files) {
         io::detail::AtomicFile& out = *f.file;
@@ -304,17 +310,32 @@ ContactGraph PackingStream::finish() {
                 break;
         }
     }
-    ContactGraph graph;
     if (s.evicted_any) {
         const std::size_t k = finder.kept_from();
         s.figures = s.streamed->finish(n - k, finder.x() + k, finder.y() + k, s.dimension == 3 ? finder.z() + k : nullptr,
                                        finder.r() + k, finder.degree() + k, edges, finder.wall_counts());
-    } else
-        graph = finder.finish();
+    }
     for (StreamFile& f : s.files) f.file->commit();
+    s.finished = true;
     s.finish_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return graph;
 }
+
+ContactGraph PackingStream::graph() {
+    if (!impl_->finished || impl_->evicted_any || impl_->graph_taken)
+        throw std::logic_error("PackingStream::graph before finish(), after eviction or twice");
+    impl_->graph_taken = true;
+    return impl_->finder->finish();
+}
+
+std::span<const std::uint32_t> PackingStream::coordination() const {
+    if (!impl_->finished || impl_->evicted_any)
+        throw std::logic_error("PackingStream::coordination before finish() or after eviction");
+    return {impl_->finder->degree(), impl_->count};
+}
+
+std::size_t PackingStream::contact_count() const noexcept { return impl_->contact_count; }
+
+WallCounts PackingStream::wall_counts() const noexcept { return impl_->walls; }
 
 Evictable PackingStream::evictable() const {
     std::lock_guard lock(impl_->mutex);

@@ -235,7 +235,9 @@ std::vector<std::string> format_list(std::string_view format_option) {
     return out;
 }
 
-bool dense_by_default(const ContactGraph& graph) { return graph.nodes() <= kDenseLimit; }
+bool dense_by_default(std::size_t nodes) { return nodes <= kDenseLimit; }
+
+bool dense_by_default(const ContactGraph& graph) { return dense_by_default(graph.nodes()); }
 
 std::string write_packing_folder(OutputFolder& folder, const Packing& packing, const ContactGraph& graph,
                                  std::string_view summary, const PackingFiles& files) {

@@ -112,10 +112,10 @@ double boundary_zone(const GenerateOptions& a) {
     return z;
 }
 
-PackingFiles packing_files(const GenerateOptions& a, const ContactGraph& graph) {
+PackingFiles packing_files(const GenerateOptions& a, std::size_t nodes) {
     PackingFiles files;
     files.formats = format_list(a.format);
-    files.dense = a.dense || (!a.no_dense && dense_by_default(graph));
+    files.dense = a.dense || (!a.no_dense && dense_by_default(nodes));
     return files;
 }
 
