@@ -346,6 +346,7 @@ PYBIND11_MODULE(_pourpack, m) {
         .def_readwrite("method", &GenerateOptions::method)
         .def_readwrite("dy", &GenerateOptions::dy)
         .def_readwrite("neck", &GenerateOptions::neck)
+        .def_readwrite("rolling_angle", &GenerateOptions::rolling_angle)
         .def_readwrite("trace", &GenerateOptions::trace)
         .def_readwrite("zone_text", &GenerateOptions::zone_text)
         .def_readwrite("format", &GenerateOptions::format)

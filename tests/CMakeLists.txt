@@ -10,6 +10,7 @@ set(POURPACK_TEST_FILES
   test_stepped_engine
   test_exact_engine
   test_tall_columns
+  test_rolling_friction
   test_sphere_engine
   test_sphere_stepped
   test_contacts

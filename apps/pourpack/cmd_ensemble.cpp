@@ -29,7 +29,7 @@ void add_ensemble_options(CLI::App& cmd, EnsembleArgs& a) {
 }
 
 nlohmann::json ensemble_parameters(const GenerateOptions& g, const EnsembleOptions& options) {
-    return {{"width", options.base.box.width},
+    nlohmann::json j = {{"width", options.base.box.width},
             {"height", options.base.box.has_lid() ? nlohmann::json(options.base.box.height) : nlohmann::json()},
             {"distribution", nlohmann::json::parse(distribution_json(g.radii))},
             {"distribution_description", options.base.radii.describe()},
@@ -41,6 +41,8 @@ nlohmann::json ensemble_parameters(const GenerateOptions& g, const EnsembleOptio
             {"eps", options.eps},
             {"neck", options.base.neck},
             {"zone", options.analysis.zone}};
+    if (options.base.rolling_angle > 0.0) j["rolling_angle"] = options.base.rolling_angle;  // only when set, as in summary.json
+    return j;
 }
 
 void write_ensemble_files(OutputFolder& folder, const GenerateOptions& g, const Ensemble& e) {

@@ -40,6 +40,7 @@ std::string tapped_summary(const Packing& packing, const ContactGraph& graph, co
     run.options.max_failures = par.value("max_failures", std::uint64_t{1});
     run.options.count = par.value("count", std::uint64_t{0});
     run.options.neck = o.neck;
+    run.options.rolling_angle = o.rolling_angle;
     run.eps = o.eps;
     run.zone = o.zone;
     nlohmann::json s = nlohmann::json::parse(packing_summary(packing, graph, run, dense));
@@ -128,6 +129,7 @@ int run_tap(const TapArgs& a) {
     const nlohmann::json source = nlohmann::json::parse(loaded.summary.json);
     o.eps = loaded.eps;
     o.neck = loaded.neck;
+    o.rolling_angle = loaded.summary.rolling_angle;  // a tap re-pours by the packing's own rule
     AnalyzeOptions zone;
     zone.zone = a.zone;
     o.zone = make_analysis_options(zone, loaded.summary.zone).zone;

@@ -59,6 +59,12 @@ struct DepositionOptions {
     /// Set overlap: discs touch at rho_i + rho_j, rho = sqrt(r^2 - neck^2)
     /// (contacts.hpp); 0 <= neck < Rmin. Exact method only.
     double neck = 0.0;
+    /// Rolling friction (docs/algorithm.md, "Rolling friction"), in
+    /// degrees, 0 <= angle < 90: a particle also rests where up lies within
+    /// this angle of the cone of its contact normals, so a roll stops where
+    /// its path is no steeper. 0: frictionless, today's rule exactly.
+    /// Discs and the exact method only, so far.
+    double rolling_angle = 0.0;
     /// Called now and then with (placed, attempts); may be empty.
     std::function<void(std::uint64_t, std::uint64_t)> progress;
     /// Discs (0-based placement indices) whose paths to record, see

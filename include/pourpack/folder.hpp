@@ -29,6 +29,7 @@ struct FolderSummary {
     Container box;
     double eps = 0.0;   ///< the contact gap of contacts.mtx
     double neck = 0.0;  ///< the set overlap (0: hard particles)
+    double rolling_angle = 0.0;  ///< the pour's rolling friction, degrees (0: none)
     double zone = 4.0;  ///< the boundary zone of the interior statistics, in Rmax
     double rmin = 0.0, rmax = 0.0;  ///< the size distribution's range (0: not given)
     bool has_n = false;             ///< the summary gives the particle count n

@@ -34,6 +34,7 @@ struct GenerateOptions {
     std::string target_fraction;   ///< --method rsa: stop at this packing fraction; empty: none
     std::string dy;     ///< empty: 0.01 * Rmin
     std::string neck;   ///< empty: hard discs
+    std::string rolling_angle;  ///< degrees; empty: 0 (no rolling friction)
     std::string trace;  ///< disc ids (1-based, comma-separated) whose paths go to trace.csv
     std::string zone_text = "4";
     std::string format = "csv";  ///< csv, npy or both (packing_writer.hpp)

@@ -43,6 +43,7 @@ struct TapOptions {
     std::uint64_t seed = 1;  ///< the taps' random streams (tap t, particle i: derive_seed(derive_seed(seed, t), i))
     double eps = 0.0;        ///< contact gap of the per-tap statistics
     double neck = 0.0;       ///< set overlap of the packing (0: hard particles)
+    double rolling_angle = 0.0;  ///< rolling friction of the re-pours, degrees (the packing's own)
     double zone = 4.0;       ///< boundary zone of the per-tap interior statistics, in Rmax
     /// Called after every tap with its number (1-based), the packing and its
     /// contact graph (gap eps, the neck), the one the tap's statistics used

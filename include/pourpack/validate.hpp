@@ -14,6 +14,8 @@
 //            in 2D two normals whose cone holds the upward direction, in 3D
 //            the upward direction strictly inside the cone of the normals
 //            (detail::is_supported_3d with the sphere engine's tolerance);
+//            with rolling friction (rolling_angle), also up within that
+//            angle of the cone;
 //   matrix   exactly the pairs within rho_i + rho_j + eps and the walls
 //            within eps (no side walls when periodic), of a graph of the
 //            packing's dimension;
@@ -70,6 +72,11 @@ struct ValidationOptions {
     /// sequential addition (`generate --method rsa`, summary.json
     /// "method": "rsa"): "stable" is then not applicable (rsa).
     bool gravity = true;
+    /// Rolling friction of the pour, degrees (summary.json
+    /// "parameters.rolling_angle"; 0: none): "stable" then also accepts a
+    /// particle whose upward direction lies within this angle of the cone of
+    /// its support normals (geometry/support.hpp, within_rolling_angle).
+    double rolling_angle = 0.0;
 };
 
 struct ValidationReport {
@@ -102,6 +109,7 @@ struct SummaryChecks {
     bool draws_known = false;
     std::uint64_t seed = 0, attempts = 0;
     bool gravity = true;
+    double rolling_angle = 0.0;
     /// Sets these in `options` (options.radii then points into this object).
     void apply(ValidationOptions& options) const;
 };

@@ -35,6 +35,15 @@ SummaryChecks summary_checks(std::string_view summary_json) {
         c.radii.reset();
         c.radii_not_checked = e.what();
     }
+    // The rule "stable" checks: a bad angle is an error, not a check skipped.
+    const nlohmann::json doc = nlohmann::json::parse(summary_json, nullptr, false);
+    if (doc.is_object() && doc.contains("parameters") && doc["parameters"].is_object() &&
+        doc["parameters"].contains("rolling_angle")) {
+        const nlohmann::json& a = doc["parameters"]["rolling_angle"];
+        if (!a.is_number() || !(a.get<double>() >= 0.0 && a.get<double>() < 90.0))
+            throw InputError("summary.json: rolling_angle must be a number >= 0 and below 90, got " + a.dump());
+        c.rolling_angle = a.get<double>();
+    }
     return c;
 }
 
@@ -44,6 +53,7 @@ void SummaryChecks::apply(ValidationOptions& options) const {
     options.seed = seed;
     options.attempts = attempts;
     options.gravity = gravity;
+    options.rolling_angle = rolling_angle;
 }
 
 }  // namespace pourpack

@@ -327,7 +327,7 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
                     normals.push_back(inward_normal(wall_at(static_cast<int>(o - n), D), D));
                 }
             }
-            if (held_up(normals, D)) continue;
+            if (held_up(normals, D, options.rolling_angle)) continue;
             stable.fail([&] {
                 std::sort(others.begin() + static_cast<std::ptrdiff_t>(first),
                           others.begin() + static_cast<std::ptrdiff_t>(k));

@@ -369,7 +369,7 @@ private:
         for (const Hit& h : overlaps)
             overlap_.fail([&] { return desc(p) + " overlaps " + desc(*find(h.j)) + " by " + num(h.depth); });
 
-        if (o_.gravity && !on_floor && !held_up(normals, D))
+        if (o_.gravity && !on_floor && !held_up(normals, D, o_.rolling_angle))
             stable_.fail([&] {
                 std::sort(others.begin(), others.end());
                 return unstable_text(D, desc(p), others.data(), others.size(), n_);

@@ -212,6 +212,8 @@ std::string generate_key_json(const GenerateOptions& a) {
     j["target_fraction"] = a.target_fraction;
     j["dy"] = a.dy;
     j["neck"] = a.neck;
+    // Only when given, so shard folders of runs without it keep their key.
+    if (!a.rolling_angle.empty()) j["rolling_angle"] = a.rolling_angle;
     j["zone"] = a.zone_text;
     return j.dump();
 }
@@ -245,6 +247,7 @@ GenerateOptions generate_options_from_key(std::string_view text, const std::stri
     a.target_fraction = f.string("target_fraction");
     a.dy = f.string("dy");
     a.neck = f.string("neck");
+    if (j.contains("rolling_angle")) a.rolling_angle = f.string("rolling_angle");
     a.zone_text = f.string("zone");
     f.done();
     return a;

@@ -16,7 +16,7 @@ const std::vector<std::string>& sweep_parameter_names() {
     static const std::vector<std::string> names{"dim",    "width",           "depth",  "height",    "radius",
                                                 "mixture", "by",             "normal", "lognormal", "sieve",
                                                 "eps",    "max-failures",    "count",  "method",    "target-fraction",
-                                                "dy",     "neck",            "zone"};
+                                                "dy",     "neck",            "rolling-angle", "zone"};
     return names;
 }
 
@@ -48,6 +48,7 @@ void set_option(GenerateOptions& g, const std::string& name, const std::string& 
     else if (name == "target-fraction") g.target_fraction = value;
     else if (name == "dy") g.dy = value;
     else if (name == "neck") g.neck = value;
+    else if (name == "rolling-angle") g.rolling_angle = value;
     else if (name == "zone") g.zone_text = value;
     else throw InputError("--param: unknown parameter '" + name + "'");
 }

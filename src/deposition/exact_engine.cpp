@@ -30,6 +30,7 @@ ExactEngine::ExactEngine(const Container& box, double rmax, const DepositionOpti
       rmax_(rmax),
       tol_(1e-10 * rmax),
       neck_(options.neck),
+      cos_rolling_(options.rolling_angle > 0.0 ? std::cos(options.rolling_angle * std::numbers::pi / 180.0) : 2.0),
       grid_(box.width, 2.0 * rmax, options.count ? 4.0 * static_cast<double>(options.count) + 64.0 : 1e15) {}
 
 void ExactEngine::reserve(std::size_t n) {
@@ -237,7 +238,9 @@ ExactEngine::ContactSet ExactEngine::contacts_at(Vec2 p, double r, double rho, c
 }
 
 bool ExactEngine::supported(const ContactSet& cs) const {
-    return cs.floor || is_supported(cs.normals, static_cast<std::size_t>(cs.count));
+    const auto count = static_cast<std::size_t>(cs.count);
+    return cs.floor || is_supported(cs.normals, count) ||
+           (cos_rolling_ <= 1.0 && within_rolling_angle(cs.normals, count, cos_rolling_));
 }
 
 // The way an unsupported disc moves on: roll around the disc it just met if

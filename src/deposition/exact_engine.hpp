@@ -150,6 +150,8 @@ private:
     double rmax_;
     double tol_;  // absolute geometric tolerance: 1e-10 * Rmax, raised in tall columns (coordinate_rounding.hpp)
     double neck_;
+    // Rolling friction: cos of the rolling angle; above 1 (none) no normal reaches it.
+    double cos_rolling_;
     GrowingGrid grid_;
     // The engine's own copy of the placed discs, one record each so that a
     // candidate's x, y, r come in one memory access (the packing keeps the

@@ -262,4 +262,33 @@ inline bool is_supported_3d(const Vec3* normals, int count, double tol = 1e-10) 
     return free_directions(normals, count, tol).empty();
 }
 
+/// Rolling friction (support.hpp's within_rolling_angle, in 3D): whether up
+/// lies within theta of the cone of these unit normals (cos_theta = cos
+/// theta, tol: slack on the cosines). Up outside the cone: its nearest
+/// direction of the cone lies on the boundary, in the sector spanned by some
+/// two normals (or on one normal), and every such sector lies in the cone, so
+/// the angle is the least over the normals and their pairs. The angle to the
+/// sector of a and b, when up's projection p onto their plane falls inside
+/// it, is that to p: cos = |p| = sqrt(1 - (up . m)^2), m the plane's unit
+/// normal; otherwise that to the nearer of a and b. Inside the cone (held
+/// by is_supported_3d) the angle is 0; this is the test beyond it.
+inline bool within_rolling_angle_3d(const Vec3* normals, int count, double cos_theta, double tol = 0.0) noexcept {
+    for (int i = 0; i < count; ++i)
+        if (normals[i].z >= cos_theta - tol) return true;
+    for (int i = 0; i < count; ++i)
+        for (int j = i + 1; j < count; ++j) {
+            const Vec3 a = normals[i], b = normals[j];
+            const Vec3 c = cross(a, b);
+            const double len = norm(c);
+            if (!(len > 1e-12)) continue;  // (anti)parallel: their edges were tested above
+            const Vec3 m = (1.0 / len) * c;
+            // up's projection p = up - m.z m, in the plane of a and b.
+            const Vec3 p{-m.z * m.x, -m.z * m.y, 1.0 - m.z * m.z};
+            // p = alpha a + beta b: alpha = (p x b) . m / len, beta = (a x p) . m / len.
+            if (dot(cross(p, b), m) < 0.0 || dot(cross(a, p), m) < 0.0) continue;  // nearest on an edge
+            if (1.0 - m.z * m.z >= cos_theta * cos_theta - tol) return true;
+        }
+    return false;
+}
+
 }  // namespace pourpack::detail

@@ -5,6 +5,7 @@
 // or when it touches the floor.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 
 namespace pourpack::detail {
@@ -43,6 +44,19 @@ inline bool is_supported(const Normal* normals, std::size_t count, double tol = 
         for (std::size_t j = i + 1; j < count; ++j)
             if (up_in_cone(normals[i], normals[j], tol)) return true;
     }
+    return false;
+}
+
+/// Rolling friction (issue 16; Bratberg, Radjai and Hansen, Phys. Rev. E 66,
+/// 031303, 2002), with rolling angle theta > 0: a disc also rests where up
+/// lies within theta of the cone of its contact normals (every other case
+/// moves it along a path steeper than theta). Outside the cone the nearest
+/// direction of a 2D cone is one of its edges, which are normals, so this is
+/// "some normal within theta of up": n.y >= cos(theta) |n| - tol.
+inline bool within_rolling_angle(const Normal* normals, std::size_t count, double cos_theta,
+                                 double tol = 0.0) noexcept {
+    for (std::size_t i = 0; i < count; ++i)
+        if (normals[i].y >= cos_theta * std::hypot(normals[i].x, normals[i].y) - tol) return true;
     return false;
 }
 

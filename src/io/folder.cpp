@@ -88,6 +88,9 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
     if (s.eps < 0.0) throw InputError(name + ": eps must be >= 0, got " + text_17g(s.eps));
     s.neck = optional_number(par, "neck", 0.0, name);
     if (s.neck < 0.0) throw InputError(name + ": neck must be >= 0, got " + text_17g(s.neck));
+    s.rolling_angle = optional_number(par, "rolling_angle", 0.0, name);
+    if (!(s.rolling_angle >= 0.0 && s.rolling_angle < 90.0))
+        throw InputError(name + ": rolling_angle must be >= 0 and below 90, got " + text_17g(s.rolling_angle));
     s.zone = optional_number(par, "zone", 4.0, name);
     if (s.zone < 0.0 || s.zone > 1e6) throw InputError(name + ": zone must be in [0, 1e6], got " + text_17g(s.zone));
     // Radii and the particle count, when the summary gives them: the loader

@@ -154,6 +154,8 @@ std::string packing_summary(const PackingFigures& figures, const PackingRun& run
     };
     if (options.box.dimension == 3) s["parameters"]["depth"] = options.box.depth;
     if (options.box.periodic) s["parameters"]["periodic"] = true;
+    // Only when set: summaries without rolling friction stay as they were.
+    if (options.rolling_angle > 0.0) s["parameters"]["rolling_angle"] = options.rolling_angle;
     s["n"] = figures.n;
     s["attempts"] = run.stats.attempts;
     s["discards"] = run.stats.discards;

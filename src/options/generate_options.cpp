@@ -79,6 +79,11 @@ DepositionOptions make_deposition_options(const GenerateOptions& a, bool for_gen
         if (o.dy <= 0.0) throw InputError("--dy must be > 0, got " + a.dy);
     }
     if (!a.neck.empty()) o.neck = parse_option_number(a.neck, "--neck");
+    if (!a.rolling_angle.empty()) {
+        o.rolling_angle = parse_option_number(a.rolling_angle, "--rolling-angle");
+        if (!(o.rolling_angle >= 0.0 && o.rolling_angle < 90.0))
+            throw InputError("--rolling-angle must be >= 0 and below 90 (degrees), got " + a.rolling_angle);
+    }
     if (!a.trace.empty())
         for (const std::uint64_t id : parse_disc_ids(a.trace, "--trace")) o.trace.push_back(id - 1);
     format_list(a.format);  // checked here, so nothing is written before

@@ -83,6 +83,7 @@ void tap_once(const Packing& from, Packing& to, double a, const TapOptions& o, s
     DepositionOptions eo;
     eo.box = box;
     eo.neck = o.neck;
+    eo.rolling_angle = o.rolling_angle;
     eo.count = n;
     E engine(box, rmax, eo);
     engine.reserve(n);
@@ -153,6 +154,8 @@ void check_tap_options(const TapOptions& o) {
         if (!std::isfinite(a) || a < 0.0) throw InputError("amplitude must be a number >= 0 (in Rmax), got " + shortest_text(a));
     if (!std::isfinite(o.eps) || o.eps < 0.0) throw InputError("eps must be >= 0, got " + shortest_text(o.eps));
     if (!std::isfinite(o.zone) || o.zone < 0.0) throw InputError("zone must be >= 0, got " + shortest_text(o.zone));
+    if (!(o.rolling_angle >= 0.0 && o.rolling_angle < 90.0))
+        throw InputError("rolling angle must be >= 0 and below 90 degrees, got " + shortest_text(o.rolling_angle));
 }
 
 std::vector<double> amplitude_schedule(const std::string& text, std::uint64_t taps) {
@@ -186,6 +189,9 @@ Tapping::Tapping(TapOptions options) : options_(std::move(options)) { check_tap_
 void Tapping::compute(const Packing& start) {
     if (start.dimension() == 3 && start.z.size() != start.size())
         throw InputError("a sphere packing needs z for every particle");
+    if (start.dimension() == 3 && options_.rolling_angle > 0.0)
+        throw InputError("a rolling angle is for discs (2D) so far, got rolling angle " +
+                         shortest_text(options_.rolling_angle) + " for spheres");
     records_.clear();
     TapRecord first;
     graph_ = measure(start, options_, first);
