@@ -99,10 +99,26 @@ add_library(pourpack
   src/cluster/shards.cpp
   src/cluster/sweep.cpp
   src/cluster/sweep_csv.cpp
+  src/calibration/calibration.cpp
 )
+# The calibrations that ship (data/calibration/*.json, made by
+# scripts/make-calibrations) are built into the library as string literals,
+# so `generate --target-eta` needs no data files at run time.
+file(GLOB POURPACK_CALIBRATIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/calibration/*.json)
+list(SORT POURPACK_CALIBRATIONS)
+set(POURPACK_CALIBRATIONS_INC "")
+foreach(f IN LISTS POURPACK_CALIBRATIONS)
+  file(READ ${f} text)
+  get_filename_component(name ${f} NAME)
+  string(APPEND POURPACK_CALIBRATIONS_INC "{\"${name}\", R\"pourpack_json(${text})pourpack_json\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/generated/shipped_calibrations.inc.new "${POURPACK_CALIBRATIONS_INC}")
+configure_file(${CMAKE_CURRENT_BINARY_DIR}/generated/shipped_calibrations.inc.new
+               ${CMAKE_CURRENT_BINARY_DIR}/generated/shipped_calibrations.inc COPYONLY)
 target_include_directories(pourpack
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(pourpack PUBLIC Threads::Threads PRIVATE nlohmann_json::nlohmann_json)
 target_link_libraries(pourpack PRIVATE PkgConfig::MATIO)
 target_link_libraries(pourpack PRIVATE Boost::headers)  # Boost.Math, header-only
@@ -171,6 +187,7 @@ add_executable(pourpack_cli
   apps/pourpack/cmd_voronoi.cpp
   apps/pourpack/cmd_merge.cpp
   apps/pourpack/cmd_sweep.cpp
+  apps/pourpack/cmd_calibrate.cpp
 )
 set_target_properties(pourpack_cli PROPERTIES OUTPUT_NAME pourpack)
 target_include_directories(pourpack_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/apps/pourpack)

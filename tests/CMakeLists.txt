@@ -11,6 +11,7 @@ set(POURPACK_TEST_FILES
   test_exact_engine
   test_tall_columns
   test_rolling_friction
+  test_calibration
   test_sphere_engine
   test_sphere_stepped
   test_contacts

@@ -1,12 +1,14 @@
 // Rolling friction (--rolling-angle, issue 16): the rule "up within theta of
 // the cone of the contact normals" by hand-computed normals in 2D and 3D, a
-// disc landing on one support at a known angle (rests above theta's, rolls
-// off below it), the dead-centre landing, pours checked by the independent
-// validator with and without the angle, the known trend (Bratberg, Radjai
-// and Hansen 2002: looser packings with fewer contacts as theta grows),
-// continuity at theta = 0, and the command line.
+// disc and a sphere landing on one support at a known angle (rests above
+// theta's, rolls off below it), the dead-centre landing, pours checked by the
+// independent validator with and without the angle (and spheres by a search
+// of the test's own), the known trend (Bratberg, Radjai and Hansen 2002:
+// looser packings with fewer contacts as theta grows), continuity at
+// theta = 0, and the command line.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -16,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "deposition/exact_engine.hpp"
+#include "deposition/sphere_engine.hpp"
 #include "geometry/sphere_support.hpp"
 #include "geometry/support.hpp"
 #include "pourpack/contacts.hpp"
@@ -194,6 +197,126 @@ TEST(RollingFriction, TinyAngleGivesTheFrictionlessPacking) {
     }
 }
 
+namespace {
+
+// A sphere of R = 1 dropped at (x0, 10) onto one sphere of R = 1 on the
+// floor at (10, 10), in a 20 x 20 box, with rolling angle theta.
+detail::SpherePlacement sphere_on_one(double x0, double theta) {
+    DepositionOptions o;
+    o.rolling_angle = theta;
+    detail::SphereEngine engine(Container{20.0, kOpen, 20.0, 3}, 1.0, o);
+    engine.insert(10.0, 10.0, 1.0, 1.0);
+    SplitMix64 coins(5);
+    return engine.drop(1.0, x0, 10.0, coins);
+}
+
+// The angle between up and the sector spanned by unit normals a and b, by a
+// golden-section search over the sector's directions (independent of
+// within_rolling_angle_3d's projection formula).
+double angle_to_sector(const detail::Vec3& a, const detail::Vec3& b) {
+    auto angle = [&](double s) {
+        const detail::Vec3 d = detail::normalized((1.0 - s) * a + s * b);
+        return std::acos(std::clamp(d.z, -1.0, 1.0));
+    };
+    double lo = 0.0, hi = 1.0;
+    const double g = (std::sqrt(5.0) - 1.0) / 2.0;
+    for (int k = 0; k < 200; ++k) {
+        const double m1 = hi - g * (hi - lo), m2 = lo + g * (hi - lo);
+        if (angle(m1) < angle(m2)) hi = m2;
+        else lo = m1;
+    }
+    return std::min({angle(0.0), angle(1.0), angle(0.5 * (lo + hi))});
+}
+
+}  // namespace
+
+TEST(RollingFriction, SphereOnOneSupportRestsBelowTheAngleAndRollsOffAboveIt) {
+    const double x0 = 10.0 + 2.0 * std::sin(15 * kDeg);
+    const detail::SpherePlacement held = sphere_on_one(x0, 20.0);
+    EXPECT_FALSE(held.locked);
+    EXPECT_NEAR(held.x, x0, 1e-12);
+    EXPECT_NEAR(held.y, 10.0, 1e-12);
+    EXPECT_NEAR(held.z, 1.0 + 2.0 * std::cos(15 * kDeg), 1e-12);
+    const detail::SpherePlacement rolled = sphere_on_one(x0, 10.0);
+    EXPECT_NEAR(rolled.z, 1.0, 1e-12);
+    EXPECT_NEAR(rolled.x, 12.0, 1e-9);
+    // Dead centre: frictionless it is a balance rolled off; with friction a rest.
+    const detail::SpherePlacement top = sphere_on_one(10.0, 1.0);
+    EXPECT_EQ(top.z, 3.0);
+    EXPECT_EQ(top.balances, 0u);
+    EXPECT_NEAR(sphere_on_one(10.0, 0.0).z, 1.0, 1e-12);
+}
+
+TEST(RollingFriction, SpheresHeldOnlyByFrictionLieWithinTheAngleOfTheirCone) {
+    // A pour with friction: every sphere off the floor that up's cone test
+    // alone would not hold lies within the angle of its normals' cone, by a
+    // search of its own over each pair's sector (not the library's formula).
+    const double theta = 20.0;
+    DepositionOptions o;
+    o.box = Container{12.0, kOpen, 12.0, 3};
+    o.radii = RadiusDistribution::mono(1.0);
+    o.count = 600;
+    o.seed = 3;
+    o.rolling_angle = theta;
+    const detail::SpherePour p = detail::pour_spheres(o);
+    ASSERT_EQ(p.x.size(), 600u);
+    EXPECT_EQ(p.locked, 0u);
+    int by_friction = 0, on_two = 0;
+    for (std::size_t i = 0; i < p.x.size(); ++i) {
+        if (p.z[i] - 1.0 <= 1e-9) continue;
+        std::vector<detail::Vec3> n;
+        for (std::size_t j = 0; j < i; ++j) {
+            const detail::Vec3 d{p.x[i] - p.x[j], p.y[i] - p.y[j], p.z[i] - p.z[j]};
+            if (std::abs(detail::norm(d) - 2.0) <= 1e-9) n.push_back(detail::normalized(d));
+        }
+        if (p.x[i] - 1.0 <= 1e-9) n.push_back({1.0, 0.0, 0.0});
+        if (11.0 - p.x[i] <= 1e-9) n.push_back({-1.0, 0.0, 0.0});
+        if (p.y[i] - 1.0 <= 1e-9) n.push_back({0.0, 1.0, 0.0});
+        if (11.0 - p.y[i] <= 1e-9) n.push_back({0.0, -1.0, 0.0});
+        if (detail::is_supported_3d(n.data(), static_cast<int>(n.size()))) continue;
+        ++by_friction;
+        double best = 10.0;
+        for (const detail::Vec3& a : n) best = std::min(best, std::acos(std::clamp(a.z, -1.0, 1.0)));
+        for (std::size_t a = 0; a < n.size(); ++a)
+            for (std::size_t b = a + 1; b < n.size(); ++b) best = std::min(best, angle_to_sector(n[a], n[b]));
+        EXPECT_LE(best, theta * kDeg + 1e-9) << "sphere " << i;
+        on_two += n.size() == 2 && best > 1e-6;  // up outside the sector of two
+    }
+    EXPECT_GT(by_friction, 100);
+    EXPECT_GT(on_two, 50);
+}
+
+TEST(RollingFriction, SpherePoursAreValidByTheirOwnRuleAndLooserAsTheAngleGrows) {
+    double last = 1.0;
+    for (const double theta : {0.0, 10.0, 25.0, 45.0}) {
+        DepositionOptions o;
+        o.box = Container{16.0, kOpen, 16.0, 3};
+        o.radii = RadiusDistribution::uniform(0.7, 1.0);
+        o.count = 2500;
+        o.seed = 11;
+        o.rolling_angle = theta;
+        Deposition d(o);
+        d.compute();
+        const ContactGraph g = ContactGraph::build(d.packing(), 1e-6 * 0.7);
+        ValidationOptions vo;
+        vo.eps = 1e-6 * 0.7;
+        vo.rolling_angle = theta;
+        for (const auto& c : validate(d.packing(), g, vo).checks)
+            EXPECT_EQ(c.failures, 0u) << theta << " " << c.name << (c.examples.empty() ? "" : ": " + c.examples[0]);
+        if (theta > 0.0) {
+            vo.rolling_angle = 0.0;
+            std::size_t unstable = 0;
+            for (const auto& c : validate(d.packing(), g, vo).checks)
+                if (c.name == "stable") unstable = c.failures;
+            EXPECT_GT(unstable, 0u) << theta;
+        }
+        EXPECT_EQ(d.stats().locked, 0u) << theta;
+        const double eta = d.packing().packing_fraction();
+        EXPECT_LT(eta, last - 0.01) << theta;
+        last = eta;
+    }
+}
+
 TEST(RollingFriction, CommandLineRecordsValidatesAndTapsWithTheAngle) {
     const auto dir = scratch("rolling", "packing");
     const CliResult g =
@@ -229,7 +352,6 @@ TEST(RollingFriction, BadAnglesAreRefused) {
          {"--rolling-angle abc", "abc"},
          {"--rolling-angle nan", "nan"},
          {"--rolling-angle 10 --method step", "step"},
-         {"--rolling-angle 10 --method rsa --height 40", "rsa"},
-         {"--rolling-angle 10 --dim 3", "spheres"}},
+         {"--rolling-angle 10 --method rsa --height 40", "rsa"}},
         out);
 }

@@ -42,6 +42,7 @@ nlohmann::json ensemble_parameters(const GenerateOptions& g, const EnsembleOptio
             {"neck", options.base.neck},
             {"zone", options.analysis.zone}};
     if (options.base.rolling_angle > 0.0) j["rolling_angle"] = options.base.rolling_angle;  // only when set, as in summary.json
+    if (!g.target_eta.empty()) j["target_eta"] = parse_option_number(g.target_eta, "--target-eta");
     return j;
 }
 

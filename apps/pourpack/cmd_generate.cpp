@@ -10,6 +10,8 @@
 
 #include "commands.hpp"
 #include "output_folder.hpp"
+#include "pourpack/analysis.hpp"
+#include "pourpack/calibration.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/packing_stream.hpp"
@@ -60,6 +62,34 @@ void Progress::done() {
     shown_ = false;
 }
 
+namespace {
+
+// summary.json's "target": the packing fraction asked for, the angle the
+// calibration gave and the mean it expects there, and this packing's
+// interior packing fraction (null when streamed: the particles are gone).
+nlohmann::json target_json(const GenerateArgs& args, const DepositionOptions& options, const Packing& packing,
+                           const ContactGraph& graph, double zone_width, bool streamed) {
+    const TargetChoice t = choose_rolling_angle(args, options);
+    nlohmann::json j = {{"eta_interior", t.target},
+                        {"rolling_angle", t.rolling_angle},
+                        {"calibration", t.source},
+                        {"calibration_runs", t.runs},
+                        {"expected_mean", t.expected.mean},
+                        {"expected_ci95", t.expected.ci95},
+                        {"reached", nullptr}};
+    if (!streamed) {
+        AnalysisOptions a;
+        a.zone = zone_width;
+        a.profiles = a.bond_order = false;
+        PackingAnalysis analysis(a);
+        analysis.compute(packing, graph);
+        j["reached"] = analysis.result().packing_fraction_interior;
+    }
+    return j;
+}
+
+}  // namespace
+
 int run_generate(const GenerateArgs& args) {
     // Every input is checked before anything is created on disk.
     DepositionOptions options = make_deposition_options(args, /*for_generate=*/true);
@@ -100,10 +130,11 @@ int run_generate(const GenerateArgs& args) {
     files.streamed = &stream;
     // The graph is built only for the files that need it: connectivity.txt
     // and the exchange formats (the stream wrote csv and npy itself).
+    const bool target = !args.target_eta.empty();
     const bool graph_needed =
-        !stream.evicted() && (files.dense || std::any_of(files.formats.begin(), files.formats.end(), [&](const std::string& f) {
-                                   return stream.names(f).empty();
-                               }));
+        !stream.evicted() && (target || files.dense ||
+                              std::any_of(files.formats.begin(), files.formats.end(),
+                                          [&](const std::string& f) { return stream.names(f).empty(); }));
     const ContactGraph graph = graph_needed ? stream.graph() : ContactGraph{};
     if (!options.trace.empty()) {
         files.traces = &deposition.traces();
@@ -117,6 +148,7 @@ int run_generate(const GenerateArgs& args) {
     if (stream.evicted()) s["streaming"] = {{"peak_window", stream.peak_window()}};
     // contacts_s and the streamed part of write_s ran on the second thread,
     // during deposition_s; write_packing_folder adds the other files' time.
+    if (target) s["target"] = target_json(args, options, packing, graph, zone_width, stream.evicted());
     s["timings"] = {{"deposition_s", deposition_s},
                     {"contacts_s", stream.contact_seconds()},
                     {"write_s", stream.write_seconds()}};
@@ -136,6 +168,15 @@ int run_generate(const GenerateArgs& args) {
                     static_cast<unsigned long long>(deposition.stats().attempts),
                     rsa["stopped_by"].get<std::string>().c_str(),
                     static_cast<unsigned long long>(deposition.stats().last_rejections), args.out.c_str());
+    } else if (!args.quiet && target) {
+        const auto& t = s["target"];
+        char reached[64] = "not measured (streamed)";
+        if (!t["reached"].is_null()) std::snprintf(reached, sizeof reached, "%.4f", t["reached"].get<double>());
+        std::printf("%zu %s, interior packing fraction %s (target %s: rolling angle %.4g, expected %.4f +- %.4f over "
+                    "%zu structures) -> %s\n",
+                    figures.n, noun, reached, args.target_eta.c_str(), t["rolling_angle"].get<double>(),
+                    t["expected_mean"].get<double>(), t["expected_ci95"].get<double>(),
+                    t["calibration_runs"].get<std::size_t>(), args.out.c_str());
     } else if (!args.quiet)
         std::printf("%zu %s, packing fraction %.4f, mean coordination %.3f (interior %.3f over %zu %s) -> %s\n",
                     figures.n, noun, figures.packing_fraction, s["mean_coordination"].get<double>(),

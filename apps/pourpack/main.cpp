@@ -12,6 +12,7 @@
 #include "cmd_percolate.hpp"
 #include "cmd_plot.hpp"
 #include "cmd_render.hpp"
+#include "cmd_calibrate.hpp"
 #include "cmd_sweep.hpp"
 #include "cmd_tap.hpp"
 #include "commands.hpp"
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     TapArgs tap;
     SweepArgs sweep;
     MergeArgs merge;
+    CalibrateArgs calibrate;
     add("generate", "pour discs into a box and write the packing and its contacts", generate, add_generate_options,
         run_generate);
     add("validate", "check every invariant of a packing folder (exit 0 when all hold)", validate, add_validate_options,
@@ -54,6 +56,9 @@ int main(int argc, char** argv) {
         run_ensemble);
     add("sweep", "ensembles over a grid of parameter values: sweep.csv (mean and ci95 of every metric per point)", sweep,
         add_sweep_options, run_sweep);
+    add("calibrate",
+        "interior packing fraction against the rolling angle (ensembles): a calibration file for generate --target-eta",
+        calibrate, add_calibrate_options, run_calibrate);
     add("merge", "join the shard folders of `ensemble --shard I/K` (or `sweep --shard`) into one result", merge,
         add_merge_options, run_merge);
     add("paper", "reproduce the paper's table (20 structures of its three cases)", paper, add_paper_options, run_paper);

@@ -53,9 +53,15 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
                    "set overlap: touching discs share a neck of half-width r, D = sqrt(Ri^2-r^2) + sqrt(Rj^2-r^2) "
                    "(0 <= r < Rmin; exact method)");
     cmd.add_option("--rolling-angle", a.rolling_angle,
-                   "rolling friction, degrees (0 <= A < 90, default 0): a disc also rests where up is within A of "
+                   "rolling friction, degrees (0 <= A < 90, default 0): a particle also rests where up is within A of "
                    "the cone of its contact normals, so rolls stop on slopes below A: looser packings, fewer "
-                   "contacts (discs, exact method)")
+                   "contacts (exact method)")
+        ->check(kNotEmpty);
+    cmd.add_option("--target-eta", a.target_eta,
+                   "the interior packing fraction wanted: the rolling angle comes from the calibration of this box and "
+                   "size distribution (shipped, or --calibration FILE; docs/containers.md)")
+        ->check(kNotEmpty);
+    cmd.add_option("--calibration", a.calibration, "with --target-eta: a calibration file of `pourpack calibrate`")
         ->check(kNotEmpty);
     cmd.add_option("--trace", a.trace,
                    "record the paths (falls and rolls) of discs or spheres I,J,... (ids as in particles.csv) in trace.csv; "

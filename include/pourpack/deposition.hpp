@@ -63,7 +63,7 @@ struct DepositionOptions {
     /// degrees, 0 <= angle < 90: a particle also rests where up lies within
     /// this angle of the cone of its contact normals, so a roll stops where
     /// its path is no steeper. 0: frictionless, today's rule exactly.
-    /// Discs and the exact method only, so far.
+    /// The exact method only.
     double rolling_angle = 0.0;
     /// Called now and then with (placed, attempts); may be empty.
     std::function<void(std::uint64_t, std::uint64_t)> progress;

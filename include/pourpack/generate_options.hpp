@@ -35,6 +35,10 @@ struct GenerateOptions {
     std::string dy;     ///< empty: 0.01 * Rmin
     std::string neck;   ///< empty: hard discs
     std::string rolling_angle;  ///< degrees; empty: 0 (no rolling friction)
+    /// The interior packing fraction wanted (calibration.hpp): the rolling
+    /// angle comes from a calibration; empty: none.
+    std::string target_eta;
+    std::string calibration;  ///< a calibration file of `pourpack calibrate`; empty: the shipped ones
     std::string trace;  ///< disc ids (1-based, comma-separated) whose paths go to trace.csv
     std::string zone_text = "4";
     std::string format = "csv";  ///< csv, npy or both (packing_writer.hpp)

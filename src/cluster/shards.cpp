@@ -214,6 +214,8 @@ std::string generate_key_json(const GenerateOptions& a) {
     j["neck"] = a.neck;
     // Only when given, so shard folders of runs without it keep their key.
     if (!a.rolling_angle.empty()) j["rolling_angle"] = a.rolling_angle;
+    if (!a.target_eta.empty()) j["target_eta"] = a.target_eta;
+    if (!a.calibration.empty()) j["calibration"] = a.calibration;
     j["zone"] = a.zone_text;
     return j.dump();
 }
@@ -248,6 +250,8 @@ GenerateOptions generate_options_from_key(std::string_view text, const std::stri
     a.dy = f.string("dy");
     a.neck = f.string("neck");
     if (j.contains("rolling_angle")) a.rolling_angle = f.string("rolling_angle");
+    if (j.contains("target_eta")) a.target_eta = f.string("target_eta");
+    if (j.contains("calibration")) a.calibration = f.string("calibration");
     a.zone_text = f.string("zone");
     f.done();
     return a;

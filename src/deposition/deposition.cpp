@@ -245,9 +245,6 @@ void check_options(const DepositionOptions& o) {
     if (o.rolling_angle > 0.0 && o.method != Method::Exact)
         throw InputError("a rolling angle needs the exact method, got rolling angle " + shortest_text(o.rolling_angle) +
                          (o.method == Method::Rsa ? " with --method rsa" : " with the stepped one"));
-    if (o.rolling_angle > 0.0 && spheres)
-        throw InputError("a rolling angle is for discs (2D) so far, got rolling angle " + shortest_text(o.rolling_angle) +
-                         " for spheres");
     if (o.max_failures == 0) throw InputError("max-failures must be at least 1, got 0");
     if (!o.trace.empty() && o.method != Method::Exact)
         throw InputError(std::string("tracing a ") + (spheres ? "sphere" : "disc") +

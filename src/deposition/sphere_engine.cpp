@@ -58,6 +58,7 @@ SphereEngine::SphereEngine(const Container& box, double rmax, const DepositionOp
     // SPEC section 6: the depth W defaults to the width L.
     if (!(box_.depth > 0.0)) box_.depth = box_.width;
     seam_ = tol_ + 1e-14 * std::max(box_.width, box_.depth);
+    if (options.rolling_angle > 0.0) cos_rolling_ = std::cos(options.rolling_angle * std::numbers::pi / 180.0);
 }
 
 void SphereEngine::reserve(std::size_t n) {
@@ -444,6 +445,15 @@ SphereEngine::Motion SphereEngine::decide(const Contacts& cs, SplitMix64& coins,
         m.kind = Motion::Locked;
         return m;
     }
+    // Rolling friction: at rest where up lies within the angle of the cone
+    // of the normals (the steepest free path is no steeper than the angle:
+    // Moreau's |v| is the sine of up's angle to the cone), a balance included.
+    // Only here, at a segment's end: along a roll the slope never falls
+    // while every force holds (docs/containers.md), so no roll stops midway.
+    if (cos_rolling_ <= 1.0 && (g.balanced || within_rolling_angle_3d(cs.normals, cs.count, cos_rolling_))) {
+        m.kind = Motion::Rest;
+        return m;
+    }
     if (!g.balanced) {
         if (g.size == 0) {
             m.kind = Motion::Fall;
@@ -477,7 +487,8 @@ SphereEngine::Motion SphereEngine::decide(const Contacts& cs, SplitMix64& coins,
 SphereEngine::Motion SphereEngine::balance(const Contacts& cs, const GravityProjection& g, SplitMix64& coins,
                                            std::uint32_t& balances) const {
     Motion m;
-    if (strictly_held_by_three(g, kEps)) {
+    // With rolling friction a balance is a rest: the way off it starts level.
+    if (cos_rolling_ <= 1.0 || strictly_held_by_three(g, kEps)) {
         m.kind = Motion::Rest;
         return m;
     }

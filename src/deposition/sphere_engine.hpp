@@ -297,6 +297,8 @@ private:
     double tol_;  // absolute geometric tolerance: kEps * Rmax, raised in tall columns (coordinate_rounding.hpp)
     double seam_;  // periodic: widening of a scan's unwrapped range (tol plus rounding of u / cell width)
     double neck_;
+    // Rolling friction: cos of the rolling angle; above 1 (none) no cone test reaches it.
+    double cos_rolling_ = 2.0;
     SphereGrid grid_;
     SlidingVector<Sphere> spheres_;
 };

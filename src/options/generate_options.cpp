@@ -3,6 +3,7 @@
 #include <charconv>
 #include <limits>
 
+#include "pourpack/calibration.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/error.hpp"
 
@@ -86,6 +87,9 @@ DepositionOptions make_deposition_options(const GenerateOptions& a, bool for_gen
     }
     if (!a.trace.empty())
         for (const std::uint64_t id : parse_disc_ids(a.trace, "--trace")) o.trace.push_back(id - 1);
+    // A target packing fraction: the rolling angle from its calibration.
+    if (!a.target_eta.empty()) o.rolling_angle = choose_rolling_angle(a, o).rolling_angle;
+    else if (!a.calibration.empty()) throw InputError("--calibration " + a.calibration + " needs --target-eta");
     format_list(a.format);  // checked here, so nothing is written before
     stream_window(a);
     if (a.dense && a.no_dense) throw InputError("give --dense or --no-dense, not both");

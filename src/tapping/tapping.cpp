@@ -189,9 +189,6 @@ Tapping::Tapping(TapOptions options) : options_(std::move(options)) { check_tap_
 void Tapping::compute(const Packing& start) {
     if (start.dimension() == 3 && start.z.size() != start.size())
         throw InputError("a sphere packing needs z for every particle");
-    if (start.dimension() == 3 && options_.rolling_angle > 0.0)
-        throw InputError("a rolling angle is for discs (2D) so far, got rolling angle " +
-                         shortest_text(options_.rolling_angle) + " for spheres");
     records_.clear();
     TapRecord first;
     graph_ = measure(start, options_, first);

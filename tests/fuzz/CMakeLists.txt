@@ -42,6 +42,7 @@ set(POURPACK_FUZZERS
   voronoi_files
   percolation_sums
   packing_file_stream
+  calibration_json
 )
 add_custom_target(fuzzers)
 foreach(name IN LISTS POURPACK_FUZZERS)
