@@ -5,6 +5,10 @@
 #include <limits>
 #include <numbers>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "geometry/coordinate_rounding.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
@@ -33,6 +37,44 @@ Vec3 wall_normal(std::int32_t partner) noexcept {
     const auto n = inward_normal(partner_wall(partner), 3);
     return {n[0], n[1], n[2]};
 }
+
+/// An axis-aligned box of centres, centre m and half-widths h: the first
+/// filter of a roll's scan, applied to every candidate without branches
+/// (most fail it; their loads then overlap instead of waiting behind
+/// mispredicted branches). A point is outside when |q - m| > h on any axis.
+class CentreBox {
+public:
+    CentreBox(Vec3 m, Vec3 h) noexcept : m_(m), h_(h) {
+#if defined(__SSE2__)
+        mxy_ = _mm_set_pd(m.y, m.x), hxy_ = _mm_set_pd(h.y, h.x);
+        mz_ = _mm_set_sd(m.z), hz_ = _mm_set_sd(h.z);
+#endif
+    }
+    /// 1 inside, 0 outside.
+    int inside(double x, double y, double z) const noexcept {
+        // int, not bool: | on purpose (no branches), as clang wants it spelt.
+        return 1 - (int(std::abs(x - m_.x) > h_.x) | int(std::abs(y - m_.y) > h_.y) | int(std::abs(z - m_.z) > h_.z));
+    }
+    /// The same for the point (xy[0], xy[1], *z), x and y as one SSE2 pair
+    /// (the same operations lane by lane, so the same answer).
+    int inside(const double* xy, const double* z) const noexcept {
+#if defined(__SSE2__)
+        const __m128d magnitude = _mm_castsi128_pd(_mm_set1_epi64x(0x7fffffffffffffff));
+        const __m128d dxy = _mm_and_pd(_mm_sub_pd(_mm_loadu_pd(xy), mxy_), magnitude);
+        // z in the lower lane; the upper lanes are 0 (not > 0: inside).
+        const __m128d dz = _mm_and_pd(_mm_sub_pd(_mm_load_sd(z), mz_), magnitude);
+        return _mm_movemask_pd(_mm_or_pd(_mm_cmpgt_pd(dxy, hxy_), _mm_cmpgt_pd(dz, hz_))) == 0 ? 1 : 0;
+#else
+        return inside(xy[0], xy[1], *z);
+#endif
+    }
+
+private:
+    Vec3 m_, h_;
+#if defined(__SSE2__)
+    __m128d mxy_, hxy_, mz_, hz_;
+#endif
+};
 
 /// Whether up = la na + lb nb + lc nc with all three multipliers strictly
 /// positive: the three contacts hold the sphere in exact arithmetic (though
@@ -150,12 +192,10 @@ SphereEngine::FallHit SphereEngine::fall(Vec3 p, double r, double rho, Near& nea
         const double dt = d + tol_;
         kept[m] = {id, d, d2, q.z};
         m += d2 > dt * dt ? 0 : 1;
-        if (m == kBatch) flush();
     };
     for (; row >= 0; --row) {
         if (rows_below_cannot_matter(best.z, row, reach)) break;
-        scan_row<Periodic>(x0, x1, y0, y1, row, visit);
-        flush();
+        scan_row<Periodic>(x0, x1, y0, y1, row, visit, flush);
     }
     return best;
 }
@@ -318,10 +358,10 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
     const std::int64_t r1 = std::min(top, grid_.row_of(p0.z + reach));
     const std::int64_t r0 = grid_.row_of(p1.z - reach);
     // The box of centres that can reach the arc: its bounding box widened by
-    // rho + Rmax, as a centre and half-widths (one branch for the test).
-    const double mx = 0.5 * (lo[0] + hi[0]), hx = 0.5 * (hi[0] - lo[0]) + reach + tol_;
-    const double my = 0.5 * (lo[1] + hi[1]), hy = 0.5 * (hi[1] - lo[1]) + reach + tol_;
-    const double mz = 0.5 * (p0.z + p1.z), hz = 0.5 * std::abs(p0.z - p1.z) + reach + tol_;
+    // rho + Rmax, as a centre and half-widths.
+    const CentreBox reach_box({0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.5 * (p0.z + p1.z)},
+                              {0.5 * (hi[0] - lo[0]) + reach + tol_, 0.5 * (hi[1] - lo[1]) + reach + tol_,
+                               0.5 * std::abs(p0.z - p1.z) + reach + tol_});
     const double rad2 = rad * rad;
     double z_best = best.t < arc.t_end ? arc.at(best.t).z : p1.z;
     const Sphere* const s = spheres_.origin();
@@ -365,19 +405,18 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
     };
     auto visit = [&](std::int32_t id, [[maybe_unused]] double sx, [[maybe_unused]] double sy) {
         const Sphere& q = s[id];
-        double qx = q.x, qy = q.y;
-        if constexpr (Periodic) qx += sx, qy += sy;
-        // int, not bool: | on purpose (no branches), as clang wants it spelt.
-        const int outside = int(std::abs(qx - mx) > hx) | int(std::abs(qy - my) > hy) | int(std::abs(q.z - mz) > hz);
         kept[n] = id;
-        if constexpr (Periodic) kept_x[n] = qx, kept_y[n] = qy;
-        n += outside ? 0 : 1;
-        if (n == kBatch) flush();
+        if constexpr (Periodic) {
+            const double qx = q.x + sx, qy = q.y + sy;
+            kept_x[n] = qx, kept_y[n] = qy;
+            n += reach_box.inside(qx, qy, q.z);
+        } else {
+            n += reach_box.inside(&q.x, &q.z);
+        }
     };
     for (std::int64_t row = r1; row >= r0; --row) {
         if (rows_below_cannot_matter(z_best, row, reach)) break;
-        scan_row<Periodic>(x0, x1, y0, y1, row, visit);
-        flush();
+        scan_row<Periodic>(x0, x1, y0, y1, row, visit, flush);
     }
     return best;
 }

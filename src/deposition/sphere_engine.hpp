@@ -195,15 +195,31 @@ private:
     /// Calls visit(id, sx, sy) for every sphere of one row of cells over
     /// [x0, x1] x [y0, y1], in the grid's order, with (sx, sy) the shift of
     /// the image it is seen through in a periodic box (zero otherwise): the
-    /// scan both the fall and the rolls make.
-    template <bool Periodic, class Visit>
-    void scan_row(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
-                  Visit& visit) const {
-        if constexpr (Periodic)
-            grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth, visit);
-        else
-            grid_.for_each_prefetched(x0, x1, y0, y1, row, spheres_.origin(),
-                                      [&](std::int32_t id) { visit(id, 0.0, 0.0); });
+    /// scan both the fall and the rolls make. visit keeps at most one entry
+    /// per call in a buffer of kBatch, which flush() empties: scan_row calls
+    /// it after every kBatch visits at most, and at the row's end. A walled
+    /// box takes the ids in chunks (SphereGrid::for_each_chunk), so that the
+    /// filter is a flat loop. (Inlined, so that the scan's counters stay in
+    /// registers.)
+    template <bool Periodic, class Visit, class Flush>
+    [[gnu::always_inline]] void scan_row(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1,
+                                         std::int64_t row, Visit& visit, Flush& flush) const {
+        if constexpr (Periodic) {
+            int since = 0;
+            grid_.for_each_wrapped(x0, x1, y0, y1, row, box_.width, box_.depth,
+                                   [&](std::int32_t id, double sx, double sy) {
+                                       visit(id, sx, sy);
+                                       if (++since == kBatch) flush(), since = 0;
+                                   });
+            flush();
+        } else {
+            // Each chunk is flushed as it ends, the last one too.
+            static_assert(SphereGrid::kChunk <= kBatch);
+            grid_.for_each_chunk(x0, x1, y0, y1, row, spheres_.origin(), [&](const std::int32_t* ids, int n) {
+                for (int k = 0; k < n; ++k) visit(ids[k], 0.0, 0.0);
+                flush();
+            });
+        }
     }
     struct Motion {
         enum Kind { Fall, Meridian, Circle, Rest, Locked } kind = Fall;

@@ -84,6 +84,29 @@ public:
     }
     /// Highest row holding a sphere among columns [x0, x1] x [y0, y1], or -1.
     std::int64_t top_row(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1) const noexcept {
+#if defined(__SSE2__)
+        // A line of up to 4 columns in one load of 4 (never past the line's
+        // end: shifted left near it), the lanes outside [x0, x1] set to -1;
+        // SSE2 has no 32-bit max, so a compare and a select.
+        if (x1 - x0 < 4 && nx_ >= 4) {
+            const std::int64_t start = std::min(x0, nx_ - 4);
+            const __m128i lane = _mm_set_epi32(3, 2, 1, 0);
+            const __m128i outside =
+                _mm_or_si128(_mm_cmplt_epi32(lane, _mm_set1_epi32(static_cast<int>(x0 - start))),
+                             _mm_cmpgt_epi32(lane, _mm_set1_epi32(static_cast<int>(x1 - start))));
+            auto larger = [](__m128i a, __m128i b) {
+                const __m128i gt = _mm_cmpgt_epi32(a, b);
+                return _mm_or_si128(_mm_and_si128(gt, a), _mm_andnot_si128(gt, b));
+            };
+            __m128i t = _mm_set1_epi32(-1);
+            const std::int32_t* col = column_top_.data() + y0 * nx_ + start;
+            for (std::int64_t cy = y0; cy <= y1; ++cy, col += nx_)
+                t = larger(t, _mm_or_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(col)), outside));
+            t = larger(t, _mm_shuffle_epi32(t, _MM_SHUFFLE(1, 0, 3, 2)));
+            t = larger(t, _mm_shuffle_epi32(t, _MM_SHUFFLE(2, 3, 0, 1)));
+            return _mm_cvtsi128_si32(t);
+        }
+#endif
         std::int64_t t = -1;
         for (std::int64_t cy = y0; cy <= y1; ++cy) {
             const std::int32_t* col = column_top_.data() + cy * nx_;
@@ -157,23 +180,42 @@ public:
                 for (std::int32_t id = line[cx]; id >= 0; id = next[id]) f(id);
     }
 
-    /// The same, the lists' heads read first and the first record of each
-    /// (in `records`) and its link prefetched, so that the cache misses of a
-    /// row of cells overlap instead of queueing.
+    /// Most ids for_each_chunk hands over at once.
+    static constexpr int kChunk = 64;
+
+    /// The same ids in the same order, handed to f(ids, n) in chunks of at
+    /// most kChunk, so that the caller's filter is a flat loop. With at most
+    /// 64 cells, the lists' heads are read first and the first record of
+    /// each (in `records`) and its link prefetched, so that the cache misses
+    /// of a row of cells overlap instead of queueing.
     template <class Record, class F>
-    void for_each_prefetched(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1, std::int64_t row,
-                             const Record* records, F&& f) const {
-        constexpr std::int64_t kBatch = 64;
-        if ((y1 - y0 + 1) * (x1 - x0 + 1) > kBatch || row < row_base_) return for_each(x0, x1, y0, y1, row, f);
-        std::int32_t first[kBatch];
+    [[gnu::always_inline]] void for_each_chunk(std::int64_t x0, std::int64_t x1, std::int64_t y0, std::int64_t y1,
+                                               std::int64_t row, const Record* records, F&& f) const {
+        if (row < row_base_) return;  // evicted: empty
         const std::int32_t* const next = next_.origin();
+        const std::int32_t* line = head_.origin() + row * columns_ + y0 * nx_;
+        std::int32_t ids[kChunk];
+        int n = 0;
+        auto walk = [&](std::int32_t id) {
+            for (; id >= 0; id = next[id]) {
+                ids[n++] = id;
+                if (n == kChunk) f(static_cast<const std::int32_t*>(ids), n), n = 0;
+            }
+        };
+        constexpr std::int64_t kFirst = 64;
+        if ((y1 - y0 + 1) * (x1 - x0 + 1) > kFirst) {
+            for (std::int64_t cy = y0; cy <= y1; ++cy, line += nx_)
+                for (std::int64_t cx = x0; cx <= x1; ++cx) walk(line[cx]);
+            if (n > 0) f(static_cast<const std::int32_t*>(ids), n);
+            return;
+        }
+        std::int32_t first[kFirst];
         // Addresses as integers: an empty cell (id -1) prefetches the slot
         // just before each array, which is harmless (a prefetch never faults)
         // and cheaper than selecting a valid one; no pointer is formed.
         const auto base = reinterpret_cast<std::uintptr_t>(records);
         const auto link = reinterpret_cast<std::uintptr_t>(next);
-        const std::int32_t* line = head_.origin() + row * columns_ + y0 * nx_;
-        int n = 0;
+        int m = 0;
 #if defined(__SSE2__)
         // Up to 4 cells of a line at once (never past the line's end): a
         // mask of the non-empty ones, taken in order of x.
@@ -191,7 +233,7 @@ public:
                     const auto off = static_cast<std::uintptr_t>(id);
                     __builtin_prefetch(reinterpret_cast<const void*>(base + off * sizeof(Record)));
                     __builtin_prefetch(reinterpret_cast<const void*>(link + off * sizeof(std::int32_t)));
-                    first[n++] = id;
+                    first[m++] = id;
                 }
             }
         } else
@@ -202,11 +244,11 @@ public:
                 const auto off = static_cast<std::uintptr_t>(static_cast<std::intptr_t>(id));
                 __builtin_prefetch(reinterpret_cast<const void*>(base + off * sizeof(Record)));
                 __builtin_prefetch(reinterpret_cast<const void*>(link + off * sizeof(std::int32_t)));
-                first[n] = id;
-                n += id >= 0;
+                first[m] = id;
+                m += id >= 0;
             }
-        for (int k = 0; k < n; ++k)
-            for (std::int32_t id = first[k]; id >= 0; id = next[id]) f(id);
+        for (int k = 0; k < m; ++k) walk(first[k]);
+        if (n > 0) f(static_cast<const std::int32_t*>(ids), n);
     }
 
     /// Prefetch hints for a scan to come over columns [x0, x1] x [y0, y1]
