@@ -38,6 +38,10 @@ Vec3 wall_normal(std::int32_t partner) noexcept {
     return {n[0], n[1], n[2]};
 }
 
+}  // namespace
+
+// (Outside the anonymous namespace: roll()'s lambdas capture one, and a
+// member template's closure must not hold a type of internal linkage.)
 /// An axis-aligned box of centres, centre m and half-widths h: the first
 /// filter of a roll's scan, applied to every candidate without branches
 /// (most fail it; their loads then overlap instead of waiting behind
@@ -75,6 +79,8 @@ private:
     __m128d mxy_, hxy_, mz_, hz_;
 #endif
 };
+
+namespace {
 
 /// Whether up = la na + lb nb + lc nc with all three multipliers strictly
 /// positive: the three contacts hold the sphere in exact arithmetic (though
