@@ -347,6 +347,8 @@ PYBIND11_MODULE(_pourpack, m) {
         .def_readwrite("dy", &GenerateOptions::dy)
         .def_readwrite("neck", &GenerateOptions::neck)
         .def_readwrite("rolling_angle", &GenerateOptions::rolling_angle)
+        .def_readwrite("target_eta", &GenerateOptions::target_eta)
+        .def_readwrite("calibration", &GenerateOptions::calibration)
         .def_readwrite("trace", &GenerateOptions::trace)
         .def_readwrite("zone_text", &GenerateOptions::zone_text)
         .def_readwrite("format", &GenerateOptions::format)

@@ -71,14 +71,15 @@ def _integer(value, name):
 _GENERATE_KEYS = (
     "width", "height", "depth", "dim", "periodic", "radius", "mixture", "by", "normal", "lognormal", "sieve",
     "seed", "count", "max_failures", "method", "dy", "neck", "eps", "zone", "trace", "format", "dense",
-    "target_fraction", "rolling_angle",
+    "target_fraction", "rolling_angle", "target_eta", "calibration",
 )
 
 
 def _generate_options(width=512, height=None, radius=None, seed=1, *, depth=None, dim=2, periodic=False,
                       mixture=None, by="number", normal=None, lognormal=None, sieve=None, count=None,
                       max_failures=1000, method="exact", dy=None, neck=None, eps=None, zone=4, trace=None,
-                      format="csv", dense=None, target_fraction=None, rolling_angle=None):
+                      format="csv", dense=None, target_fraction=None, rolling_angle=None, target_eta=None,
+                      calibration=None):
     """The generate keywords as the command line's option texts."""
     o = _pourpack.GenerateOptions()
     o.dim = _integer(dim, "dim")
@@ -117,6 +118,10 @@ def _generate_options(width=512, height=None, radius=None, seed=1, *, depth=None
         o.neck = _number(neck, "neck")
     if rolling_angle is not None:
         o.rolling_angle = _number(rolling_angle, "rolling-angle")
+    if target_eta is not None:
+        o.target_eta = _number(target_eta, "target-eta")
+    if calibration is not None:
+        o.calibration = str(calibration)
     if eps is not None:
         o.eps = _number(eps, "eps")
     o.zone_text = _number(zone, "zone")
@@ -200,7 +205,8 @@ def generate(width=512, height=None, radius=None, seed=1, **options):
         width=512, height=512 (None with count: open top), depth (3D), dim=2|3,
         periodic=False, radius=7 or (a, b), mixture=[(r, f), ...], by="number"|"area"|"volume",
         normal=(mean, sd), lognormal=(median, sigma), sieve="file.csv", seed=1,
-        count, max_failures=1000, method="exact"|"step", dy, neck, rolling_angle, eps, zone=4,
+        count, max_failures=1000, method="exact"|"step", dy, neck, rolling_angle,
+        target_eta and calibration (docs/containers.md), eps, zone=4,
         trace=[ids], format="csv"|"npy"|"both" and dense (the defaults of save()).
 
     ValueError with the command line's message on a bad value."""

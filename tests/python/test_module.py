@@ -68,6 +68,8 @@ def test_default_packing_is_the_cli_one(cli, tmp_path):
       "--zone", 2, "--seed", 3]),
     (dict(width=150, height=150, radius=(3, 7), rolling_angle=20, seed=4),
      ["--width", 150, "--height", 150, "--radius", "3:7", "--rolling-angle", 20, "--seed", 4]),
+    (dict(width=512, height=512, radius=(3, 7), target_eta=0.75, seed=4),
+     ["--width", 512, "--height", 512, "--radius", "3:7", "--target-eta", 0.75, "--seed", 4]),
     (dict(width=100, height=80, radius=4, method="step", dy=0.05, seed=6),
      ["--width", 100, "--height", 80, "--radius", 4, "--method", "step", "--dy", 0.05, "--seed", 6]),
     (dict(dim=3, width=40, depth=30, height=40, radius=(3, 5), seed=7),
@@ -145,6 +147,7 @@ def test_arrays_are_views_kept_alive(tmp_path):
     (dict(eps=-1), ["--eps", -1]),
     (dict(neck=8), ["--neck", 8]),
     (dict(rolling_angle=90), ["--rolling-angle", 90]),
+    (dict(target_eta=0.99), ["--target-eta", 0.99]),
     (dict(sieve="/nonexistent/sieve.csv"), ["--sieve", "/nonexistent/sieve.csv"]),
     (dict(by="volume"), ["--by", "volume"]),
 ])
