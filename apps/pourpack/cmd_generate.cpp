@@ -67,9 +67,8 @@ namespace {
 // summary.json's "target": the packing fraction asked for, the angle the
 // calibration gave and the mean it expects there, and this packing's
 // interior packing fraction (null when streamed: the particles are gone).
-nlohmann::json target_json(const GenerateArgs& args, const DepositionOptions& options, const Packing& packing,
-                           const ContactGraph& graph, double zone_width, bool streamed) {
-    const TargetChoice t = choose_rolling_angle(args, options);
+nlohmann::json target_json(const TargetChoice& t, const Packing& packing, const ContactGraph& graph,
+                           double zone_width, bool streamed) {
     nlohmann::json j = {{"eta_interior", t.target},
                         {"rolling_angle", t.rolling_angle},
                         {"calibration", t.source},
@@ -92,7 +91,8 @@ nlohmann::json target_json(const GenerateArgs& args, const DepositionOptions& op
 
 int run_generate(const GenerateArgs& args) {
     // Every input is checked before anything is created on disk.
-    DepositionOptions options = make_deposition_options(args, /*for_generate=*/true);
+    TargetChoice chosen;  // with --target-eta
+    DepositionOptions options = make_deposition_options(args, /*for_generate=*/true, &chosen);
     const double eps = contact_eps(args, options.radii);
     const double zone_width = zone(args);
     const char* const noun = options.box.dimension == 3 ? "spheres" : "discs";
@@ -148,7 +148,7 @@ int run_generate(const GenerateArgs& args) {
     if (stream.evicted()) s["streaming"] = {{"peak_window", stream.peak_window()}};
     // contacts_s and the streamed part of write_s ran on the second thread,
     // during deposition_s; write_packing_folder adds the other files' time.
-    if (target) s["target"] = target_json(args, options, packing, graph, zone_width, stream.evicted());
+    if (target) s["target"] = target_json(chosen, packing, graph, zone_width, stream.evicted());
     s["timings"] = {{"deposition_s", deposition_s},
                     {"contacts_s", stream.contact_seconds()},
                     {"write_s", stream.write_seconds()}};

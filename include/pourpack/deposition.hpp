@@ -59,7 +59,7 @@ struct DepositionOptions {
     /// Set overlap: discs touch at rho_i + rho_j, rho = sqrt(r^2 - neck^2)
     /// (contacts.hpp); 0 <= neck < Rmin. Exact method only.
     double neck = 0.0;
-    /// Rolling friction (docs/algorithm.md, "Rolling friction"), in
+    /// Rolling friction (docs/containers.md, "Rolling friction"), in
     /// degrees, 0 <= angle < 90: a particle also rests where up lies within
     /// this angle of the cone of its contact normals, so a roll stops where
     /// its path is no steeper. 0: frictionless, today's rule exactly.

@@ -17,6 +17,8 @@
 
 namespace pourpack {
 
+struct TargetChoice;  // calibration.hpp
+
 /// Everything `generate` (and `ensemble`) takes, as text; empty means the
 /// default.
 struct GenerateOptions {
@@ -57,7 +59,10 @@ struct GenerateOptions {
 /// for_generate: options of `pourpack generate`, which streams when it can
 /// (generate_streams): they then carry an evictable stand-in, checked for
 /// the memory of a window (check_options), to be replaced by the stream's.
-DepositionOptions make_deposition_options(const GenerateOptions& options, bool for_generate = false);
+/// With a target_eta, the rolling angle is the calibration's
+/// (calibration.hpp), and `target`, when given, gets the whole choice.
+DepositionOptions make_deposition_options(const GenerateOptions& options, bool for_generate = false,
+                                          TargetChoice* target = nullptr);
 /// Whether `generate` with these options streams (PackingStream::Eviction):
 /// nothing it writes needs the whole packing at once (the csv / npy files
 /// only, no dense matrix, no --no-stream), the pour is the exact method's,

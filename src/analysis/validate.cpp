@@ -311,6 +311,7 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
         }
         std::vector<Support>().swap(supports);
         std::vector<std::array<double, 3>> normals;
+        const double cos_rolling = detail::rolling_cosine(options.rolling_angle);
         for (std::size_t i = 0; i < n; ++i) {
             const std::size_t first = start[i];
             const std::size_t k = start[i + 1];
@@ -327,7 +328,7 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
                     normals.push_back(inward_normal(wall_at(static_cast<int>(o - n), D), D));
                 }
             }
-            if (held_up(normals, D, options.rolling_angle)) continue;
+            if (held_up(normals, D, cos_rolling)) continue;
             stable.fail([&] {
                 std::sort(others.begin() + static_cast<std::ptrdiff_t>(first),
                           others.begin() + static_cast<std::ptrdiff_t>(k));

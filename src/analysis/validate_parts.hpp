@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <numbers>
 #include <string>
 #include <utility>
 #include <vector>
@@ -202,10 +201,11 @@ inline double ks_statistic(const double* sorted, std::size_t count, std::size_t 
 }
 
 /// Whether these support normals (partner -> centre, unit) hold the particle
-/// at rest under gravity, with rolling friction of `rolling_angle` degrees
-/// (0: none); the floor is the caller's.
-inline bool held_up(const std::vector<std::array<double, 3>>& normals, int dimension, double rolling_angle) {
-    const double cos_rolling = std::cos(rolling_angle * std::numbers::pi / 180.0);
+/// at rest under gravity, with rolling friction of cosine `cos_rolling`
+/// (detail::rolling_cosine, computed once per check; above 1: none); the
+/// floor is the caller's.
+inline bool held_up(const std::vector<std::array<double, 3>>& normals, int dimension, double cos_rolling) {
+    const bool rolling = cos_rolling <= 1.0;
     if (dimension == 3) {
         std::vector<detail::Vec3> v;
         v.reserve(normals.size());
@@ -216,14 +216,14 @@ inline bool held_up(const std::vector<std::array<double, 3>>& normals, int dimen
             v.resize(kMaxNormals3d);
         }
         return detail::is_supported_3d(v.data(), static_cast<int>(v.size()), kConeTol3d) ||
-               (rolling_angle > 0.0 &&
+               (rolling &&
                 detail::within_rolling_angle_3d(v.data(), static_cast<int>(v.size()), cos_rolling, kConeTol));
     }
     std::vector<detail::Normal> v;
     v.reserve(normals.size());
     for (const auto& n : normals) v.push_back(detail::Normal{n[0], n[1]});
     return detail::is_supported(v.data(), v.size(), kConeTol) ||
-           (rolling_angle > 0.0 && detail::within_rolling_angle(v.data(), v.size(), cos_rolling, kConeTol));
+           (rolling && detail::within_rolling_angle(v.data(), v.size(), cos_rolling, kConeTol));
 }
 
 /// The support normal of particle (centre c) on an earlier particle at `o`,

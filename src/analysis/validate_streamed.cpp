@@ -190,7 +190,7 @@ class Streamer {
 public:
     Streamer(const Survey& s, const ValidationOptions& options, const StreamedValidationOptions& so)
         : s_(s), o_(options), so_(so), box_(s.summary.box), n_(s.n),
-          reach_(reach_of(box_, D, options, s.rmax)) {
+          reach_(reach_of(box_, D, options, s.rmax)), cos_rolling_(detail::rolling_cosine(options.rolling_angle)) {
         constexpr std::uint64_t kMaxCells = (std::uint64_t{1} << kBits) - 1;
         for (int a = 0; a < D; ++a) {
             const double L = box_.extent(a);
@@ -369,7 +369,7 @@ private:
         for (const Hit& h : overlaps)
             overlap_.fail([&] { return desc(p) + " overlaps " + desc(*find(h.j)) + " by " + num(h.depth); });
 
-        if (o_.gravity && !on_floor && !held_up(normals, D, o_.rolling_angle))
+        if (o_.gravity && !on_floor && !held_up(normals, D, cos_rolling_))
             stable_.fail([&] {
                 std::sort(others.begin(), others.end());
                 return unstable_text(D, desc(p), others.data(), others.size(), n_);
@@ -531,6 +531,7 @@ private:
     const Container& box_;
     const std::uint64_t n_;
     const Reach reach_;
+    const double cos_rolling_;  // held_up's (rolling_cosine)
     bool wraps_[D] = {};
     std::uint64_t cells_[D] = {};
     double side_[D] = {}, origin_[D] = {};

@@ -50,7 +50,7 @@ double Calibration::angle_for(double eta) const {
 }
 
 CalibrationPoint Calibration::at(double angle) const {
-    if (points.size() == 1 || angle <= points.front().rolling_angle) return points.front();
+    if (angle <= points.front().rolling_angle) return points.front();
     if (angle >= points.back().rolling_angle) return points.back();
     std::size_t i = 0;
     while (points[i + 1].rolling_angle < angle) ++i;

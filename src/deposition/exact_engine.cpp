@@ -30,7 +30,7 @@ ExactEngine::ExactEngine(const Container& box, double rmax, const DepositionOpti
       rmax_(rmax),
       tol_(1e-10 * rmax),
       neck_(options.neck),
-      cos_rolling_(options.rolling_angle > 0.0 ? std::cos(options.rolling_angle * std::numbers::pi / 180.0) : 2.0),
+      cos_rolling_(rolling_cosine(options.rolling_angle)),
       grid_(box.width, 2.0 * rmax, options.count ? 4.0 * static_cast<double>(options.count) + 64.0 : 1e15) {}
 
 void ExactEngine::reserve(std::size_t n) {

@@ -10,6 +10,7 @@
 #endif
 
 #include "geometry/coordinate_rounding.hpp"
+#include "geometry/support.hpp"
 #include "pourpack/contacts.hpp"
 #include "pourpack/deposition.hpp"
 #include "pourpack/error.hpp"
@@ -101,12 +102,12 @@ SphereEngine::SphereEngine(const Container& box, double rmax, const DepositionOp
       tol_(kEps * rmax),
       seam_(0.0),
       neck_(options.neck),
+      cos_rolling_(rolling_cosine(options.rolling_angle)),
       grid_(box.width, box.depth > 0.0 ? box.depth : box.width, 2.0 * rmax,
             options.count ? 4.0 * static_cast<double>(options.count) + 64.0 : 1e15) {
     // SPEC section 6: the depth W defaults to the width L.
     if (!(box_.depth > 0.0)) box_.depth = box_.width;
     seam_ = tol_ + 1e-14 * std::max(box_.width, box_.depth);
-    if (options.rolling_angle > 0.0) cos_rolling_ = std::cos(options.rolling_angle * std::numbers::pi / 180.0);
 }
 
 void SphereEngine::reserve(std::size_t n) {

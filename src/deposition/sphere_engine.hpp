@@ -314,7 +314,7 @@ private:
     double seam_;  // periodic: widening of a scan's unwrapped range (tol plus rounding of u / cell width)
     double neck_;
     // Rolling friction: cos of the rolling angle; above 1 (none) no cone test reaches it.
-    double cos_rolling_ = 2.0;
+    double cos_rolling_;
     SphereGrid grid_;
     SlidingVector<Sphere> spheres_;
 };

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 
 namespace pourpack::detail {
 
@@ -45,6 +46,12 @@ inline bool is_supported(const Normal* normals, std::size_t count, double tol = 
             if (up_in_cone(normals[i], normals[j], tol)) return true;
     }
     return false;
+}
+
+/// The cosine of a rolling angle in degrees, as the engines and validate
+/// take it: above 1 (no unit normal reaches it) for 0, no rolling friction.
+inline double rolling_cosine(double degrees) noexcept {
+    return degrees > 0.0 ? std::cos(degrees * std::numbers::pi / 180.0) : 2.0;
 }
 
 /// Rolling friction (issue 16; Bratberg, Radjai and Hansen, Phys. Rev. E 66,

@@ -43,7 +43,7 @@ bool generate_streams(const GenerateOptions& a, const DepositionOptions& o) {
     return contact_radius(o.radii.rmin(), o.neck) >= 1e-3 * o.radii.rmax();
 }
 
-DepositionOptions make_deposition_options(const GenerateOptions& a, bool for_generate) {
+DepositionOptions make_deposition_options(const GenerateOptions& a, bool for_generate, TargetChoice* target) {
     DepositionOptions o;
     if (a.dim != 2 && a.dim != 3) throw InputError("--dim must be 2 or 3, got " + std::to_string(a.dim));
     o.box.dimension = static_cast<int>(a.dim);
@@ -88,8 +88,11 @@ DepositionOptions make_deposition_options(const GenerateOptions& a, bool for_gen
     if (!a.trace.empty())
         for (const std::uint64_t id : parse_disc_ids(a.trace, "--trace")) o.trace.push_back(id - 1);
     // A target packing fraction: the rolling angle from its calibration.
-    if (!a.target_eta.empty()) o.rolling_angle = choose_rolling_angle(a, o).rolling_angle;
-    else if (!a.calibration.empty()) throw InputError("--calibration " + a.calibration + " needs --target-eta");
+    if (!a.target_eta.empty()) {
+        const TargetChoice chosen = choose_rolling_angle(a, o);
+        o.rolling_angle = chosen.rolling_angle;
+        if (target) *target = chosen;
+    } else if (!a.calibration.empty()) throw InputError("--calibration " + a.calibration + " needs --target-eta");
     format_list(a.format);  // checked here, so nothing is written before
     stream_window(a);
     if (a.dense && a.no_dense) throw InputError("give --dense or --no-dense, not both");
