@@ -12,6 +12,7 @@ set(POURPACK_TEST_FILES
   test_tall_columns
   test_rolling_friction
   test_calibration
+  test_cylinder
   test_sphere_engine
   test_sphere_stepped
   test_contacts

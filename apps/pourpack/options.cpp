@@ -25,6 +25,11 @@ void add_generate_options(CLI::App& cmd, GenerateArgs& a) {
     cmd.add_option("--depth", a.depth, "3D: container depth W along y (default: the width)");
     cmd.add_option("--height", a.height, "container height H (default 512; with --count and no --height the top is open)");
     cmd.add_flag("--periodic", a.periodic, "periodic side boundaries instead of side walls (x, and y in 3D)");
+    cmd.add_option("--container", a.container,
+                   "box (default) or cylinder: 3D, a vertical cylinder of radius --cyl-radius RC, axis through (RC, RC); "
+                   "its wall is node n+2 (docs/containers.md)")
+        ->check(kNotEmpty);
+    cmd.add_option("--cyl-radius", a.cyl_radius, "--container cylinder: its radius RC (> Rmax)")->check(kNotEmpty);
     cmd.add_option("--radius", a.radii.radius,
                    "R (monodisperse) or RMIN:RMAX (uniform); with --normal/--lognormal the truncation range (default 7)")
         ->check(kNotEmpty);

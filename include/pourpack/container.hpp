@@ -1,8 +1,12 @@
 // The container: a box with its origin at the bottom-left (front) corner,
 // [0, width] x [0, height] in 2D and [0, width] x [0, depth] x [0, height] in
 // 3D, gravity along the last axis; its walls are the objects of wall.hpp.
+// In 3D it may instead be a vertical cylinder of radius Rc (issue 16): its
+// axis through (Rc, Rc), its bounding box 2Rc x 2Rc x height; the curved wall
+// is wall node n+2 (Wall::Left), and the nodes n+3..n+5 touch nothing.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -23,6 +27,10 @@ struct Container {
     /// distances use the minimum image, centres lie in [0, L) (x [0, W)); the
     /// side walls keep their nodes but touch nothing.
     bool periodic = false;
+    /// 3D: a vertical cylinder of radius cyl_radius instead of the box's four
+    /// side walls (width = depth = 2 cyl_radius: the bounding box).
+    bool cylinder = false;
+    double cyl_radius = 0.0;
 
     bool has_lid() const noexcept { return height < std::numeric_limits<double>::infinity(); }
 
@@ -45,10 +53,36 @@ struct Container {
     double gap(Wall w, const double* c, double r) const noexcept {
         const int axis = wall_axis(w, dimension);
         if (periodic && axis < dimension - 1) return std::numeric_limits<double>::infinity();
+        if (cylinder && axis < dimension - 1) {
+            if (w != Wall::Left) return std::numeric_limits<double>::infinity();
+            return cyl_radius - r - std::hypot(c[0] - cyl_radius, c[1] - cyl_radius);
+        }
         if (!wall_at_upper_end(w)) return c[axis] - r;
         if (w == Wall::Lid && !has_lid()) return std::numeric_limits<double>::infinity();
         return extent(axis) - c[axis] - r;
     }
+    /// Whether wall w can touch a particle at all (not a side of a periodic
+    /// box, nor one of the three unused side nodes of a cylinder).
+    bool has_wall(Wall w) const noexcept {
+        const int axis = wall_axis(w, dimension);
+        if (axis == dimension - 1) return true;
+        if (periodic) return false;
+        return !cylinder || w == Wall::Left;
+    }
+    /// The wall's unit normal into the container where a particle centred at
+    /// c touches it: the box's fixed normals (wall.hpp), and for the cylinder
+    /// the horizontal direction from the centre towards the axis.
+    std::array<double, 3> wall_normal(Wall w, const double* c) const noexcept {
+        if (cylinder && w == Wall::Left) {
+            const double dx = cyl_radius - c[0], dy = cyl_radius - c[1];
+            const double d = std::hypot(dx, dy);
+            if (!(d > 0.0)) return {1.0, 0.0, 0.0};  // on the axis: touches only a tiny cylinder
+            return {dx / d, dy / d, 0.0};
+        }
+        return inward_normal(w, dimension);
+    }
+    /// The wall's name in this container ("cylinder" for the curved wall).
+    const char* name_of(Wall w) const noexcept { return cylinder && w == Wall::Left ? "cylinder" : wall_name(w); }
     /// Whether axis wraps around (a side axis of a periodic box).
     bool wraps(int axis) const noexcept { return periodic && axis < dimension - 1; }
     /// Displacement d along axis, as its minimum image when the axis wraps.

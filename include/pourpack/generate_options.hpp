@@ -27,6 +27,8 @@ struct GenerateOptions {
     std::string depth;   ///< 3D: empty means the width
     std::string height;  ///< empty: 512, or open when count is given
     bool periodic = false;
+    std::string container = "box";  ///< box, or cylinder (3D, with cyl_radius)
+    std::string cyl_radius;          ///< --cyl-radius Rc
     DistributionSpec radii;  ///< kept verbatim for summary.json
     std::string seed = "1";
     std::string eps;  ///< empty: 1e-6 * Rmin

@@ -17,7 +17,7 @@ namespace pourpack {
 inline double fraction_term(double r, int dimension) noexcept { return dimension == 3 ? r * r * r : r * r; }
 
 /// The packing fraction from that sum: pi * sum / (L * H) in 2D, (4/3) pi *
-/// sum / (L * W * H) in 3D, H the lid's height or, open, `top`. The one
+/// sum / (L * W * H) in 3D ((4/3) sum / (Rc^2 H) in a cylinder), H the lid's height or, open, `top`. The one
 /// expression of Packing::packing_fraction and StreamedFigures
 /// (packing_figures.hpp), so that the two agree bit for bit.
 inline double packing_fraction_of(const Container& box, double sum, double top) noexcept {
@@ -25,6 +25,8 @@ inline double packing_fraction_of(const Container& box, double sum, double top) 
     if (h <= 0.0 || box.width <= 0.0) return 0.0;
     if (box.dimension == 3) {
         if (box.depth <= 0.0) return 0.0;
+        // A cylinder: its own volume, pi Rc^2 H (not its bounding box's).
+        if (box.cylinder) return 4.0 / 3.0 * sum / (box.cyl_radius * box.cyl_radius * h);
         return 4.0 / 3.0 * std::numbers::pi * sum / (box.width * box.depth * h);
     }
     return std::numbers::pi * sum / (box.width * h);

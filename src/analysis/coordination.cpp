@@ -56,6 +56,7 @@ bool near_wall(const Container& box, double band, const double* c) noexcept {
     const int up = box.dimension - 1;
     const double lid = box.has_lid() ? box.height : std::numeric_limits<double>::infinity();
     bool near = c[up] < band || c[up] > lid - band;
+    if (box.cylinder) return near || std::hypot(c[0] - box.cyl_radius, c[1] - box.cyl_radius) > box.cyl_radius - band;
     for (int a = 0; a < up; ++a)
         if (!box.wraps(a)) near = near || c[a] < band || c[a] > box.extent(a) - band;
     return near;

@@ -310,13 +310,15 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
             for (const Support& s : supports) others[fill[s.disc]++] = s.other;
         }
         std::vector<Support>().swap(supports);
-        std::vector<std::array<double, 3>> normals;
+        std::vector<std::array<double, 3>> normals, centres;
         const double cos_rolling = detail::rolling_cosine(options.rolling_angle);
         for (std::size_t i = 0; i < n; ++i) {
             const std::size_t first = start[i];
             const std::size_t k = start[i + 1];
             if (!usable[i] || on_floor[i]) continue;
             normals.clear();
+            centres.clear();
+            int cylinder_wall = -1;
             double ci[D], co[D];
             centre(i, ci);
             for (std::size_t t = first; t < k; ++t) {
@@ -324,11 +326,17 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
                 if (o < n) {
                     centre(o, co);
                     normals.push_back(support_normal<D>(box, co, ci));
+                    if constexpr (D == 3) centres.push_back({co[0], co[1], co[2]});
                 } else {
-                    normals.push_back(inward_normal(wall_at(static_cast<int>(o - n), D), D));
+                    const Wall w = wall_at(static_cast<int>(o - n), D);
+                    if (box.cylinder && w == Wall::Left) cylinder_wall = static_cast<int>(normals.size());
+                    normals.push_back(box.wall_normal(w, ci));
+                    centres.push_back({0.0, 0.0, 0.0});
                 }
             }
             if (held_up(normals, D, cos_rolling)) continue;
+            if constexpr (D == 3)
+                if (held_in_cylinder_valley(box, ci, normals, centres, cylinder_wall)) continue;
             stable.fail([&] {
                 std::sort(others.begin() + static_cast<std::ptrdiff_t>(first),
                           others.begin() + static_cast<std::ptrdiff_t>(k));

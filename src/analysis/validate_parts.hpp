@@ -178,9 +178,9 @@ void wall_tests(const Container& box, const double* c, double r, const Reach& t,
     }
     for (Wall w : box.walls()) {
         if (w == Wall::Lid && !box.has_lid()) continue;
-        if (box.wraps(wall_axis(w, D))) continue;
+        if (!box.has_wall(w)) continue;
         const double g = box.gap(w, c, r);
-        if (!(g >= -t.tol)) inside_fail([&] { return " crosses the " + std::string(wall_name(w)) + " wall by " + num(-g); });
+        if (!(g >= -t.tol)) inside_fail([&] { return " crosses the " + std::string(box.name_of(w)) + " wall by " + num(-g); });
         const Contact k = g <= t.eps - band ? Contact::Definite : g <= t.eps + band ? Contact::Ambiguous : Contact::None;
         on_wall(w, box.offset(w), g, k, g <= t.support_reach);
     }
@@ -224,6 +224,32 @@ inline bool held_up(const std::vector<std::array<double, 3>>& normals, int dimen
     for (const auto& n : normals) v.push_back(detail::Normal{n[0], n[1]});
     return detail::is_supported(v.data(), v.size(), kConeTol) ||
            (rolling && detail::within_rolling_angle(v.data(), v.size(), cos_rolling, kConeTol));
+}
+
+/// Cylinder (issue 16): a sphere centred at c balanced on one support against
+/// the curved wall, at the lowest point of their curve (or where it is level),
+/// is at rest though up lies on the boundary of the cone: every way along the
+/// wall climbs (geometry/cylinder_wall.hpp). normals[k] and centres[k]: each
+/// support's normal and its partner's centre (walls: unused); `wall`: the
+/// index of the cylinder's normal, or -1.
+inline bool held_in_cylinder_valley(const Container& box, const double* c,
+                                    const std::vector<std::array<double, 3>>& normals,
+                                    const std::vector<std::array<double, 3>>& centres, int wall) {
+    if (!box.cylinder || wall < 0) return false;
+    const auto& nw = normals[static_cast<std::size_t>(wall)];
+    for (std::size_t k = 0; k < normals.size(); ++k) {
+        if (static_cast<int>(k) == wall || k >= centres.size()) continue;
+        const auto& n = normals[k];
+        const detail::Vec3 pair[2] = {{n[0], n[1], n[2]}, {nw[0], nw[1], nw[2]}};
+        const detail::GravityProjection g = detail::project_gravity(pair, 2, kConeTol3d);
+        if (!g.balanced || g.size != 2) continue;
+        const auto& q = centres[k];
+        const double reach = std::hypot(c[0] - q[0], c[1] - q[1], c[2] - q[2]);
+        if (detail::wall_curve_valley({c[0], c[1], c[2]}, {q[0], q[1], q[2]}, box.cyl_radius, box.cyl_radius,
+                                      kConeTol3d * reach))
+            return true;
+    }
+    return false;
 }
 
 /// The support normal of particle (centre c) on an earlier particle at `o`,

@@ -327,7 +327,8 @@ private:
         const std::uint64_t i = p.id;
         // Walls, as validate: inside, the wall contacts, the floor and side supports.
         std::vector<std::uint32_t> others;
-        std::vector<std::array<double, 3>> normals;
+        std::vector<std::array<double, 3>> normals, centres;
+        int cylinder_wall = -1;
         bool on_floor = false;
         Contact wall_contact[6] = {};
         double wall_gap[6] = {};
@@ -343,7 +344,9 @@ private:
                     on_floor = true;
                 } else if (w != Wall::Lid) {
                     others.push_back(static_cast<std::uint32_t>(n_ + static_cast<std::uint64_t>(offset)));
-                    normals.push_back(inward_normal(w, D));
+                    if (box_.cylinder && w == Wall::Left) cylinder_wall = static_cast<int>(normals.size());
+                    normals.push_back(box_.wall_normal(w, p.c));
+                    centres.push_back({0.0, 0.0, 0.0});
                 }
             });
         // Earlier particles.
@@ -363,13 +366,16 @@ private:
             if (t.support) {
                 others.push_back(q.id);
                 normals.push_back(support_normal<D>(box_, q.c, p.c));
+                if constexpr (D == 3) centres.push_back({q.c[0], q.c[1], q.c[2]});
             }
         });
         std::sort(overlaps.begin(), overlaps.end(), [](const Hit& a, const Hit& b) { return a.j < b.j; });
         for (const Hit& h : overlaps)
             overlap_.fail([&] { return desc(p) + " overlaps " + desc(*find(h.j)) + " by " + num(h.depth); });
 
-        if (o_.gravity && !on_floor && !held_up(normals, D, cos_rolling_))
+        bool valley = false;
+        if constexpr (D == 3) valley = held_in_cylinder_valley(box_, p.c, normals, centres, cylinder_wall);
+        if (o_.gravity && !on_floor && !held_up(normals, D, cos_rolling_) && !valley)
             stable_.fail([&] {
                 std::sort(others.begin(), others.end());
                 return unstable_text(D, desc(p), others.data(), others.size(), n_);

@@ -163,7 +163,7 @@ ContactGraph ContactGraph::build(const Packing& p, double eps, double neck) {
     double c[3];
     for (Wall w : p.box.walls()) {
         if (w == Wall::Lid && !p.box.has_lid()) continue;
-        if (p.box.wraps(wall_axis(w, dim))) continue;
+        if (!p.box.has_wall(w)) continue;
         const std::uint32_t node = g.wall_node(w);
         for (std::size_t i = 0; i < n; ++i) {
             p.centre(i, c);

@@ -234,6 +234,24 @@ void check_options(const DepositionOptions& o) {
         if (spheres && !(W > 4.0 * rmax))
             throw InputError("a periodic box needs a depth above 4 Rmax = " + shortest_text(4.0 * rmax) + ", got " + shortest_text(W));
     }
+    if (o.box.cylinder) {
+        const double rc = o.box.cyl_radius;
+        if (!spheres) throw InputError("a cylindrical container needs spheres (--dim 3), got discs");
+        if (o.box.periodic) throw InputError("a cylindrical container has no periodic sides, got --periodic with it");
+        if (!(std::isfinite(rc) && rc > rmax))
+            throw InputError("cylinder radius must be a finite number above Rmax " + shortest_text(rmax) + ", got " +
+                             shortest_text(rc));
+        if (L != 2.0 * rc || W != 2.0 * rc)
+            throw InputError("a cylinder of radius " + shortest_text(rc) + " has the bounding box " +
+                             shortest_text(2.0 * rc) + " x " + shortest_text(2.0 * rc) + ", got " + shortest_text(L) +
+                             " x " + shortest_text(W));
+        if (o.method != Method::Exact)
+            throw InputError(std::string("a cylindrical container needs the exact method, got --method ") +
+                             (o.method == Method::Step ? "step" : "rsa"));
+        if (!o.trace.empty())
+            throw InputError("tracing a sphere's path in a cylinder is not supported yet, got trace of sphere " +
+                             std::to_string(o.trace.front() + 1));
+    }
     if (o.box.has_lid() && 2.0 * rmin > H)
         throw InputError("radius " + shortest_text(rmin) + " is larger than half the height " + shortest_text(H / 2));
     if (std::isnan(o.neck) || o.neck < 0.0 || o.neck >= rmin)

@@ -107,6 +107,7 @@ SphereEngine::SphereEngine(const Container& box, double rmax, const DepositionOp
             options.count ? 4.0 * static_cast<double>(options.count) + 64.0 : 1e15) {
     // SPEC section 6: the depth W defaults to the width L.
     if (!(box_.depth > 0.0)) box_.depth = box_.width;
+    if (box_.cylinder) cyl_ = true, cax_ = cay_ = crad_ = box_.cyl_radius;
     seam_ = tol_ + 1e-14 * std::max(box_.width, box_.depth);
 }
 
@@ -339,12 +340,23 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
     // Side walls (none in a periodic box) and the floor (gaps linear in
     // cos s, sin s), when the box reaches them.
     if constexpr (!Periodic) {
+      if (cyl_) {
+        // The curved wall, when the arc's box reaches out to the cylinder rw.
+        const double fx = std::max(std::abs(lo[0] - cax_), std::abs(hi[0] - cax_));
+        const double fy = std::max(std::abs(lo[1] - cay_), std::abs(hi[1] - cay_));
+        if (m.b != kLeft && std::hypot(fx, fy) >= crad_ - r - tol_) {
+            bool touching = false;
+            const double t = arc_meets_cylinder(arc, r, best.t, touching);
+            if (t < best.t) best = {ArcEnd::Wall, kLeft, t, touching};
+        }
+      } else {
         if (m.b != kLeft && lo[0] - r <= tol_) take(C.x - r, rad * e1.x, rad * e2.x, ArcEnd::Wall, kLeft);
         if (m.b != kRight && box_.width - r - hi[0] <= tol_)
             take(box_.width - r - C.x, -rad * e1.x, -rad * e2.x, ArcEnd::Wall, kRight);
         if (m.b != kFront && lo[1] - r <= tol_) take(C.y - r, rad * e1.y, rad * e2.y, ArcEnd::Wall, kFront);
         if (m.b != kBack && box_.depth - r - hi[1] <= tol_)
             take(box_.depth - r - C.y, -rad * e1.y, -rad * e2.y, ArcEnd::Wall, kBack);
+      }
     }
     if (std::min(p0.z, p1.z) - r <= tol_) take(C.z - r, rad * e1.z, rad * e2.z, ArcEnd::Floor, -1);
 
@@ -428,9 +440,91 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
     return best;
 }
 
+double SphereEngine::arc_meets_cylinder(const Arc& arc, double r, double t_end, bool& touching) const {
+    const double rw = crad_ - r;
+    const Polynomial q = arc_wall_quartic(arc.C, arc.rad, arc.e1, arc.e2, cax_, cay_, rw);
+    auto gap = [&](double t) {
+        const Vec3 p = arc.at(t);
+        return rw - std::hypot(p.x - cax_, p.y - cay_);
+    };
+    touching = gap(0.0) <= tol_;
+    double t = first_entry(q, t_end, tol_, gap);
+    // An entry within the tolerance of the start is the touching wall, entered at once.
+    if (touching && 2.0 * t * arc.rad <= tol_) t = 0.0;
+    return t;
+}
+
+bool SphereEngine::make_wall_curve(const Motion& m, Vec3 p, double r, double rho, WallCurve& k) const {
+    const Sphere& sa = spheres_.origin()[m.a];
+    const double rw = crad_ - r;
+    if (!(rw > 0.0) || m.a < 0) return false;
+    k = WallCurve::through(p, {sa.x, sa.y, sa.z}, rho + sa.rho, cax_, cay_, rw, m.dir);
+    // Its ends: the lowest point (du/ds = 0) and the support's equator
+    // (u = D^2). The wall's force, proportional to rw + (u - Ku) / (2 rw),
+    // grows with u along the way down: it never falls to zero there.
+    const double t_low = std::min(kMaxT, arc_entry(0.0, k.Bu, -k.Au, kMaxT, 0.0));
+    const double t_eq = arc_entry(k.D * k.D - k.Ku, -k.Au, -k.Bu, t_low, 0.0);
+    k.equator = t_eq <= t_low;
+    k.t_end = std::min(t_low, t_eq);
+    return true;
+}
+
+// The first event along the curve: the floor (a support lower than the
+// sphere's radius), or another sphere (the quartic's roots). z falls along it.
+SphereEngine::ArcEnd SphereEngine::roll_wall_curve(const WallCurve& k, const Motion& m, double r, double rho,
+                                                   Near& near) const {
+    ArcEnd best{ArcEnd::Release, -1, k.t_end, false};
+    if (k.c.z < r) {
+        const double drop = r - k.c.z;
+        const double t = arc_entry(k.D * k.D - k.Ku - drop * drop, -k.Au, -k.Bu, best.t, 0.0);
+        if (t < best.t) best = {ArcEnd::Floor, -1, t, false};
+    }
+    // The curve's box: its horizontal arc (centre a, radius rw, less than a
+    // half turn) and its heights at the two ends.
+    const Vec3 p0 = k.at(0.0), p1 = k.at(best.t);
+    double lo[2] = {std::min(p0.x, p1.x), std::min(p0.y, p1.y)};
+    double hi[2] = {std::max(p0.x, p1.x), std::max(p0.y, p1.y)};
+    {
+        const double t = best.t, q = 1.0 / (1.0 + t * t);
+        const double cs = (1.0 - t * t) * q, sn = 2.0 * t * q;
+        const double u1[2] = {k.e0x, k.e0y}, u2[2] = {k.f0x, k.f0y}, c[2] = {k.ax, k.ay};
+        for (int j = 0; j < 2; ++j) {
+            const double d0 = u2[j], d1 = -sn * u1[j] + cs * u2[j];
+            if (d0 > 0.0 && d1 < 0.0) hi[j] = c[j] + k.rw;
+            if (d0 < 0.0 && d1 > 0.0) lo[j] = c[j] - k.rw;
+        }
+    }
+    const double reach = rho + rmax_ + tol_;
+    near.add(m.a);
+    const std::int64_t x0 = grid_.column_x(lo[0] - reach), x1 = grid_.column_x(hi[0] + reach);
+    const std::int64_t y0 = grid_.column_y(lo[1] - reach), y1 = grid_.column_y(hi[1] + reach);
+    if (grid_.top_row(x0, x1, y0, y1) < 0) return best;
+    const std::int64_t r0 = grid_.row_of(p1.z - reach), r1 = grid_.row_of(p0.z + reach);
+    const Sphere* const s = spheres_.origin();
+    auto consider = [&](std::int32_t id) {
+        if (id == m.a) return;
+        const Sphere& q = s[id];
+        const double dq = rho + q.rho, w = dq + tol_;
+        if (q.x < lo[0] - w || q.x > hi[0] + w || q.y < lo[1] - w || q.y > hi[1] + w || q.z > p0.z + w ||
+            q.z < p1.z - w)
+            return;
+        near.add(id);
+        const Vec3 c{q.x, q.y, q.z};
+        auto gap = [&](double t) { return norm(k.at(t) - c) - dq; };
+        const double t = first_entry(k.sphere_quartic(c, dq), best.t, tol_, gap);
+        if (t < best.t) {
+            const bool touching = gap(0.0) <= tol_;
+            best = {ArcEnd::Sphere, id, touching && 2.0 * t * k.rw <= tol_ ? 0.0 : t, touching};
+        }
+    };
+    for (std::int64_t row = r1; row >= r0; --row) grid_.for_each(x0, x1, y0, y1, row, consider);
+    return best;
+}
+
 template <bool Periodic>
 void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, Contacts& cs) const {
     cs.count = 0;
+    cs.at = p;
     cs.floor = p.z - r <= tol_;
     auto add_wall = [&](std::int32_t partner, double gap) {
         if (gap <= tol_ && cs.count < kMaxContacts) {
@@ -440,10 +534,19 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
         }
     };
     if constexpr (!Periodic) {
-        add_wall(kLeft, p.x - r);
-        add_wall(kRight, box_.width - r - p.x);
-        add_wall(kFront, p.y - r);
-        add_wall(kBack, box_.depth - r - p.y);
+        if (cyl_) {
+            const double dx = cax_ - p.x, dy = cay_ - p.y, d = std::hypot(dx, dy);
+            if (crad_ - r - d <= tol_ && cs.count < kMaxContacts) {
+                cs.ids[cs.count] = kLeft;
+                cs.normals[cs.count] = d > 0.0 ? Vec3{dx / d, dy / d, 0.0} : Vec3{1.0, 0.0, 0.0};
+                ++cs.count;
+            }
+        } else {
+            add_wall(kLeft, p.x - r);
+            add_wall(kRight, box_.width - r - p.x);
+            add_wall(kFront, p.y - r);
+            add_wall(kBack, box_.depth - r - p.y);
+        }
     }
     auto consider = [&](std::int32_t id) {
         const Sphere& q = spheres_.origin()[id];
@@ -460,6 +563,17 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
         }
         cs.ids[cs.count] = id;
         cs.normals[cs.count] = v2 > 0.0 ? (1.0 / std::sqrt(v2)) * v : Vec3{0.0, 0.0, 1.0};
+        if (cyl_) {
+            // A partner met within the tolerance of its equator (horizontally:
+            // D (1 - cos) <= tol) does not hold against a fall, which passes it
+            // by no more than the tolerance (as fall() leaves a sphere touching
+            // the start behind): its normal is taken as horizontal. Against
+            // the curved wall this is a sphere wedged just above a support's
+            // equator, whose projection would be ill-conditioned.
+            Vec3& nn = cs.normals[cs.count];
+            const double d = rho + q.rho;
+            if (nn.z * nn.z * d <= 2.0 * tol_) nn = normalized(Vec3{nn.x, nn.y, 0.0});
+        }
         ++cs.count;
     };
     if (!near.overflow) {
@@ -484,11 +598,50 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
     }
 }
 
+// On one sphere against the curved wall, balanced at the lowest point of
+// their curve (or where it is level): every way along the wall climbs, out of
+// that sphere or into it (the region outside it lies above the curve), so
+// the sphere rests whatever else it touches (a tie with a third contact).
+bool SphereEngine::valley_rest(const Contacts& cs) const noexcept {
+    const int w = cs.index_of(kLeft);
+    if (w < 0) return false;
+    for (int k = 0; k < cs.count; ++k) {
+        if (cs.ids[k] < 0) continue;
+        const Vec3 pair[2] = {cs.normals[k], cs.normals[w]};
+        const GravityProjection g = project_gravity(pair, 2, kEps);
+        if (!g.balanced || g.size != 2) continue;
+        const Sphere& q = spheres_.origin()[cs.ids[k]];
+        if (wall_curve_valley(cs.at, {q.x, q.y, q.z}, cax_, cay_, tol_)) return true;
+    }
+    return false;
+}
+
 SphereEngine::Motion SphereEngine::decide(const Contacts& cs, SplitMix64& coins, std::uint32_t& balances) const {
-    const GravityProjection g = project_gravity(cs.normals, cs.count, kEps);
     Motion m;
+    if (cyl_ && valley_rest(cs)) {
+        m.kind = Motion::Rest;
+        return m;
+    }
+    const GravityProjection g = project_gravity(cs.normals, cs.count, kEps);
     if (g.size < 0) {
         m.kind = Motion::Locked;
+        // Cylinder: a sphere wedged between the wall and a support just above
+        // its equator (their normals nearly opposite, the projection
+        // ill-conditioned) slides down their curve to the equator or a valley.
+        if (cyl_) {
+            const int w = cs.index_of(kLeft);
+            int best = -1;
+            double most = -0.999;
+            for (int k = 0; k < cs.count; ++k)
+                if (cs.ids[k] >= 0 && w >= 0 && dot(cs.normals[k], cs.normals[w]) < most)
+                    most = dot(cs.normals[k], cs.normals[w]), best = k;
+            if (best >= 0) {
+                m.kind = Motion::Circle;
+                m.a = cs.ids[best];
+                m.b = kLeft;
+                m.dir = cross(cs.normals[w], Vec3{0.0, 0.0, 1.0});
+            }
+        }
         return m;
     }
     // Rolling friction: at rest where up lies within the angle of the cone
@@ -764,7 +917,7 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         if (cs.floor) return finish(false);
         m = decide(cs, coins, out.balances);
         if (m.kind == Motion::Rest) return finish(false);
-        if (m.kind == Motion::Locked) return finish(true);
+        if (m.kind == Motion::Locked) return finish(true);;
     }
     rolls_off = out.balances != 0;
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
@@ -782,9 +935,34 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
             }
             p.z = hit.z;
             if (hit.id < 0) return finish(false);
+        } else if (cyl_ && m.kind == Motion::Circle && m.b == kLeft) {
+            // On one sphere against the cylinder wall: along their curve.
+            WallCurve k;
+            if (!make_wall_curve(m, p, r, rho, k)) return finish(true);;
+            const ArcEnd end = roll_wall_curve(k, m, r, rho, near);
+            if (end.t == 0.0 && end.touching && end.kind == ArcEnd::Sphere) {
+                // A touching sphere the curve enters at once: if the three
+                // hold the sphere, a balance on them, decided as one.
+                GravityProjection g3;
+                if (!balance_on(cs, m.a, m.b, end.id, g3)) return finish(true);;
+                const std::uint32_t balances = out.balances;
+                m = balance(cs, g3, coins, out.balances);
+                rolls_off = out.balances != balances;
+                if (m.kind == Motion::Rest) return finish(false);
+                if (m.kind == Motion::Locked) return finish(true);;
+                continue;
+            }
+            p = k.at(end.t);
+            if (end.kind == ArcEnd::Floor) {
+                p.z = r;
+                return finish(false);
+            }
+            // At the support's equator z = c_z + sqrt(D^2 - u) has lost half
+            // its digits (sqrt of a rounding): the equator's height exactly.
+            if (end.kind == ArcEnd::Release && k.equator) p.z = k.c.z;
         } else {
             Arc arc;
-            if (!make_arc<Periodic>(m, p, r, rho, arc)) return finish(true);
+            if (!make_arc<Periodic>(m, p, r, rho, arc)) return finish(true);;
             // A roll-off that climbs: the balance was one by the tolerance
             // only, on the slope of the two supports' circle just short of
             // its top (|v| <= tol), and the direction drawn is free by the
@@ -807,8 +985,10 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
             if (rolls_off && m.kind == Motion::Circle && arc.e2.z > 0.0 &&
                 arc.rad * std::atan2(arc.e2.z, arc.e1.z) > 0.25 * tol_)
                 left = held_against(cs, m);
+            // (The pocket's gaps are those of spheres and flat walls.)
+            if (cyl_ && left < 0) left = kNoPartner;
             const ArcEnd end = roll<Periodic>(arc, m, r, rho, near);
-            if (left != kNoPartner && (end.kind == ArcEnd::Sphere || end.kind == ArcEnd::Wall) &&
+            if (left != kNoPartner && (end.kind == ArcEnd::Sphere || (end.kind == ArcEnd::Wall && !cyl_)) &&
                 !(arc.at(end.t).z < p.z - tol_)) {
                 auto rests_at = [&](double t, Vec3& q) {
                     q = arc.at(t);
@@ -850,10 +1030,10 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
                     m = balance(cs, g3, coins, out.balances);
                     rolls_off = out.balances != balances;
                     if (m.kind == Motion::Rest) return finish(false);
-                    if (m.kind == Motion::Locked) return finish(true);
+                    if (m.kind == Motion::Locked) return finish(true);;
                     continue;
                 }
-                return finish(true);
+                return finish(true);;
             }
             if constexpr (Trace) trace_roll(arc, end.t, p, m, end.kind == ArcEnd::Floor);
             p = arc.at(end.t);
@@ -871,9 +1051,9 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         m = decide(cs, coins, out.balances);
         rolls_off = out.balances != balances;
         if (m.kind == Motion::Rest) return finish(false);
-        if (m.kind == Motion::Locked) return finish(true);
+        if (m.kind == Motion::Locked) return finish(true);;
     }
-    return finish(true);
+    return finish(true);;
 }
 
 SpherePour pour_spheres(const DepositionOptions& o) {

@@ -28,6 +28,14 @@
 // Tolerance: one number, kEps = 1e-10. Lengths (touching, events) use
 // kEps * Rmax, directions and multipliers (the cone tests) use kEps.
 //
+// A cylindrical container (box.cylinder, issue 16; geometry/cylinder_wall.hpp):
+// the four side planes give way to one curved wall (partner Wall::Left).
+// Arcs meet it at the roots of a quartic, isolated robustly; a roll on one
+// sphere against it follows the curve where the two surfaces meet (not a
+// circle, segment `wall curve`), which ends at the curve's lowest point (a
+// rest on two contacts: a valley, wall_curve_valley), at the support's
+// equator, where the wall's force vanishes, or at the floor or another sphere.
+//
 // Periodic side boundaries (SPEC section 7, box.periodic): x and y wrap with
 // periods L and W, there are no side walls, and every test sees a partner
 // through an image: the fall and the roll scans visit the grid's columns
@@ -42,11 +50,13 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "deposition/engine.hpp"
 #include "pourpack/contacts.hpp"
 #include "deposition/sphere_grid.hpp"
+#include "geometry/cylinder_wall.hpp"
 #include "geometry/sphere_support.hpp"
 #include "geometry/vec3.hpp"
 #include "memory/huge_pages.hpp"
@@ -80,6 +90,13 @@ struct SphereDraw {
 inline SphereDraw draw_sphere_attempt(const DepositionOptions& o, std::uint64_t k) {
     SplitMix64 g(derive_seed(o.seed, k));
     const double r = o.radii.sample(g.uniform());
+    if (o.box.cylinder) {
+        // Uniform by area in the disc of radius Rc - r about the axis.
+        const double rc = o.box.cyl_radius;
+        const double rho = (rc - r) * std::sqrt(g.uniform());
+        const double angle = 2.0 * std::numbers::pi * g.uniform();
+        return {r, rc + rho * std::cos(angle), rc + rho * std::sin(angle), g};
+    }
     if (o.box.periodic) {
         const double x0 = o.box.width * g.uniform();
         const double y0 = (o.box.depth > 0.0 ? o.box.depth : o.box.width) * g.uniform();
@@ -175,6 +192,7 @@ private:
     /// walls as wall_partner) and unit normals (partner -> centre).
     struct Contacts {
         bool floor = false;
+        Vec3 at{0.0, 0.0, 0.0};  // the centre they were found at
         int count = 0;
         std::int32_t ids[kMaxContacts + 1];
         Vec3 normals[kMaxContacts + 1];
@@ -267,6 +285,12 @@ private:
     bool make_arc(const Motion& m, Vec3 p, double r, double rho, Arc& arc) const;
     template <bool Periodic>
     ArcEnd roll(const Arc& arc, const Motion& m, double r, double rho, Near& near) const;
+    /// The roll on sphere m.a against the cylinder wall from p (false: no
+    /// such curve, the sphere is locked), and its first event.
+    bool make_wall_curve(const Motion& m, Vec3 p, double r, double rho, WallCurve& k) const;
+    ArcEnd roll_wall_curve(const WallCurve& k, const Motion& m, double r, double rho, Near& near) const;
+    /// The first entry of the arc into the cylinder wall (the quartic), or +inf.
+    double arc_meets_cylinder(const Arc& arc, double r, double t_end, bool& touching) const;
     template <bool Periodic>
     void contacts_at(Vec3 p, double r, double rho, const Near& near, Contacts& cs) const;
     /// Periodic: the image of coordinate q (axis 0: x, 1: y) nearest to p,
@@ -281,6 +305,8 @@ private:
         return w >= 0.0 && w < period ? w : 0.0;  // -tiny + period rounds to period
     }
     Motion decide(const Contacts& cs, SplitMix64& coins, std::uint32_t& balances) const;
+    /// Cylinder: balanced on one sphere against the wall at a valley of their curve.
+    bool valley_rest(const Contacts& cs) const noexcept;
     /// The motion from a balance (gravity projection g balanced): rest, or a
     /// roll-off along a free direction drawn from coins.
     Motion balance(const Contacts& cs, const GravityProjection& g, SplitMix64& coins, std::uint32_t& balances) const;
@@ -315,6 +341,9 @@ private:
     double neck_;
     // Rolling friction: cos of the rolling angle; above 1 (none) no cone test reaches it.
     double cos_rolling_;
+    // Cylinder (box_.cylinder): the axis (cax_, cay_) and radius Rc.
+    bool cyl_ = false;
+    double cax_ = 0.0, cay_ = 0.0, crad_ = 0.0;
     SphereGrid grid_;
     SlidingVector<Sphere> spheres_;
 };

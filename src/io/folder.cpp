@@ -83,6 +83,23 @@ FolderSummary parse_summary(std::string_view text, const std::string& name) {
             throw InputError(name + ": 'periodic' is not true or false: " + par.at("periodic").dump());
         s.box.periodic = par.at("periodic").get<bool>();
     }
+    if (par.contains("container")) {
+        const nlohmann::json& c = par.at("container");
+        if (!c.is_string() || (c != "box" && c != "cylinder"))
+            throw InputError(name + ": 'container' is not \"box\" or \"cylinder\": " + c.dump());
+        if (c == "cylinder") {
+            if (s.box.dimension != 3) throw InputError(name + ": a cylindrical container needs dimension 3");
+            if (s.box.periodic) throw InputError(name + ": a cylindrical container cannot be periodic");
+            s.box.cylinder = true;
+            s.box.cyl_radius = number_at(par, "cyl_radius", name);
+            if (!(std::isfinite(s.box.cyl_radius) && s.box.cyl_radius > 0.0))
+                throw InputError(name + ": cyl_radius must be a finite positive number, got " + text_17g(s.box.cyl_radius));
+            if (s.box.width != 2.0 * s.box.cyl_radius || s.box.depth != 2.0 * s.box.cyl_radius)
+                throw InputError(name + ": a cylinder of cyl_radius " + text_17g(s.box.cyl_radius) +
+                                 " has width and depth " + text_17g(2.0 * s.box.cyl_radius) + ", got " +
+                                 text_17g(s.box.width) + " and " + text_17g(s.box.depth));
+        }
+    }
     check_box(s.box, name);
     s.eps = optional_number(par, "eps", 0.0, name);
     if (s.eps < 0.0) throw InputError(name + ": eps must be >= 0, got " + text_17g(s.eps));

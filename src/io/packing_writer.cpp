@@ -154,6 +154,10 @@ std::string packing_summary(const PackingFigures& figures, const PackingRun& run
     };
     if (options.box.dimension == 3) s["parameters"]["depth"] = options.box.depth;
     if (options.box.periodic) s["parameters"]["periodic"] = true;
+    if (options.box.cylinder) {
+        s["parameters"]["container"] = "cylinder";
+        s["parameters"]["cyl_radius"] = options.box.cyl_radius;
+    }
     // Only when set: summaries without rolling friction stay as they were.
     if (options.rolling_angle > 0.0) s["parameters"]["rolling_angle"] = options.rolling_angle;
     s["n"] = figures.n;

@@ -1,3 +1,4 @@
+#include <cmath>
 #include "pourpack/generate_options.hpp"
 
 #include <charconv>
@@ -48,9 +49,25 @@ DepositionOptions make_deposition_options(const GenerateOptions& a, bool for_gen
     if (a.dim != 2 && a.dim != 3) throw InputError("--dim must be 2 or 3, got " + std::to_string(a.dim));
     o.box.dimension = static_cast<int>(a.dim);
     o.box.periodic = a.periodic;
-    o.box.width = parse_option_number(a.width, "--width");
-    if (a.dim == 3) o.box.depth = a.depth.empty() ? o.box.width : parse_option_number(a.depth, "--depth");
-    else if (!a.depth.empty()) throw InputError("--depth " + a.depth + " needs --dim 3");
+    if (a.container == "cylinder") {
+        // A vertical cylinder of radius Rc, axis through (Rc, Rc): its
+        // bounding box is the width and depth.
+        if (a.dim != 3) throw InputError("--container cylinder needs --dim 3 (spheres), got --dim " + std::to_string(a.dim));
+        if (a.cyl_radius.empty()) throw InputError("--container cylinder needs --cyl-radius RC");
+        if (!a.depth.empty()) throw InputError("--depth " + a.depth + " does not apply to a cylinder (its depth is 2 RC)");
+        o.box.cylinder = true;
+        o.box.cyl_radius = parse_option_number(a.cyl_radius, "--cyl-radius");
+        if (!(std::isfinite(o.box.cyl_radius) && o.box.cyl_radius > 0.0))
+            throw InputError("--cyl-radius must be a finite number > 0, got " + a.cyl_radius);
+        o.box.width = o.box.depth = 2.0 * o.box.cyl_radius;
+    } else if (a.container != "box") {
+        throw InputError("--container: '" + a.container + "' is not 'box' or 'cylinder'");
+    } else {
+        if (!a.cyl_radius.empty()) throw InputError("--cyl-radius " + a.cyl_radius + " needs --container cylinder");
+        o.box.width = parse_option_number(a.width, "--width");
+        if (a.dim == 3) o.box.depth = a.depth.empty() ? o.box.width : parse_option_number(a.depth, "--depth");
+        else if (!a.depth.empty()) throw InputError("--depth " + a.depth + " needs --dim 3");
+    }
     if (a.dim == 3 && a.radii.by == "area")
         throw InputError("--by area is for discs (2D); fractions of spheres by mass are --by volume");
     if (a.dim == 2 && a.radii.by == "volume")
