@@ -338,6 +338,8 @@ PYBIND11_MODULE(_pourpack, m) {
         .def_readwrite("depth", &GenerateOptions::depth)
         .def_readwrite("height", &GenerateOptions::height)
         .def_readwrite("periodic", &GenerateOptions::periodic)
+        .def_readwrite("container", &GenerateOptions::container)
+        .def_readwrite("cyl_radius", &GenerateOptions::cyl_radius)
         .def_readwrite("radii", &GenerateOptions::radii)
         .def_readwrite("seed", &GenerateOptions::seed)
         .def_readwrite("eps", &GenerateOptions::eps)
@@ -388,6 +390,7 @@ PYBIND11_MODULE(_pourpack, m) {
                                    if (b.dimension == 3) d["depth"] = b.depth;
                                    d["height"] = b.has_lid() ? py::object(py::float_(b.height)) : py::object(py::none());
                                    d["periodic"] = b.periodic;
+                                   if (b.cylinder) d["container"] = "cylinder", d["cyl_radius"] = b.cyl_radius;
                                    return d;
                                })
         .def_property_readonly("contacts",

@@ -2,6 +2,7 @@
 // their round trips through every reader, reproducibility, and bad 3D input.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -151,4 +152,87 @@ TEST(Cli3D, VolumeFractionsOfAMixture) {
     ASSERT_EQ(small + large, 9000u);
     // Expected 8000 : 1000; binomial sd of the large count ~ 30.
     EXPECT_NEAR(static_cast<double>(large), 1000.0, 150.0);
+}
+
+TEST(Cli3D, CylinderRunKeepsItsSpheresInsideAndValidates) {
+    // issue 16: a vertical cylinder of radius 4 about (4, 4); its wall is node n+2.
+    const fs::path d = scratch("cylinder");
+    const Result g = run("generate --dim 3 --container cylinder --cyl-radius 4 --height 14 --radius 0.5:1 --seed 3 "
+                         "--quiet --out " + d.string());
+    ASSERT_EQ(g.status, 0) << g.err;
+    const auto s = summary(d);
+    EXPECT_EQ(s["parameters"]["container"], "cylinder");
+    EXPECT_EQ(s["parameters"]["cyl_radius"].get<double>(), 4.0);
+    EXPECT_EQ(s["parameters"]["width"].get<double>(), 8.0);
+    EXPECT_EQ(s["parameters"]["depth"].get<double>(), 8.0);
+    EXPECT_GT(s["wall_contacts"]["cylinder"].get<int>(), 0);
+    EXPECT_FALSE(s["wall_contacts"].contains("left"));
+    EXPECT_FALSE(s["wall_contacts"].contains("front"));
+    // Every centre within 4 - r of the axis, and the wall's contacts are
+    // exactly the spheres at 4 - r (the matrix's node n+2).
+    std::istringstream csv(slurp(d / "particles.csv"));
+    std::string line;
+    std::getline(csv, line);
+    std::size_t n = 0, touching = 0;
+    while (std::getline(csv, line)) {
+        double id, x, y, z, r;
+        char c;
+        std::istringstream(line) >> id >> c >> x >> c >> y >> c >> z >> c >> r;
+        const double gap = 4.0 - r - std::hypot(x - 4.0, y - 4.0);
+        EXPECT_GE(gap, -1e-9) << line;
+        EXPECT_GE(z, r - 1e-12) << line;
+        touching += gap <= 1e-6 * 0.5 ? 1 : 0;
+        ++n;
+    }
+    EXPECT_EQ(touching, s["wall_contacts"]["cylinder"].get<std::size_t>());
+    const std::string mtx = slurp(d / "contacts.mtx");
+    const std::string wall_node = std::to_string(n + 2) + " ";
+    std::size_t rows = 0;
+    for (std::size_t at = mtx.find("\n" + wall_node); at != std::string::npos; at = mtx.find("\n" + wall_node, at + 1))
+        ++rows;
+    EXPECT_EQ(rows, touching);
+    const Result v = run("validate " + d.string());
+    EXPECT_EQ(v.status, 0) << v.out << v.err;
+    // The same run again: the same bytes.
+    const fs::path d2 = scratch("cylinder2");
+    ASSERT_EQ(run("generate --dim 3 --container cylinder --cyl-radius 4 --height 14 --radius 0.5:1 --seed 3 --quiet "
+                  "--out " + d2.string()).status, 0);
+    EXPECT_EQ(slurp(d / "particles.csv"), slurp(d2 / "particles.csv"));
+}
+
+TEST(Cli3D, BadCylinderInputExitsTwoNamingTheValue) {
+    const fs::path d = scratch("badcyl");
+    pourpack::testing::expect_bad_cli_cases("cli3d", "generate", "--count 50 --out " + d.string(),
+                                            {
+                                                {"--container cylinder --cyl-radius 5", "--dim 3"},
+                                                {"--dim 3 --container tube", "tube"},
+                                                {"--dim 3 --container cylinder", "--cyl-radius"},
+                                                {"--dim 3 --cyl-radius 5 --radius 1", "--container cylinder"},
+                                                {"--dim 3 --container cylinder --cyl-radius 0.9 --radius 1", "0.9"},
+                                                {"--dim 3 --container cylinder --cyl-radius -3 --radius 1", "-3"},
+                                                {"--dim 3 --container cylinder --cyl-radius inf --radius 1", "inf"},
+                                                {"--dim 3 --container cylinder --cyl-radius 5 --radius 1 --periodic", "periodic"},
+                                                {"--dim 3 --container cylinder --cyl-radius 5 --radius 1 --method step", "step"},
+                                                {"--dim 3 --container cylinder --cyl-radius 5 --radius 1 --depth 10", "10"},
+                                                {"--dim 3 --container cylinder --cyl-radius 5 --radius 1 --trace 2", "trace"},
+                                            },
+                                            d);
+}
+
+TEST(Cli3D, CylinderSummaryThatDoesNotAddUpIsRefused) {
+    const fs::path d = scratch("cylsum");
+    ASSERT_EQ(run("generate --dim 3 --container cylinder --cyl-radius 3 --height 8 --radius 1 --seed 1 --quiet --out " +
+                  d.string()).status, 0);
+    auto s = summary(d);
+    s["parameters"]["cyl_radius"] = 2.5;  // the width says 3
+    { std::ofstream(d / "summary.json") << s.dump(); }
+    const Result v = run("validate " + d.string());
+    EXPECT_EQ(v.status, 2);
+    EXPECT_NE(v.err.find("2.5"), std::string::npos) << v.err;
+    s["parameters"]["cyl_radius"] = 3;
+    s["parameters"]["container"] = "sphere";
+    { std::ofstream(d / "summary.json") << s.dump(); }
+    const Result w = run("validate " + d.string());
+    EXPECT_EQ(w.status, 2);
+    EXPECT_NE(w.err.find("sphere"), std::string::npos) << w.err;
 }

@@ -69,13 +69,15 @@ def _integer(value, name):
 
 
 _GENERATE_KEYS = (
-    "width", "height", "depth", "dim", "periodic", "radius", "mixture", "by", "normal", "lognormal", "sieve",
+    "width", "height", "depth", "dim", "periodic", "container", "cyl_radius", "radius", "mixture", "by", "normal",
+    "lognormal", "sieve",
     "seed", "count", "max_failures", "method", "dy", "neck", "eps", "zone", "trace", "format", "dense",
     "target_fraction", "rolling_angle", "target_eta", "calibration",
 )
 
 
 def _generate_options(width=512, height=None, radius=None, seed=1, *, depth=None, dim=2, periodic=False,
+                      container="box", cyl_radius=None,
                       mixture=None, by="number", normal=None, lognormal=None, sieve=None, count=None,
                       max_failures=1000, method="exact", dy=None, neck=None, eps=None, zone=4, trace=None,
                       format="csv", dense=None, target_fraction=None, rolling_angle=None, target_eta=None,
@@ -89,6 +91,9 @@ def _generate_options(width=512, height=None, radius=None, seed=1, *, depth=None
     if height is not None:
         o.height = _number(height, "height")
     o.periodic = bool(periodic)
+    o.container = str(container)
+    if cyl_radius is not None:
+        o.cyl_radius = _number(cyl_radius, "cyl-radius")
     radii = _pourpack.DistributionSpec()
     if radius is not None:
         radii.radius = _pair(radius, "radius")
@@ -148,7 +153,8 @@ class Packing:
     y = property(lambda self: self._data.y, doc="centre ordinates (2D: height; 3D: depth), float64 (n,)")
     z = property(lambda self: self._data.z, doc="3D: centre heights, float64 (n,); None in 2D")
     r = property(lambda self: self._data.r, doc="radii, float64 (n,)")
-    box = property(lambda self: self._data.box, doc="dict: dimension, width, (depth), height (None: open), periodic")
+    box = property(lambda self: self._data.box, doc="dict: dimension, width, (depth), height (None: open), periodic, "
+                   "(container 'cylinder' and cyl_radius)")
     contacts = property(lambda self: self._data.contacts,
                         doc="particle-particle contacts, (m, 2) 0-based indices, row > col")
     wall_contacts = property(lambda self: self._data.wall_contacts,
@@ -203,7 +209,7 @@ def generate(width=512, height=None, radius=None, seed=1, **options):
     the command line as a keyword (--max-failures is max_failures):
 
         width=512, height=512 (None with count: open top), depth (3D), dim=2|3,
-        periodic=False, radius=7 or (a, b), mixture=[(r, f), ...], by="number"|"area"|"volume",
+        periodic=False, container="box"|"cylinder" with cyl_radius (3D), radius=7 or (a, b), mixture=[(r, f), ...], by="number"|"area"|"volume",
         normal=(mean, sd), lognormal=(median, sigma), sieve="file.csv", seed=1,
         count, max_failures=1000, method="exact"|"step", dy, neck, rolling_angle,
         target_eta and calibration (docs/containers.md), eps, zone=4,

@@ -216,6 +216,7 @@ std::string generate_key_json(const GenerateOptions& a) {
     if (!a.rolling_angle.empty()) j["rolling_angle"] = a.rolling_angle;
     if (!a.target_eta.empty()) j["target_eta"] = a.target_eta;
     if (!a.calibration.empty()) j["calibration"] = a.calibration;
+    if (a.container != "box") j["container"] = a.container, j["cyl_radius"] = a.cyl_radius;
     j["zone"] = a.zone_text;
     return j.dump();
 }
@@ -252,6 +253,7 @@ GenerateOptions generate_options_from_key(std::string_view text, const std::stri
     if (j.contains("rolling_angle")) a.rolling_angle = f.string("rolling_angle");
     if (j.contains("target_eta")) a.target_eta = f.string("target_eta");
     if (j.contains("calibration")) a.calibration = f.string("calibration");
+    if (j.contains("container")) a.container = f.string("container"), a.cyl_radius = f.string("cyl_radius");
     a.zone_text = f.string("zone");
     f.done();
     return a;

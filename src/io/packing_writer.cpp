@@ -188,8 +188,11 @@ std::string packing_summary(const PackingFigures& figures, const PackingRun& run
     s["packing_fraction"] = figures.packing_fraction;
     s["contacts"] = figures.contacts;
     s["wall_contacts"] = nlohmann::json::object();
+    // A cylinder names its curved wall "cylinder" and leaves out the three
+    // side nodes that touch nothing.
     for (const Wall w : options.box.walls())
-        s["wall_contacts"][wall_name(w)] = figures.walls[static_cast<std::size_t>(w)];
+        if (options.box.has_wall(w) || !options.box.cylinder)
+            s["wall_contacts"][options.box.name_of(w)] = figures.walls[static_cast<std::size_t>(w)];
     s["coordination_all"] = stats_json(all);
     s["coordination_interior"] = stats_json(interior);
     s["mean_coordination"] = all.mean;

@@ -76,6 +76,8 @@ def test_default_packing_is_the_cli_one(cli, tmp_path):
      ["--dim", 3, "--width", 40, "--depth", 30, "--height", 40, "--radius", "3:5", "--seed", 7]),
     (dict(dim=3, width=50, count=60, radius=4, periodic=True, seed=8),
      ["--dim", 3, "--width", 50, "--count", 60, "--radius", 4, "--periodic", "--seed", 8]),
+    (dict(dim=3, container="cylinder", cyl_radius=4, height=12, radius=(0.5, 1), seed=9),
+     ["--dim", 3, "--container", "cylinder", "--cyl-radius", 4, "--height", 12, "--radius", "0.5:1", "--seed", 9]),
 ])
 def test_same_seed_same_arrays_as_cli(cli, tmp_path, kw, args):
     folder = cli_folder(cli, tmp_path, "cli", *args, "--format", "npy")
@@ -150,6 +152,9 @@ def test_arrays_are_views_kept_alive(tmp_path):
     (dict(target_eta=0.99), ["--target-eta", 0.99]),
     (dict(sieve="/nonexistent/sieve.csv"), ["--sieve", "/nonexistent/sieve.csv"]),
     (dict(by="volume"), ["--by", "volume"]),
+    (dict(container="cylinder", cyl_radius=20), ["--container", "cylinder", "--cyl-radius", 20]),
+    (dict(dim=3, container="cylinder", cyl_radius=5), ["--dim", 3, "--container", "cylinder", "--cyl-radius", 5]),
+    (dict(dim=3, container="tube"), ["--dim", 3, "--container", "tube"]),
 ])
 def test_bad_options_give_the_cli_message(cli, tmp_path, kw, args):
     r = run_cli(cli, "generate", *args, "--quiet", "--out", tmp_path / "never", check=False)
