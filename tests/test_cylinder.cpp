@@ -222,7 +222,7 @@ bool held_by(const std::vector<V>& n, double tol) {
 }
 
 struct CheckResult {
-    std::size_t outside = 0, overlaps = 0, unsupported = 0, valleys = 0, on_wall = 0;
+    std::size_t outside = 0, overlaps = 0, unsupported = 0, valleys = 0, on_wall = 0, blocked_along_wall = 0;
     double worst_overlap = 0;
 };
 
@@ -253,7 +253,28 @@ CheckResult check_packing(const SpherePour& p, double rc, double rmax) {
         }
         const bool floor = p.z[i] - r <= tol;
         if (floor) continue;
-        if (!held_by(normals, 1e-9)) {
+        bool held = held_by(normals, 1e-9);
+        if (!held && wall) {
+            // Along the wall, at the height of the sphere: blocked both ways
+            // by a sphere it touches (a step of 1e-3 rad into it by more than
+            // the tolerance) means the tangent is blocked at second order.
+            const double rw = rc - r, phi = std::atan2(dy, dx);
+            for (std::size_t j : supports) {
+                auto overlap = [&](double f) {
+                    const double x = rc + rw * std::cos(f) - p.x[j], y = rc + rw * std::sin(f) - p.y[j];
+                    return r + p.r[j] - std::sqrt(x * x + y * y + (p.z[i] - p.z[j]) * (p.z[i] - p.z[j]));
+                };
+                if (overlap(phi + 1e-3) > 10 * tol && overlap(phi - 1e-3) > 10 * tol) {
+                    std::vector<V> more = normals;
+                    more.push_back({-std::sin(phi), std::cos(phi), 0.0});
+                    more.push_back({std::sin(phi), -std::cos(phi), 0.0});
+                    held = held_by(more, 1e-9);
+                    if (held) ++out.blocked_along_wall;
+                    break;
+                }
+            }
+        }
+        if (!held) {
             ++out.unsupported;
             continue;
         }
@@ -301,7 +322,7 @@ TEST(CylinderChecker, InvariantsOverSeedsRadiiAndCylinders) {
         {6.0, RadiusDistribution::uniform(0.5, 1.0), 1200},
         {10.0, RadiusDistribution::mono(1.0), 1500},
     };
-    std::size_t valleys = 0, wall = 0, spheres = 0;
+    std::size_t valleys = 0, blocked = 0, wall = 0, spheres = 0;
     for (const Case& c : cases)
         for (std::uint64_t seed = 1; seed <= 4; ++seed) {
             const SpherePour p = pour(c.rc, c.count, c.radii, seed);
@@ -312,10 +333,12 @@ TEST(CylinderChecker, InvariantsOverSeedsRadiiAndCylinders) {
             EXPECT_EQ(k.unsupported, 0u) << "rc " << c.rc << " seed " << seed;
             EXPECT_EQ(p.locked, 0u) << "rc " << c.rc << " seed " << seed;
             valleys += k.valleys;
+            blocked += k.blocked_along_wall;
             wall += k.on_wall;
             spheres += c.count;
         }
-    std::printf("cylinders: %zu spheres, %zu against the wall, %zu resting in a valley on one sphere\n", spheres, wall,
-                valleys);
+    std::printf("cylinders: %zu spheres, %zu against the wall, %zu resting in a valley on one sphere, %zu held only "
+                "with the wall's tangent blocked by a sphere across the axis\n",
+                spheres, wall, valleys, blocked);
     EXPECT_GT(valleys, 0u);  // the narrow columns do give rests on two contacts
 }

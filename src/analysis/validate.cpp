@@ -336,7 +336,7 @@ ValidationReport validate_in(const Packing& packing, const ContactGraph& matrix,
             }
             if (held_up(normals, D, cos_rolling)) continue;
             if constexpr (D == 3)
-                if (held_in_cylinder_valley(box, ci, normals, centres, cylinder_wall)) continue;
+                if (held_in_cylinder_valley(box, ci, normals, centres, cylinder_wall, cos_rolling)) continue;
             stable.fail([&] {
                 std::sort(others.begin() + static_cast<std::ptrdiff_t>(first),
                           others.begin() + static_cast<std::ptrdiff_t>(k));

@@ -226,28 +226,32 @@ inline bool held_up(const std::vector<std::array<double, 3>>& normals, int dimen
            (rolling && detail::within_rolling_angle(v.data(), v.size(), cos_rolling, kConeTol));
 }
 
-/// Cylinder (issue 16): a sphere centred at c balanced on one support against
-/// the curved wall, at the lowest point of their curve (or where it is level),
-/// is at rest though up lies on the boundary of the cone: every way along the
-/// wall climbs (geometry/cylinder_wall.hpp). normals[k] and centres[k]: each
-/// support's normal and its partner's centre (walls: unused); `wall`: the
-/// index of the cylinder's normal, or -1.
+/// Cylinder (issue 16): a sphere centred at c against the curved wall, at the
+/// lowest point of the curve it shares with a sphere it touches (or where that
+/// curve is level), cannot move along the wall either way without climbing
+/// (geometry/cylinder_wall.hpp): the wall's tangent and its opposite join its
+/// normals for the cone test. So a sphere rests on one support at a valley,
+/// which a flat wall never allows. normals[k] and centres[k]: each contact's
+/// normal and its partner's centre (walls: unused); `wall`: the index of the
+/// cylinder's normal, or -1.
 inline bool held_in_cylinder_valley(const Container& box, const double* c,
                                     const std::vector<std::array<double, 3>>& normals,
-                                    const std::vector<std::array<double, 3>>& centres, int wall) {
+                                    const std::vector<std::array<double, 3>>& centres, int wall, double cos_rolling) {
     if (!box.cylinder || wall < 0) return false;
-    const auto& nw = normals[static_cast<std::size_t>(wall)];
+    const detail::Vec3 p{c[0], c[1], c[2]};
     for (std::size_t k = 0; k < normals.size(); ++k) {
         if (static_cast<int>(k) == wall || k >= centres.size()) continue;
-        const auto& n = normals[k];
-        const detail::Vec3 pair[2] = {{n[0], n[1], n[2]}, {nw[0], nw[1], nw[2]}};
-        const detail::GravityProjection g = detail::project_gravity(pair, 2, kConeTol3d);
-        if (!g.balanced || g.size != 2) continue;
         const auto& q = centres[k];
         const double reach = std::hypot(c[0] - q[0], c[1] - q[1], c[2] - q[2]);
-        if (detail::wall_curve_valley({c[0], c[1], c[2]}, {q[0], q[1], q[2]}, box.cyl_radius, box.cyl_radius,
-                                      kConeTol3d * reach))
-            return true;
+        // (Ten times the engine's tolerance, relative to the contact: no stricter.)
+        if (!detail::wall_curve_valley(p, {q[0], q[1], q[2]}, box.cyl_radius, box.cyl_radius, 10.0 * kConeTol3d * reach,
+                                       reach))
+            continue;
+        std::vector<std::array<double, 3>> more = normals;
+        const detail::Vec3 t = detail::wall_tangent(p, box.cyl_radius, box.cyl_radius);
+        more.push_back({t.x, t.y, t.z});
+        more.push_back({-t.x, -t.y, -t.z});
+        return held_up(more, 3, cos_rolling);
     }
     return false;
 }

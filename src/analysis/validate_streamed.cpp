@@ -374,7 +374,7 @@ private:
             overlap_.fail([&] { return desc(p) + " overlaps " + desc(*find(h.j)) + " by " + num(h.depth); });
 
         bool valley = false;
-        if constexpr (D == 3) valley = held_in_cylinder_valley(box_, p.c, normals, centres, cylinder_wall);
+        if constexpr (D == 3) valley = held_in_cylinder_valley(box_, p.c, normals, centres, cylinder_wall, cos_rolling_);
         if (o_.gravity && !on_floor && !held_up(normals, D, cos_rolling_) && !valley)
             stable_.fail([&] {
                 std::sort(others.begin(), others.end());

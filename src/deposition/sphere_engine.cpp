@@ -598,20 +598,26 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
     }
 }
 
-// On one sphere against the curved wall, balanced at the lowest point of
-// their curve (or where it is level): every way along the wall climbs, out of
-// that sphere or into it (the region outside it lies above the curve), so
-// the sphere rests whatever else it touches (a tie with a third contact).
+// Against the curved wall at the lowest point of its curve with a sphere it
+// touches (or where that curve is level), every way along the wall climbs,
+// out of that sphere or into it: the wall's tangent is blocked both ways at
+// second order. With the tangent and its opposite added to the normals, the
+// cone test decides: a rest on one support at the valley (which a flat wall
+// never gives), or on a support below with a sphere beside it across the
+// axis (a column two diameters wide).
 bool SphereEngine::valley_rest(const Contacts& cs) const noexcept {
-    const int w = cs.index_of(kLeft);
-    if (w < 0) return false;
+    if (cs.index_of(kLeft) < 0) return false;
     for (int k = 0; k < cs.count; ++k) {
         if (cs.ids[k] < 0) continue;
-        const Vec3 pair[2] = {cs.normals[k], cs.normals[w]};
-        const GravityProjection g = project_gravity(pair, 2, kEps);
-        if (!g.balanced || g.size != 2) continue;
         const Sphere& q = spheres_.origin()[cs.ids[k]];
-        if (wall_curve_valley(cs.at, {q.x, q.y, q.z}, cax_, cay_, tol_)) return true;
+        if (!wall_curve_valley(cs.at, {q.x, q.y, q.z}, cax_, cay_, tol_, norm(cs.at - Vec3{q.x, q.y, q.z})))
+            continue;
+        Vec3 n[kMaxContacts + 3];
+        for (int j = 0; j < cs.count; ++j) n[j] = cs.normals[j];
+        const Vec3 t = wall_tangent(cs.at, cax_, cay_);
+        n[cs.count] = t;
+        n[cs.count + 1] = -t;
+        return is_supported_3d(n, cs.count + 2, kEps);
     }
     return false;
 }

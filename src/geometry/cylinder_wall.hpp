@@ -131,14 +131,29 @@ struct WallCurve {
     }
 };
 
-/// Whether a sphere balanced on one support (centre c) against the wall sits
-/// at the lowest point of its curve (a valley: the support on the far side of
-/// the axis, so every way along the wall climbs) or where the curve is level
-/// (the support on the axis): a rest on two contacts, which a flat wall never
-/// gives. At the curve's highest point the same balance is unstable.
-inline bool wall_curve_valley(Vec3 p, Vec3 c, double ax, double ay, double tol) noexcept {
+/// Whether a sphere centred at p against the wall, touching a sphere of
+/// centre c, sits at the lowest point of their curve (a valley: c on the far
+/// side of the axis, in the vertical plane of p and the axis) or where the
+/// curve is level (c on the axis), to within the length tol (contact distance
+/// D: off the valley by an angle delta along the wall, the centre overlaps c
+/// by rw |w| delta^2 / D at its height, so delta up to sqrt(tol D / (rw |w|))
+/// is the valley within the tolerance; rounding leaves some 1e-8). There every
+/// way along the wall climbs, out of c or into it: at second order, c and the
+/// wall block the wall's horizontal tangent both ways (wall_tangent), which
+/// lets a flat wall's impossible rest on one support hold. At the curve's
+/// highest point (c on p's side) nothing is blocked.
+inline bool wall_curve_valley(Vec3 p, Vec3 c, double ax, double ay, double tol, double D) noexcept {
     const double wx = ax - c.x, wy = ay - c.y, ex = p.x - ax, ey = p.y - ay;
-    return wx * ex + wy * ey >= -tol * std::hypot(ex, ey);
+    const double e = std::hypot(ex, ey), w = std::hypot(wx, wy);
+    if (!(e > 0.0)) return false;
+    // w . e >= 0 (the far side) and w . f = |w| sin(delta) = 0 (du/ds = 0:
+    // level along the wall), the latter to second order.
+    return wx * ex + wy * ey >= -tol * e && std::abs(wy * ex - wx * ey) <= e * std::sqrt(tol * D * w / e);
+}
+/// The wall's horizontal tangent at centre p.
+inline Vec3 wall_tangent(Vec3 p, double ax, double ay) noexcept {
+    const double ex = p.x - ax, ey = p.y - ay, e = std::hypot(ex, ey);
+    return e > 0.0 ? Vec3{-ey / e, ex / e, 0.0} : Vec3{0.0, 1.0, 0.0};
 }
 
 }  // namespace pourpack::detail

@@ -57,6 +57,12 @@ Start start_of(const Packing& p, std::size_t i, double a, double rmax, std::uint
         else x = std::clamp(x, p.r[i], extent - p.r[i]);
         s.c[axis] = x;
     }
+    if (p.box.cylinder && (shift[0] != 0.0 || shift[1] != 0.0)) {
+        // Back inside the cylinder radially (its bounding box clamped above).
+        const double rc = p.box.cyl_radius, lim = rc - p.r[i];
+        const double dx = s.c[0] - rc, dy = s.c[1] - rc, d = std::hypot(dx, dy);
+        if (d > lim) s.c[0] = rc + dx * (lim / d), s.c[1] = rc + dy * (lim / d);
+    }
     s.c[dim - 1] += amp * (1.0 + u);
     return s;
 }
