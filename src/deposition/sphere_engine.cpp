@@ -83,6 +83,24 @@ private:
 
 namespace {
 
+/// The bounding box in x and y of the arc C + rad (cos s e1 + sin s e2) from
+/// p0 (s = 0) to p1 (t = tan(s/2) = t_end, less than a half turn): its end
+/// points, and an extreme of x or y if the arc passes one (at most one).
+[[gnu::always_inline]] inline void arc_box_xy(Vec3 C, Vec3 e1, Vec3 e2, double rad, Vec3 p0, Vec3 p1, double t_end,
+                                              double (&lo)[2], double (&hi)[2]) noexcept {
+    lo[0] = std::min(p0.x, p1.x), lo[1] = std::min(p0.y, p1.y);
+    hi[0] = std::max(p0.x, p1.x), hi[1] = std::max(p0.y, p1.y);
+    const double t = t_end, q = 1.0 / (1.0 + t * t);
+    const double cs = (1.0 - t * t) * q, sn = 2.0 * t * q;
+    const double u1[2] = {e1.x, e1.y}, u2[2] = {e2.x, e2.y}, c[2] = {C.x, C.y};
+    for (int k = 0; k < 2; ++k) {
+        const double d0 = u2[k], d1 = -sn * u1[k] + cs * u2[k];
+        // The extreme's offset, only when the arc passes it (most do not).
+        if (d0 > 0.0 && d1 < 0.0) hi[k] = c[k] + rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
+        if (d0 < 0.0 && d1 > 0.0) lo[k] = c[k] - rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
+    }
+}
+
 /// Whether up = la na + lb nb + lc nc with all three multipliers strictly
 /// positive: the three contacts hold the sphere in exact arithmetic (though
 /// perhaps by a margin below the tolerance). The multipliers and the triple
@@ -320,23 +338,10 @@ SphereEngine::ArcEnd SphereEngine::roll(const Arc& arc, const Motion& m, double 
         const double t = arc_entry(K, A, B, best.t, tol_);
         if (t < best.t) best = {kind, id, t, K + A <= tol_};
     };
-    // The arc's bounding box over [0, t_end]: its end points, and an extreme
-    // of x or y if the arc passes one (less than a half turn: at most one).
     const Vec3 p0 = C + rad * e1;
     const Vec3 p1 = arc.at(arc.t_end);
-    double lo[2] = {std::min(p0.x, p1.x), std::min(p0.y, p1.y)};
-    double hi[2] = {std::max(p0.x, p1.x), std::max(p0.y, p1.y)};
-    {
-        const double t = arc.t_end, q = 1.0 / (1.0 + t * t);
-        const double cs = (1.0 - t * t) * q, sn = 2.0 * t * q;
-        const double u1[2] = {e1.x, e1.y}, u2[2] = {e2.x, e2.y}, c[2] = {C.x, C.y};
-        for (int k = 0; k < 2; ++k) {
-            const double d0 = u2[k], d1 = -sn * u1[k] + cs * u2[k];
-            // The extreme's offset, only when the arc passes it (most do not).
-            if (d0 > 0.0 && d1 < 0.0) hi[k] = c[k] + rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
-            if (d0 < 0.0 && d1 > 0.0) lo[k] = c[k] - rad * std::sqrt(u1[k] * u1[k] + u2[k] * u2[k]);
-        }
-    }
+    double lo[2], hi[2];
+    arc_box_xy(C, e1, e2, rad, p0, p1, arc.t_end, lo, hi);
     // Side walls (none in a periodic box) and the floor (gaps linear in
     // cos s, sin s), when the box reaches them.
     if constexpr (!Periodic) {
@@ -482,18 +487,8 @@ SphereEngine::ArcEnd SphereEngine::roll_wall_curve(const WallCurve& k, const Mot
     // The curve's box: its horizontal arc (centre a, radius rw, less than a
     // half turn) and its heights at the two ends.
     const Vec3 p0 = k.at(0.0), p1 = k.at(best.t);
-    double lo[2] = {std::min(p0.x, p1.x), std::min(p0.y, p1.y)};
-    double hi[2] = {std::max(p0.x, p1.x), std::max(p0.y, p1.y)};
-    {
-        const double t = best.t, q = 1.0 / (1.0 + t * t);
-        const double cs = (1.0 - t * t) * q, sn = 2.0 * t * q;
-        const double u1[2] = {k.e0x, k.e0y}, u2[2] = {k.f0x, k.f0y}, c[2] = {k.ax, k.ay};
-        for (int j = 0; j < 2; ++j) {
-            const double d0 = u2[j], d1 = -sn * u1[j] + cs * u2[j];
-            if (d0 > 0.0 && d1 < 0.0) hi[j] = c[j] + k.rw;
-            if (d0 < 0.0 && d1 > 0.0) lo[j] = c[j] - k.rw;
-        }
-    }
+    double lo[2], hi[2];
+    arc_box_xy({k.ax, k.ay, 0.0}, {k.e0x, k.e0y, 0.0}, {k.f0x, k.f0y, 0.0}, k.rw, p0, p1, best.t, lo, hi);
     const double reach = rho + rmax_ + tol_;
     near.add(m.a);
     const std::int64_t x0 = grid_.column_x(lo[0] - reach), x1 = grid_.column_x(hi[0] + reach);
