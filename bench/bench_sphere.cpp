@@ -2,12 +2,13 @@
 // R = 1 poured into a 400 x 400 base with an open top, single thread. A plain
 // main (no Google Benchmark):
 //
-//   pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic] [--uniform] [--hash]
+//   pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic|--cylinder] [--uniform] [--hash]
 //
 // One line per case: n, the best and the first (cold) run's rate in spheres
 // per second (wall clock), the best rate by CPU time, segments per sphere, balances rolled off, locked spheres, the
 // packing fraction below the top surface and peak RSS per sphere. --periodic:
-// periodic side boundaries (SPEC section 7) instead of walls; --uniform: R
+// periodic side boundaries (SPEC section 7) instead of walls; --cylinder: a
+// vertical cylinder of the same base area (issue 16); --uniform: R
 // uniform on [0.5, 1]; --hash: an FNV-1a hash of the packing after each case.
 #include <sys/resource.h>
 
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     double base = 400.0;
     std::uint64_t seed = 1;
     bool periodic = false;
+    bool cylinder = false;  // a cylinder of radius base / sqrt(pi): the same base area
     bool uniform = false;  // R uniform on [0.5, 1] instead of R = 1
     bool hash = false;     // print an FNV-1a hash of the packing (byte identity checks)
     for (int i = 1; i < argc; ++i) {
@@ -67,6 +69,8 @@ int main(int argc, char** argv) {
             ++i;
         } else if (a == "--periodic") {
             periodic = true;
+        } else if (a == "--cylinder") {
+            cylinder = true;
         } else if (a == "--uniform") {
             uniform = true;
         } else if (a == "--hash") {
@@ -75,7 +79,7 @@ int main(int argc, char** argv) {
             seed = std::strtoull(v, nullptr, 10);
             ++i;
         } else {
-            std::fprintf(stderr, "usage: pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic] [--uniform] [--hash]\n");
+            std::fprintf(stderr, "usage: pourpack_bench_sphere [--n 1e5,1e6] [--repeat 3] [--base 400] [--seed 1] [--periodic|--cylinder] [--uniform] [--hash]\n");
             return 2;
         }
     }
@@ -84,6 +88,11 @@ int main(int argc, char** argv) {
         DepositionOptions o;
         o.box = Container{base, std::numeric_limits<double>::infinity(), base, 3};
         o.box.periodic = periodic;
+        if (cylinder) {
+            o.box.cylinder = true;
+            o.box.cyl_radius = base / std::sqrt(std::numbers::pi);
+            o.box.width = o.box.depth = 2.0 * o.box.cyl_radius;
+        }
         o.radii = uniform ? RadiusDistribution::uniform(0.5, 1.0) : RadiusDistribution::mono(1.0);
         o.count = n;
         o.seed = seed;
@@ -110,7 +119,7 @@ int main(int argc, char** argv) {
         getrusage(RUSAGE_SELF, &u);
         std::printf("sphere%s n=%llu base=%g rate_per_s=%.4g cold_rate_per_s=%.4g cpu_rate_per_s=%.4g segments_per_sphere=%.3f balances=%llu "
                     "locked=%llu eta_below_0.8top=%.4f peak_rss_per_sphere_B=%.1f\n",
-                    periodic ? " periodic" : "", static_cast<unsigned long long>(n), base, best, cold, best_cpu,
+                    periodic ? " periodic" : cylinder ? " cylinder" : "", static_cast<unsigned long long>(n), base, best, cold, best_cpu,
                     static_cast<double>(p.events) / static_cast<double>(n), static_cast<unsigned long long>(p.balances),
                     static_cast<unsigned long long>(p.locked), vol / (base * base * zcut),
                     1024.0 * static_cast<double>(u.ru_maxrss) / static_cast<double>(n));

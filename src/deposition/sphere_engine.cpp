@@ -558,13 +558,15 @@ void SphereEngine::contacts_at(Vec3 p, double r, double rho, const Near& near, C
         }
         cs.ids[cs.count] = id;
         cs.normals[cs.count] = v2 > 0.0 ? (1.0 / std::sqrt(v2)) * v : Vec3{0.0, 0.0, 1.0};
-        if (cyl_) {
-            // A partner met within the tolerance of its equator (horizontally:
-            // D (1 - cos) <= tol) does not hold against a fall, which passes it
-            // by no more than the tolerance (as fall() leaves a sphere touching
-            // the start behind): its normal is taken as horizontal. Against
-            // the curved wall this is a sphere wedged just above a support's
-            // equator, whose projection would be ill-conditioned.
+        if (cyl_ && cs.count > 0 && cs.ids[0] == kLeft) {
+            // Against the curved wall (found first), a partner met within the
+            // tolerance of its equator (horizontally: D (1 - cos) <= tol) does
+            // not hold against a fall, which passes it by no more than the
+            // tolerance (as fall() leaves a sphere touching the start behind):
+            // its normal is taken as horizontal. Else a sphere wedged just
+            // above a support's equator against the wall has nearly opposite
+            // normals, and an ill-conditioned projection. (Only there: in the
+            // bulk the engine's own rules handle such a partner, as in a box.)
             Vec3& nn = cs.normals[cs.count];
             const double d = rho + q.rho;
             if (nn.z * nn.z * d <= 2.0 * tol_) nn = normalized(Vec3{nn.x, nn.y, 0.0});
