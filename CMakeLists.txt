@@ -58,9 +58,11 @@ add_library(pourpack
   src/streaming/reachable_floor.cpp
   src/geometry/disc_rectangle_area.cpp
   src/geometry/sphere_box_volume.cpp
+  src/geometry/sphere_cylinder_volume.cpp
   src/analysis/coordination.cpp
   src/analysis/packing_figures.cpp
   src/analysis/packing_analysis.cpp
+  src/analysis/radial_profile.cpp
   src/analysis/bond_order.cpp
   src/analysis/rdf.cpp
   src/analysis/statistics.cpp

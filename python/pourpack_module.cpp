@@ -359,7 +359,8 @@ PYBIND11_MODULE(_pourpack, m) {
     py::class_<AnalyzeOptions>(m, "AnalyzeOptions", "the analyze options as the command line's texts")
         .def(py::init<>())
         .def_readwrite("zone", &AnalyzeOptions::zone)
-        .def_readwrite("profile_bin", &AnalyzeOptions::profile_bin);
+        .def_readwrite("profile_bin", &AnalyzeOptions::profile_bin)
+        .def_readwrite("radial_bin", &AnalyzeOptions::radial_bin);
 
     py::class_<PercolateOptions>(m, "PercolateOptions", "the percolate options as the command line's texts")
         .def(py::init<>())

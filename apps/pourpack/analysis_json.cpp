@@ -31,12 +31,18 @@ std::string analysis_table(const AnalysisResult& a) {
     const bool spheres = a.dimension == 3;
     const char* const what = spheres ? "spheres" : "discs";
     s += format("%-27s%zu\n", what, a.n);
-    if (spheres)
+    if (a.cylinder)
+        s += format("packing fraction           %.4f   (4/3 pi sum r^3 / (pi %g^2 x %g): cylinder)\n", a.packing_fraction,
+                    a.cyl_radius, a.height);
+    else if (spheres)
         s += format("packing fraction           %.4f   (4/3 pi sum r^3 / (%g x %g x %g))\n", a.packing_fraction, a.width,
                     a.depth, a.height);
     else
         s += format("packing fraction           %.4f   (pi sum r^2 / (%g x %g))\n", a.packing_fraction, a.width, a.height);
-    if (spheres)
+    if (a.cylinder)
+        s += format("interior packing fraction  %.4f   (window cylinder radius %.4g x %.4g..%.4g, zone %g Rmax)\n",
+                    a.packing_fraction_interior, a.window_radius, a.window[4], a.window[5], a.zone);
+    else if (spheres)
         s += format("interior packing fraction  %.4f   (window %.4g..%.4g x %.4g..%.4g x %.4g..%.4g, zone %g Rmax)\n",
                     a.packing_fraction_interior, a.window[0], a.window[1], a.window[2], a.window[3], a.window[4],
                     a.window[5], a.zone);
@@ -52,8 +58,9 @@ std::string analysis_table(const AnalysisResult& a) {
     s += "interior histogram        ";
     for (const auto& [f, c] : a.coordination.histogram) s += format(" f=%u: %zu", f, c);
     s += "\nwall contacts             ";
+    const Container box = container_of(a);
     for (const Wall w : walls_of(a.dimension))
-        s += format(" %s %zu", wall_name(w), a.wall_contacts[static_cast<std::size_t>(w)]);
+        if (!a.cylinder || box.has_wall(w)) s += format(" %s %zu", box.name_of(w), a.wall_contacts[static_cast<std::size_t>(w)]);
     s += "\n";
     for (const RadiusClass& c : a.by_radius)
         s += format("  r in [%.4g, %.4g]: %zu interior %s, mean coordination %.3f\n", c.r_lo, c.r_hi, c.count, what,

@@ -23,6 +23,9 @@ void add_analyze_options(CLI::App& cmd, AnalyzeArgs& a) {
         ->required();
     cmd.add_option("--zone", a.zone, "boundary zone in units of Rmax (default: summary.json's, else 4)");
     cmd.add_option("--profile-bin", a.profile_bin, "profile bin width in units of Rmax (default 0.5)");
+    cmd.add_option("--radial-bin", a.radial_bin,
+                   "cylinder: the radial profile's bin width (distance from the curved wall) in units of Rmax "
+                   "(default 0.25); DIR/radial_profile.csv");
     add_packing_input_options(cmd, a.input);
     cmd.add_flag("--json", a.json, "print analysis.json to stdout instead of the table");
     cmd.add_flag("--rdf", a.rdf,
@@ -32,7 +35,7 @@ void add_analyze_options(CLI::App& cmd, AnalyzeArgs& a) {
 }
 
 int run_analyze(const AnalyzeArgs& a) {
-    const AnalyzeOptions texts{a.zone, a.profile_bin};
+    const AnalyzeOptions texts{a.zone, a.profile_bin, a.radial_bin};
     make_analysis_options(texts);  // every option is checked before anything is read
     RdfOptions rdf_options;
     for (const auto& [text, name, value] : {std::tuple{&a.rdf_max, "--rdf-max", &rdf_options.r_max},
@@ -65,6 +68,11 @@ int run_analyze(const AnalyzeArgs& a) {
         write_rdf_csv(std::filesystem::is_directory(a.dir) ? (std::filesystem::path(a.dir) / "rdf.csv").string()
                                                            : a.dir + ".rdf.csv",
                       rdf);
+    if (analysis.result().cylinder)
+        io::write_text_file(std::filesystem::is_directory(a.dir)
+                                ? (std::filesystem::path(a.dir) / "radial_profile.csv").string()
+                                : a.dir + ".radial_profile.csv",
+                            radial_profile_csv(analysis.result().radial_profile));
     io::write_text_file(target.string(), j.dump(2) + "\n");
     if (a.json)
         std::printf("%s\n", j.dump(2).c_str());

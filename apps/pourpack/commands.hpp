@@ -26,6 +26,7 @@ struct AnalyzeArgs {
     std::string dir;
     std::string zone;  // default: the summary's, else 4
     std::string profile_bin = "0.5";
+    std::string radial_bin = "0.25";  // cylinder: the radial profile's bin, in Rmax
     PackingInputArgs input;  // a packing from elsewhere: box, dimension, frame, eps
     bool json = false;
     bool rdf = false;     // also rdf.csv (rdf.hpp)

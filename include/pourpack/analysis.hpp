@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "pourpack/contacts.hpp"
@@ -19,6 +20,7 @@ namespace pourpack {
 struct AnalysisOptions {
     double zone = 4.0;          ///< boundary zone, in units of Rmax
     double profile_bin = 0.5;   ///< profile bin width, in units of Rmax
+    double radial_bin = 0.25;   ///< cylinder: radial profile bin width, in units of Rmax
     int radius_classes = 8;     ///< bins of [Rmin, Rmax] for by_radius (polydisperse only)
     /// The profiles against the distance to the floor and the walls. Off for
     /// statistics repeated many times (the per-tap figures of tapping.hpp):
@@ -77,11 +79,32 @@ struct AnalysisResult {
     WallCounts wall_contacts{};  ///< discs touching each wall, indexed by the Wall's value
     std::vector<RadiusClass> by_radius;      ///< empty for monodisperse packings
     std::vector<ProfileBin> profiles;
+    /// A cylindrical container (3D): its radius; the window is then the
+    /// coaxial cylinder of radius window_radius = Rc - zone Rmax (window[0..3]
+    /// its bounding square), from window[4] to window[5].
+    bool cylinder = false;
+    double cyl_radius = 0.0;
+    double window_radius = 0.0;
+    /// Cylinder: the profile against the distance from the curved wall
+    /// (radial_profile), over the window's z range; empty in a box.
+    std::vector<ProfileBin> radial_profile;
     /// Mean psi6 (2D) or Q6 (3D) over the interior particles, over their
     /// particle contacts (bond_order.hpp; 0 for a particle without any); NaN
     /// with no interior particle or AnalysisOptions::bond_order off.
     double bond_order_mean = std::numeric_limits<double>::quiet_NaN();
 };
+
+/// Cylinder (issue 16): one ProfileBin per annulus [d_lo, d_hi) of distance
+/// from the curved wall, bins of width `bin` out to the axis, over the slab
+/// z0 <= z <= z1: the exact sphere volume in the annulus and slab over its
+/// volume, and the mean coordination f of the centres in it (centres in the
+/// slab). Empty for a box.
+std::vector<ProfileBin> radial_profile(const Packing& packing, const std::vector<std::uint32_t>& f, double bin,
+                                       double z0, double z1);
+
+/// radial_profile.csv (`pourpack analyze` in a cylinder): the header
+/// d_lo,d_hi,packing_fraction,mean_coordination,count, one line per bin.
+std::string radial_profile_csv(const std::vector<ProfileBin>& bins);
 
 /// The summary of counts f (coordination numbers, cell neighbours) over the
 /// particles whose mask entry is set (an empty mask: all of them).
@@ -123,5 +146,13 @@ double lens_volume(double a, double b, double d) noexcept;
 /// [lo, hi] (relative error about 1e-13: closed form without side cuts, else
 /// exact cross-sections integrated by tanh-sinh quadrature).
 double sphere_box_volume(const double c[3], double r, const double lo[3], const double hi[3]);
+
+/// Volume of the intersection of the sphere (centre c, radius r) with the
+/// vertical cylinder of the given radius about the axis (axis_x, axis_y) and
+/// the slab z0 <= z <= z1 (closed form when the sphere is wholly inside the
+/// cylinder, else lens-area sections integrated by tanh-sinh quadrature;
+/// relative error about 1e-13).
+double sphere_cylinder_volume(const double c[3], double r, double axis_x, double axis_y, double radius, double z0,
+                              double z1);
 
 }  // namespace pourpack

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "pourpack/analysis.hpp"
+#include "pourpack/container.hpp"
 #include "pourpack/defects.hpp"
 #include "pourpack/ensemble.hpp"
 #include "pourpack/folder.hpp"
@@ -18,6 +19,11 @@ namespace pourpack {
 /// analysis.json: n, dimension, box, packing fractions, window, coordination,
 /// wall contacts, by_radius, profiles (docs: README `pourpack analyze`).
 std::string analysis_json(const AnalysisResult& a);
+
+/// The container an analysis describes (its box, or cylinder), enough for
+/// the walls' names and which of them exist (Container::name_of, has_wall):
+/// the keys of analysis.json's wall_contacts.
+Container container_of(const AnalysisResult& a);
 
 /// ensemble.json without its "parameters": runs, metrics, the coordination
 /// histogram, pooled profiles and boundary_width_rmax.

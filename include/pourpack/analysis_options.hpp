@@ -1,7 +1,7 @@
 // The options of `pourpack analyze` as the command line spells them (texts),
 // and their one checked conversion into AnalysisOptions. The command line and
 // the Python module both go through it, so a bad value gets the same one-line
-// message naming the option (--zone, --profile-bin) wherever it comes from.
+// message naming the option (--zone, --profile-bin, --radial-bin) wherever it comes from.
 #pragma once
 
 #include <string>
@@ -13,6 +13,7 @@ namespace pourpack {
 struct AnalyzeOptions {
     std::string zone;                 ///< boundary zone in units of Rmax; empty: the default
     std::string profile_bin = "0.5";  ///< profile bin width in units of Rmax
+    std::string radial_bin = "0.25";  ///< cylinder: radial profile bin width in units of Rmax
 };
 
 /// Checked analysis options (InputError naming the option and its text):

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace pourpack {
 
@@ -17,6 +18,35 @@ std::size_t TopSurface::along(int a, double v) const noexcept {
 }
 
 double TopSurface::lowest() const noexcept { return *std::min_element(height.begin(), height.end()); }
+
+// In a cylinder the bounding box's columns near its corners hold no centre
+// (nor, in part, those the wall crosses): they would read as holes down to
+// the floor. Only the columns wholly inside the disc the centres can reach
+// (radius Rc - Rmax) count; the others are set infinitely high, so neither
+// the lowest point nor an interior test looks at them. When no column is
+// wholly inside (a narrow cylinder), the columns that hold a centre count.
+namespace {
+
+void cylinder_columns(const Container& box, double max_radius, TopSurface& s) {
+    const double reach = box.cyl_radius - max_radius;
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> kept = s.height;
+    bool any = false;
+    for (std::size_t cy = 0; cy < s.count[1]; ++cy)
+        for (std::size_t cx = 0; cx < s.count[0]; ++cx) {
+            // The cell's farthest corner from the axis.
+            const double x0 = static_cast<double>(cx) * s.side[0] - box.cyl_radius, x1 = x0 + s.side[0];
+            const double y0 = static_cast<double>(cy) * s.side[1] - box.cyl_radius, y1 = y0 + s.side[1];
+            const double far = std::hypot(std::max(std::abs(x0), std::abs(x1)), std::max(std::abs(y0), std::abs(y1)));
+            double& h = s.height[cy * s.count[0] + cx];
+            if (far <= reach) any = true;
+            else h = inf;
+        }
+    if (any) return;
+    for (std::size_t k = 0; k < kept.size(); ++k) s.height[k] = kept[k] > 0.0 ? kept[k] : inf;
+}
+
+}  // namespace
 
 // At most a few columns per particle, so that a sparse packing in a very wide
 // box does not get a surface array that grows with the box.
@@ -43,6 +73,7 @@ TopSurface top_surface(const Container& box, double max_radius, std::size_t n, c
         double& top = s.height[cy * s.count[0] + s.along(0, p.coord[0][i])];
         top = std::max(top, h[i] + p.r[i]);
     }
+    if (box.cylinder) cylinder_columns(box, max_radius, s);
     return s;
 }
 

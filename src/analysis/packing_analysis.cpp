@@ -16,7 +16,9 @@ namespace {
 // The boundary geometry both dimensions share: distances to the floor and
 // the side walls that exist (a periodic axis has none), and the measure
 // (area in 2D, volume in 3D) of a particle inside the region Region(d, top)
-// of the points at least d from them and below `top`.
+// of the points at least d from them and below `top`. In a cylinder the side
+// walls are its one curved wall: Region(d, top) is the coaxial cylinder of
+// radius Rc - d from d to top.
 struct Boundary {
     const Packing& p;
     int up;  // the axis of gravity
@@ -29,6 +31,11 @@ struct Boundary {
     /// Each distance of centre c to the floor and the side walls, in turn.
     template <class F>
     void distances(const double* c, F&& f) const {
+        if (p.box.cylinder) {
+            f(p.box.cyl_radius - std::hypot(c[0] - p.box.cyl_radius, c[1] - p.box.cyl_radius));
+            f(c[up]);
+            return;
+        }
         for (int a = 0; a < up; ++a)
             if (!p.box.wraps(a)) {
                 f(c[a]);
@@ -37,6 +44,10 @@ struct Boundary {
         f(c[up]);
     }
     double region(double d, double top) const noexcept {
+        if (p.box.cylinder) {
+            const double rho = std::max(0.0, p.box.cyl_radius - d);
+            return std::numbers::pi * rho * rho * std::max(0.0, top - d);
+        }
         double m = 1.0;
         for (int a = 0; a < up; ++a) m *= p.box.wraps(a) ? p.box.extent(a) : std::max(0.0, p.box.extent(a) - 2 * d);
         return m * std::max(0.0, top - d);
@@ -46,6 +57,8 @@ struct Boundary {
         constexpr double kInf = std::numeric_limits<double>::infinity();
         double c[3], lo[3], hi[3];
         p.centre(i, c);
+        if (p.box.cylinder)
+            return sphere_cylinder_volume(c, p.r[i], p.box.cyl_radius, p.box.cyl_radius, p.box.cyl_radius - d, d, top);
         for (int a = 0; a < 2; ++a) {
             lo[a] = p.box.wraps(a) ? -kInf : d;
             hi[a] = p.box.wraps(a) ? kInf : p.box.extent(a) - d;
@@ -199,7 +212,11 @@ void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
     a.rmax = p.max_radius();
     a.polydisperse = a.rmin != a.rmax;
     a.packing_fraction = p.packing_fraction();
-    const double box_measure = a.width * a.height * (spheres ? a.depth : 1.0);
+    a.cylinder = spheres && p.box.cylinder;
+    a.cyl_radius = a.cylinder ? p.box.cyl_radius : 0.0;
+    // The container's measure: a cylinder's own volume, not its bounding box's.
+    const double box_measure = a.cylinder ? std::numbers::pi * a.cyl_radius * a.cyl_radius * a.height
+                                          : a.width * a.height * (spheres ? a.depth : 1.0);
     double lenses = 0.0;
     for (const Edge& e : g.edges()) {
         if (e.row >= a.n) continue;
@@ -230,9 +247,23 @@ void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
     }
     a.window[static_cast<std::size_t>(2 * boundary.up)] = band;
     a.window[static_cast<std::size_t>(2 * boundary.up + 1)] = y_top;
+    if (a.cylinder) {
+        // The coaxial cylinder of radius Rc - band; window[0..3] its bounding square.
+        const double rc = a.cyl_radius, rw = std::max(0.0, rc - band);
+        a.window_radius = rw;
+        a.window[0] = a.window[2] = rc - rw;
+        a.window[1] = a.window[3] = rc + rw;
+        window_measure = std::numbers::pi * rw * rw * std::max(0.0, y_top - band);
+    }
     if (window_measure > 0.0) {
         double measure = 0.0;
-        if (!spheres) {
+        if (a.cylinder) {
+            double c[3];
+            for (std::size_t i = 0; i < a.n; ++i) {
+                p.centre(i, c);
+                measure += sphere_cylinder_volume(c, p.r[i], a.cyl_radius, a.cyl_radius, a.window_radius, band, y_top);
+            }
+        } else if (!spheres) {
             for (std::size_t i = 0; i < a.n; ++i)
                 measure += disc_rectangle_area(p.x[i], p.y[i], p.r[i], a.window[0], a.window[1], a.window[2], a.window[3]);
         } else {
@@ -258,6 +289,7 @@ void PackingAnalysis::compute(const Packing& p, const ContactGraph& g) {
     if (a.polydisperse)
         a.by_radius = radius_class_means(p, std::vector<double>(f.begin(), f.end()), mask, options_.radius_classes);
     if (options_.profiles) a.profiles = profiles(p, f, options_.profile_bin * a.rmax, y_top);
+    if (options_.profiles && a.cylinder) a.radial_profile = radial_profile(p, f, options_.radial_bin * a.rmax, band, y_top);
     if (options_.bond_order) {
         BondOrder order(6);
         order.compute(p, g);

@@ -4,6 +4,7 @@
 #include <string>
 #include <utility>
 
+#include "pourpack/container.hpp"
 #include "pourpack/wall.hpp"
 
 namespace pourpack {
@@ -26,6 +27,18 @@ nlohmann::json estimate_json(const Estimate& e) {
 }
 
 }  // namespace
+
+Container container_of(const AnalysisResult& a) {
+    Container box;
+    box.dimension = a.dimension;
+    box.width = a.width;
+    box.depth = a.depth;
+    box.height = a.height;
+    box.periodic = a.periodic;
+    box.cylinder = a.cylinder;
+    box.cyl_radius = a.cyl_radius;
+    return box;
+}
 
 std::string defects_json(const DefectReport& d, const LoadedFolder& in) {
     auto id = [&](std::size_t i) -> std::uint64_t { return i < in.ids.size() ? in.ids[i] : i + 1; };
@@ -56,6 +69,10 @@ std::string analysis_json(const AnalysisResult& a) {
     if (a.dimension == 3) j["depth"] = a.depth;
     j["height"] = a.height;
     if (a.periodic) j["periodic"] = true;
+    if (a.cylinder) {
+        j["container"] = "cylinder";
+        j["cyl_radius"] = a.cyl_radius;
+    }
     j["rmin"] = a.rmin;
     j["rmax"] = a.rmax;
     j["polydisperse"] = a.polydisperse;
@@ -68,12 +85,20 @@ std::string analysis_json(const AnalysisResult& a) {
         j["window"]["z0"] = a.window[4];
         j["window"]["z1"] = a.window[5];
     }
+    if (a.cylinder) {
+        // The window is the coaxial cylinder (x0..y1: its bounding square).
+        j["window"]["shape"] = "cylinder";
+        j["window"]["radius"] = a.window_radius;
+        j["window"]["axis_x"] = a.cyl_radius;
+        j["window"]["axis_y"] = a.cyl_radius;
+    }
     j["interior_n"] = a.interior_n;
     j["coordination"] = coordination_json(a.coordination);
     j["coordination_all"] = coordination_json(a.coordination_all);
     j["wall_contacts"] = nlohmann::json::object();
+    const Container box = container_of(a);
     for (const Wall w : walls_of(a.dimension))
-        j["wall_contacts"][wall_name(w)] = a.wall_contacts[static_cast<std::size_t>(w)];
+        if (!a.cylinder || box.has_wall(w)) j["wall_contacts"][box.name_of(w)] = a.wall_contacts[static_cast<std::size_t>(w)];
     nlohmann::json by = nlohmann::json::array();
     for (const RadiusClass& c : a.by_radius)
         by.push_back({{"r_lo", c.r_lo}, {"r_hi", c.r_hi}, {"count", c.count}, {"mean_coordination", c.mean_coordination}});
@@ -89,6 +114,18 @@ std::string analysis_json(const AnalysisResult& a) {
         p["mean_coordination"].push_back(b.mean_coordination);
     }
     j["profiles"] = p;
+    if (a.cylinder) {
+        nlohmann::json q;
+        q["bin_width"] = a.radial_profile.empty() ? 0.0 : a.radial_profile[0].d_hi - a.radial_profile[0].d_lo;
+        for (const char* k : {"distance", "packing_fraction", "mean_coordination", "count"}) q[k] = nlohmann::json::array();
+        for (const ProfileBin& b : a.radial_profile) {
+            q["distance"].push_back(b.d_lo);
+            q["packing_fraction"].push_back(b.packing_fraction);
+            q["mean_coordination"].push_back(b.mean_coordination);
+            q["count"].push_back(b.count);
+        }
+        j["radial_profile"] = q;
+    }
     // psi6 of discs, Steinhardt Q6 of spheres: the interior mean (null: NaN).
     j[a.dimension == 3 ? "q6_mean" : "psi6_mean"] = a.bond_order_mean;
     return j.dump();

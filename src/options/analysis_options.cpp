@@ -14,6 +14,8 @@ AnalysisOptions make_analysis_options(const AnalyzeOptions& a, double zone_defau
     }
     options.profile_bin = parse_option_number(a.profile_bin, "--profile-bin");
     if (options.profile_bin <= 0) throw InputError("--profile-bin must be > 0, got " + a.profile_bin);
+    options.radial_bin = parse_option_number(a.radial_bin, "--radial-bin");
+    if (!(options.radial_bin > 0)) throw InputError("--radial-bin must be > 0, got " + a.radial_bin);
     return options;
 }
 
