@@ -13,6 +13,8 @@
 
 #include "options.hpp"
 #include "pourpack/analysis.hpp"
+#include "pourpack/analysis_json.hpp"
+#include "pourpack/container.hpp"
 #include "pourpack/ensemble.hpp"
 #include "pourpack/error.hpp"
 #include "pourpack/folder.hpp"
@@ -179,9 +181,24 @@ AnalysisResult analysis_from_json(const json& doc, const std::string& file) {
         if (d != 2 && d != 3) in.fail("dimension", "is not 2 or 3");
         a.dimension = static_cast<int>(d);
     }
+    if (doc.contains("container")) {
+        const json& c = doc["container"];
+        if (!c.is_string() || (c.get<std::string>() != "cylinder" && c.get<std::string>() != "box"))
+            in.fail("container", "is not \"box\" or \"cylinder\"");
+        a.cylinder = c.get<std::string>() == "cylinder";
+        if (a.cylinder) {
+            a.cyl_radius = in.number_at(doc, "cyl_radius");
+            a.window_radius = in.number_at(window, "window.radius");
+        }
+    }
+    // The keys analyze wrote: the container's wall names (a cylinder's curved
+    // wall is "cylinder"; its unused side nodes have none).
+    const Container box = container_of(a);
     const json& walls = in.object(doc, "wall_contacts");
     for (const Wall w : walls_of(a.dimension))
-        a.wall_contacts[static_cast<std::size_t>(w)] = in.count_at(walls, std::string("wall_contacts.") + wall_name(w));
+        if (!a.cylinder || box.has_wall(w))
+            a.wall_contacts[static_cast<std::size_t>(w)] =
+                in.count_at(walls, std::string("wall_contacts.") + box.name_of(w));
     for (const json& c : in.array(doc, "by_radius"))
         a.by_radius.push_back({in.number_at(c, "by_radius.r_lo"), in.number_at(c, "by_radius.r_hi"),
                                in.count_at(c, "by_radius.count"), in.number_at(c, "by_radius.mean_coordination")});
@@ -195,6 +212,20 @@ AnalysisResult analysis_from_json(const json& doc, const std::string& file) {
     in.same_length(lo.size(), f.size(), "profiles.mean_coordination");
     in.same_length(lo.size(), count.size(), "profiles.count");
     for (std::size_t i = 0; i < lo.size(); ++i) a.profiles.push_back({lo[i], hi[i], eta[i], count[i], f[i]});
+    if (a.cylinder && doc.contains("radial_profile")) {
+        const json& q = in.object(doc, "radial_profile");
+        const double bin = in.number_at(q, "radial_profile.bin_width");
+        const std::vector<double> d = in.numbers(q, "radial_profile.distance");
+        const std::vector<double> qeta = in.numbers(q, "radial_profile.packing_fraction");
+        const std::vector<double> qf = in.numbers(q, "radial_profile.mean_coordination");
+        const std::vector<std::uint64_t> qcount = in.counts(q, "radial_profile.count");
+        in.same_length(d.size(), qeta.size(), "radial_profile.packing_fraction");
+        in.same_length(d.size(), qf.size(), "radial_profile.mean_coordination");
+        in.same_length(d.size(), qcount.size(), "radial_profile.count");
+        // Each bin is [distance, distance + bin_width), the last cut at the axis.
+        for (std::size_t i = 0; i < d.size(); ++i)
+            a.radial_profile.push_back({d[i], std::min(d[i] + bin, a.cyl_radius), qeta[i], qcount[i], qf[i]});
+    }
     return a;
 }
 
@@ -298,7 +329,8 @@ void add_plot_options(CLI::App& cmd, PlotArgs& a) {
                    "(ensemble.json), or a particle file (.csv, .npy, .xyz, LAMMPS .dump)")
         ->required();
     add_packing_input_options(cmd, a.input);
-    cmd.add_option("--what", a.what, "coordination|profile|radius|voronoi|compaction|rdf|sweep (default coordination; compaction: the "
+    cmd.add_option("--what", a.what, "coordination|profile|radial|radius|voronoi|compaction|rdf|sweep (default coordination; "
+                   "radial: a cylinder's radial profile; compaction: the "
                    "taps.csv of a folder `pourpack tap` wrote, or the file itself; rdf: the rdf.csv of "
                    "`analyze --rdf`; sweep: the sweep.csv of `pourpack sweep`)");
     cmd.add_option("--x", a.x, "--what sweep: the parameter on the x axis (default: the sweep's first)");
@@ -367,6 +399,9 @@ int run_plot(const PlotArgs& a) {
         figure = render::compaction_figure(read_taps_csv(csv.string()));
     } else if (kind == render::PlotKind::Radius) {
         figure = radius_plot(dir, ensemble, bins, a);
+    } else if (kind == render::PlotKind::Radial) {
+        if (ensemble) throw InputError("plot --what radial: '" + a.dir + "' is an ensemble; radial profiles are per packing");
+        figure = render::radial_profile_figure(folder_analysis(dir, a));
     } else if (ensemble) {
         const fs::path file = dir / "ensemble.json";
         const EnsembleResult e = ensemble_from_json(read_json(file), file.string());

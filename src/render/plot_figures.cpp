@@ -83,18 +83,23 @@ struct ProfileData {
     double rmax = kNaN, zone = kNaN;
     int dimension = 2;
     bool periodic = false;
+    bool radial = false;    ///< a cylinder's radial profile (distance from the curved wall)
+    bool cylinder = false;  ///< the container is a cylinder (its walls: floor and the curved one)
 };
 
 Figure profile_plot(const ProfileData& d) {
     if (d.lo.empty() || d.lo.size() != d.hi.size()) throw InputError("profile plot: there are no profile bins");
     Figure fig;
     fig.share_x = true;
-    fig.title = d.ensemble ? "Profiles against the distance from the walls (ensemble mean, 95 % CI)"
-                           : "Profiles against the distance from the walls";
-    const char* walls = d.periodic ? "(the floor; periodic sides)"
+    fig.title = d.radial     ? "Radial profiles against the distance from the cylinder wall (interior z range)"
+                : d.ensemble ? "Profiles against the distance from the walls (ensemble mean, 95 % CI)"
+                             : "Profiles against the distance from the walls";
+    const char* walls = d.cylinder ? "(floor, cylinder)"
+                        : d.periodic ? "(the floor; periodic sides)"
                         : d.dimension == 3 ? "(floor, left, right, front, back)"
                                            : "(floor, left, right)";
-    const std::string x_label = std::string("distance of the centre from the nearest wall ") + walls +
+    const std::string x_label = (d.radial ? std::string("distance from the cylinder wall (volume: annuli; coordination: centres)")
+                                          : std::string("distance of the centre from the nearest wall ") + walls) +
                                 (std::isnan(d.rmax) ? std::string() : printf_text(";  Rmax = %g", d.rmax));
     struct Panel {
         const char* title;
@@ -113,7 +118,7 @@ Figure profile_plot(const ProfileData& d) {
         p.x_label = x_label;
         p.y_label = panel.y_label;
         PlotSeries s;
-        s.label = d.ensemble ? "mean over runs" : "per band";
+        s.label = d.ensemble ? "mean over runs" : d.radial ? "per annulus" : "per band";
         s.colour = kSeries;
         for (std::size_t i = 0; i < d.lo.size() && i < q.y.size(); ++i) {
             if (std::isnan(q.y[i])) continue;
@@ -140,7 +145,9 @@ PlotKind parse_plot_kind(std::string_view name) {
     if (name == "compaction") return PlotKind::Compaction;
     if (name == "rdf") return PlotKind::Rdf;
     if (name == "sweep") return PlotKind::Sweep;
-    throw InputError("--what: '" + std::string(name) + "' is not one of coordination|profile|radius|voronoi|compaction|rdf|sweep");
+    if (name == "radial") return PlotKind::Radial;
+    throw InputError("--what: '" + std::string(name) +
+                     "' is not one of coordination|profile|radial|radius|voronoi|compaction|rdf|sweep");
 }
 
 Figure coordination_figure(const AnalysisResult& a) {
@@ -166,11 +173,34 @@ Figure profile_figure(const AnalysisResult& a) {
     ProfileData d;
     d.dimension = a.dimension;
     d.periodic = a.periodic;
+    d.cylinder = a.cylinder;
     d.rmax = a.rmax;
     d.zone = a.zone;
     d.packing_fraction.interior = a.packing_fraction_interior;
     d.coordination.interior = a.coordination.mean;
     for (const ProfileBin& b : a.profiles) {
+        d.lo.push_back(b.d_lo);
+        d.hi.push_back(b.d_hi);
+        d.packing_fraction.y.push_back(b.packing_fraction);
+        d.coordination.y.push_back(b.mean_coordination);
+        d.coordination.weight.push_back(static_cast<double>(b.count));
+    }
+    d.packing_fraction.weight = d.coordination.weight;
+    return profile_plot(d);
+}
+
+Figure radial_profile_figure(const AnalysisResult& a) {
+    if (a.radial_profile.empty())
+        throw InputError("radial plot: the analysis has no radial profile (only a cylinder's has one)");
+    ProfileData d;
+    d.radial = true;
+    d.cylinder = true;
+    d.dimension = a.dimension;
+    d.rmax = a.rmax;
+    d.zone = a.zone;
+    d.packing_fraction.interior = a.packing_fraction_interior;
+    d.coordination.interior = a.coordination.mean;
+    for (const ProfileBin& b : a.radial_profile) {
         d.lo.push_back(b.d_lo);
         d.hi.push_back(b.d_hi);
         d.packing_fraction.y.push_back(b.packing_fraction);

@@ -18,8 +18,8 @@
 
 namespace pourpack::render {
 
-enum class PlotKind { Coordination, Profile, Radius, Compaction, Rdf, Sweep };
-/// "coordination", "profile", "radius", "compaction", "rdf"; else InputError naming
+enum class PlotKind { Coordination, Profile, Radius, Compaction, Rdf, Sweep, Radial };
+/// "coordination", "profile", "radius", "compaction", "rdf", "sweep", "radial"; else InputError naming
 /// the value.
 PlotKind parse_plot_kind(std::string_view name);
 
@@ -37,6 +37,11 @@ Figure coordination_figure(const EnsembleResult& ensemble);
 /// InputError when there are no profile bins.
 Figure profile_figure(const AnalysisResult& analysis);
 Figure profile_figure(const EnsembleResult& ensemble);
+/// A cylinder's radial profile (AnalysisResult::radial_profile): the same two
+/// panels against the distance from the curved wall, the window's edge
+/// (zone * Rmax) as the dashed guide. InputError when the
+/// analysis has no radial profile (a box).
+Figure radial_profile_figure(const AnalysisResult& analysis);
 /// Histogram of the placed radii, with the counts the requested distribution
 /// expects (n * (cdf(b) - cdf(a)) per bin, or n * fraction per radius of a
 /// mono/mixture distribution). `requested` may be null (histogram only);
