@@ -97,6 +97,10 @@ void CairoCanvas::wall(double x0, double y0, double x1, double y1, double width,
     line(x0, y0, x1, y1, width, kWallColour);
 }
 
+void CairoCanvas::wall_circle(double cx, double cy, double r, double width, const char*) {
+    ring(cx, cy, r, width, kWallColour);
+}
+
 void CairoCanvas::colour_bar(double x, double y, double w, double h) {
     cairo_pattern_t* p = cairo_pattern_create_linear(x, 0.0, x + w, 0.0);
     for (int k = 0; k <= 16; ++k) {

@@ -16,6 +16,7 @@ public:
     void line(double x0, double y0, double x1, double y1, double width, Colour colour) override;
     void ring(double cx, double cy, double r, double width, Colour colour) override;
     void wall(double x0, double y0, double x1, double y1, double width, const char* name) override;
+    void wall_circle(double cx, double cy, double r, double width, const char* name) override;
     void colour_bar(double x, double y, double w, double h) override;
     void text(double x, double y, std::string_view s, double size, Align align, Colour colour) override;
     double text_width(std::string_view s, double size) override;

@@ -46,6 +46,9 @@ public:
     virtual void ring(double cx, double cy, double r, double width, Colour colour) = 0;
     /// One wall of the box, named for the SVG (floor, left, right, lid).
     virtual void wall(double x0, double y0, double x1, double y1, double width, const char* name) = 0;
+    /// A round wall (a slice of a cylinder), named for the SVG: the stroke's
+    /// middle on the circle (cx, cy, r).
+    virtual void wall_circle(double cx, double cy, double r, double width, const char* name) = 0;
     /// The continuous colour map, left (0) to right (1).
     virtual void colour_bar(double x, double y, double w, double h) = 0;
     /// Text with its baseline at y.

@@ -27,17 +27,29 @@ constexpr Colour kSeam = 0x9A9A9A;
 // lines instead.
 void draw_walls(Canvas& c, const Packing& p, const ImageLayout& l) {
     const double t = 3.0 * l.ui;  // bands just outside the box
-    const double x0 = l.px(0.0), x1 = l.px(l.box_width);
+    using Cut = ImageLayout::CylinderCut;
+    if (l.cylinder_cut == Cut::Circle) {  // a horizontal slice of a cylinder: its wall, a band just outside
+        c.wall_circle(l.px(l.cut_a), l.py(l.cut_b), l.cut_radius * l.scale + t / 2.0, t, "cylinder");
+        return;
+    }
+    double x0 = l.px(0.0), x1 = l.px(l.box_width);
+    if (l.cylinder_cut == Cut::Lines) {
+        x0 = l.px(l.cut_a);
+        x1 = l.px(l.cut_b);
+    }
     const double y_top = l.py(l.box_height), y_bot = l.py(0.0);
     const bool lid = p.box.has_lid();
     const double side_top = lid ? y_top - t : y_top;
     c.wall(x0 - t, y_bot + t / 2.0, x1 + t, y_bot + t / 2.0, t, "floor");
-    if (p.box.periodic) {
+    if (l.cylinder_cut == Cut::Missed) {
+        // The plane misses the cylinder: nothing but the floor and the lid.
+    } else if (p.box.periodic) {
         c.line(x0, y_bot, x0, y_top, 0.5 * l.ui, kSeam);
         c.line(x1, y_bot, x1, y_top, 0.5 * l.ui, kSeam);
     } else {
-        c.wall(x0 - t / 2.0, y_bot + t, x0 - t / 2.0, side_top, t, "left");
-        c.wall(x1 + t / 2.0, y_bot + t, x1 + t / 2.0, side_top, t, "right");
+        const bool cylinder = l.cylinder_cut == Cut::Lines;  // the chord's ends are the curved wall
+        c.wall(x0 - t / 2.0, y_bot + t, x0 - t / 2.0, side_top, t, cylinder ? "cylinder" : "left");
+        c.wall(x1 + t / 2.0, y_bot + t, x1 + t / 2.0, side_top, t, cylinder ? "cylinder" : "right");
     }
     if (lid) c.wall(x0 - t, y_top - t / 2.0, x1 + t, y_top - t / 2.0, t, "lid");
 }

@@ -65,7 +65,16 @@ PerspectiveLayout perspective_layout(const Packing& p, const RenderOptions& o, d
         y0 = std::min(y0, sy - sr);
         y1 = std::max(y1, sy + sr);
     };
-    for (int k = 0; k < 8; ++k) add({(k & 1) ? L : 0.0, (k & 2) ? W : 0.0, (k & 4) ? H : 0.0}, 0.0);
+    if (p.box.cylinder) {
+        // The cylinder's top and bottom circles, not its bounding box's corners.
+        const double rc = p.box.cyl_radius;
+        for (int k = 0; k < 360; ++k) {
+            const double t = k * std::numbers::pi / 180.0;
+            for (const double z : {0.0, H}) add({rc + rc * std::cos(t), rc + rc * std::sin(t), z}, 0.0);
+        }
+    } else {
+        for (int k = 0; k < 8; ++k) add({(k & 1) ? L : 0.0, (k & 2) ? W : 0.0, (k & 4) ? H : 0.0}, 0.0);
+    }
     for (std::size_t i = 0; i < p.size(); ++i) add({p.x[i], p.y[i], p.z[i]}, p.r[i]);
     const double ex = x1 - x0, ey = y1 - y0, longer = std::max(ex, ey);
 

@@ -67,12 +67,18 @@ void edge(cairo_t* cr, const SphereCamera& c, Vec3 a, Vec3 b) {
 constexpr std::array<std::pair<int, int>, 12> kEdges{{{0, 1}, {1, 3}, {3, 2}, {2, 0}, {0, 4}, {1, 5},
                                                       {2, 6}, {3, 7}, {4, 5}, {5, 7}, {7, 6}, {6, 4}}};
 
+void draw_cylinder_frame(cairo_t* cr, const Packing& p, const PerspectiveLayout& l, bool near);
+
 /// Strokes the box's edges that are behind the pile (near = false) or in
 /// front of it (near = true): in front are the edges at the nearest bottom
 /// corner and the top rectangle (the lid, or for an open box the rim at the
 /// pile's top, fainter); the near ones but the floor's are translucent, so
 /// the pile shows through.
 void draw_frame(cairo_t* cr, const Packing& p, const PerspectiveLayout& l, bool near) {
+    if (p.box.cylinder) {
+        draw_cylinder_frame(cr, p, l, near);
+        return;
+    }
     const Frame f = box_frame(p, l);
     const SphereCamera& c = l.camera;
     if (!near) {  // the floor, lightly filled
@@ -108,6 +114,66 @@ void draw_frame(cairo_t* cr, const Packing& p, const PerspectiveLayout& l, bool 
         set_colour(cr, kWallColour, g == NearSide ? kNearEdgeAlpha : g == Top ? top_alpha : 1.0);
         cairo_stroke(cr);
     }
+}
+
+/// A cylinder's outline in place of the box's edges: the floor's ellipse
+/// (filled), its far arc and the two silhouette lines behind the pile
+/// (near = false); the floor's near arc, and the top ellipse (the lid, or
+/// for an open cylinder the rim at the pile's top, fainter) in front. A point
+/// of the circle faces the eye when its outward normal n satisfies
+/// n . (eye - point) > 0; the silhouette generators are where that is 0:
+/// A cos t + B sin t = Rc with (A, B) the eye's offset from the axis, so
+/// t = phi +- acos(Rc / |(A, B)|).
+void draw_cylinder_frame(cairo_t* cr, const Packing& p, const PerspectiveLayout& l, bool near) {
+    const SphereCamera& c = l.camera;
+    const double rc = p.box.cyl_radius, top = l.box_height;
+    const double ax = l.camera.eye.x - rc, ay = l.camera.eye.y - rc;
+    const double phi = std::atan2(ay, ax), reach = std::hypot(ax, ay);
+    const double half = reach > rc ? std::acos(rc / reach) : 0.0;  // the eye over the disc: no silhouette
+    auto at = [&](double t, double z) { return Vec3{rc + rc * std::cos(t), rc + rc * std::sin(t), z}; };
+    // The arc from t0 to t1 at height z, as a polyline of about one point per degree.
+    auto arc = [&](double t0, double t1, double z, bool start) {
+        const int steps = std::max(2, static_cast<int>(std::ceil(std::abs(t1 - t0) / (std::numbers::pi / 180.0))));
+        for (int k = 0; k <= steps; ++k) {
+            double x, y;
+            c.project(at(t0 + (t1 - t0) * k / steps, z), x, y);
+            if (k == 0 && start) cairo_move_to(cr, x, y);
+            else cairo_line_to(cr, x, y);
+        }
+    };
+    const double two_pi = 2.0 * std::numbers::pi;
+    cairo_set_line_width(cr, 1.5 * l.ui);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    if (!near) {
+        cairo_new_path(cr);
+        arc(0.0, two_pi, 0.0, true);
+        cairo_close_path(cr);
+        set_colour(cr, kFloor);
+        cairo_fill(cr);
+        // The far arc of the floor: the normals facing away, phi + half .. phi + 2 pi - half.
+        cairo_new_path(cr);
+        arc(phi + half, phi + two_pi - half, 0.0, true);
+        for (const double t : {phi + half, phi - half}) {
+            double x0, y0, x1, y1;
+            c.project(at(t, 0.0), x0, y0);
+            c.project(at(t, top), x1, y1);
+            cairo_move_to(cr, x0, y0);
+            cairo_line_to(cr, x1, y1);
+        }
+        set_colour(cr, kWallColour, 1.0);
+        cairo_stroke(cr);
+        return;
+    }
+    cairo_new_path(cr);
+    arc(phi - half, phi + half, 0.0, true);
+    set_colour(cr, kWallColour, 1.0);
+    cairo_stroke(cr);
+    cairo_new_path(cr);
+    arc(0.0, two_pi, top, true);
+    cairo_close_path(cr);
+    set_colour(cr, kWallColour, p.box.has_lid() ? kNearEdgeAlpha : kRimAlpha);
+    cairo_stroke(cr);
 }
 
 /// The spheres as projected circles, far to near.
@@ -153,7 +219,15 @@ void draw_contacts(cairo_t* cr, const Packing& p, const ContactGraph& g, const P
             const std::size_t i = e.row;
             b = {a.x + p.box.min_image(0, p.x[i] - a.x), a.y + p.box.min_image(1, p.y[i] - a.y), p.z[i]};
         } else {
-            switch (g.wall_of_node(e.row)) {
+            const Wall w = g.wall_of_node(e.row);
+            if (p.box.cylinder && w == Wall::Left) {
+                // The contact point on the curved wall: out from the axis through the centre.
+                const double rc = p.box.cyl_radius, dx = a.x - rc, dy = a.y - rc, d = std::hypot(dx, dy);
+                if (d > 0.0) b = {rc + rc * dx / d, rc + rc * dy / d, a.z};
+                segments.push_back({l.camera.depth(0.5 * (a + b)), a, b});
+                continue;
+            }
+            switch (w) {
                 case Wall::Floor: b.z = 0.0; break;
                 case Wall::Left: b.x = 0.0; break;
                 case Wall::Right: b.x = p.box.width; break;

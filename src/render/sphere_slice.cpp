@@ -110,6 +110,9 @@ public:
     void wall(double x0, double y0, double x1, double y1, double width, const char* name) override {
         inner_.wall(x0, y0, x1, y1, width, name);
     }
+    void wall_circle(double cx, double cy, double r, double width, const char* name) override {
+        inner_.wall_circle(cx, cy, r, width, name);
+    }
     void colour_bar(double x, double y, double w, double h) override { inner_.colour_bar(x, y, w, h); }
     void text(double x, double y, std::string_view s, double size, Align align, Colour c) override {
         inner_.text(x, y, s, size, align, c);
@@ -137,7 +140,10 @@ ContactGraph slice_contacts(const Packing& p, const ContactGraph& g, const Slice
     for (const std::size_t i : scene.sphere) ++first[i + 1];
     for (std::size_t i = 0; i < n; ++i) first[i + 1] += first[i];
     // The plane's wall for each 3D wall, or none (-1).
-    auto plane_wall = [axis](Wall w) -> int {
+    // A cylinder's curved wall is no wall of the plane's box: its contacts are left out.
+    const bool cylinder = p.box.cylinder;
+    auto plane_wall = [axis, cylinder](Wall w) -> int {
+        if (cylinder && w == Wall::Left) return -1;
         switch (w) {
             case Wall::Floor: return axis == 2 ? -1 : wall_offset(Wall::Floor, 2);
             case Wall::Lid: return axis == 2 ? -1 : wall_offset(Wall::Lid, 2);
@@ -219,6 +225,23 @@ SliceScene slice_scene(const Packing& p, const RenderOptions& o, const SphereVie
     else layout_options.legend = false;
     scene.layout = image_layout(scene.plane, layout_options);
     if (axis != 2 && !p.box.has_lid()) scene.plane.box.height = std::numeric_limits<double>::infinity();
+    if (p.box.cylinder) {
+        // The plane cuts the cylinder in a circle (z) or two vertical lines
+        // (x or y: the chord at the plane's distance from the axis).
+        using Cut = ImageLayout::CylinderCut;
+        const double rc = p.box.cyl_radius;
+        ImageLayout& l = scene.layout;
+        if (axis == 2) {
+            l.cylinder_cut = Cut::Circle;
+            l.cut_a = l.cut_b = l.cut_radius = rc;
+        } else {
+            const double off = view.slice_at - rc, h2 = (rc - off) * (rc + off);
+            l.cylinder_cut = h2 > 0.0 ? Cut::Lines : Cut::Missed;
+            const double h = std::sqrt(std::max(0.0, h2));
+            l.cut_a = rc - h;
+            l.cut_b = rc + h;
+        }
+    }
     return scene;
 }
 

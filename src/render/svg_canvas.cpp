@@ -107,6 +107,20 @@ void SvgCanvas::wall(double x0, double y0, double x1, double y1, double width, c
     out_ += "/>\n";
 }
 
+void SvgCanvas::wall_circle(double cx, double cy, double r, double width, const char* name) {
+    out_ += "<circle class=\"wall\" id=\"";
+    out_ += name;
+    out_ += '"';
+    attr("cx", cx);
+    attr("cy", cy);
+    attr("r", r);
+    out_ += " fill=\"none\" stroke=\"";
+    colour(kWallColour);
+    out_ += '"';
+    attr("stroke-width", width);
+    out_ += "/>\n";
+}
+
 void SvgCanvas::colour_bar(double x, double y, double w, double h) {
     if (!have_gradient_) {
         out_ += "<defs><linearGradient id=\"colour-map\" x1=\"0\" y1=\"0\" x2=\"1\" y2=\"0\">\n";

@@ -79,6 +79,15 @@ struct ImageLayout {
     double box_height = 0.0;  ///< H_eff
     int legend_height = 0;    ///< b, pixels
     int width = 0, height = 0;
+    /// A slice of a cylindrical container (spheres.hpp): the wall where the
+    /// plane cuts it, drawn in place of the box's walls: a circle (a
+    /// horizontal slice: radius cut_radius about (cut_a, cut_b), no floor or
+    /// lid), or the vertical walls x = cut_a and x = cut_b (a vertical slice,
+    /// with its floor and lid; no side wall when the plane misses the
+    /// cylinder: Missed).
+    enum class CylinderCut { None, Circle, Lines, Missed };
+    CylinderCut cylinder_cut = CylinderCut::None;
+    double cut_a = 0.0, cut_b = 0.0, cut_radius = 0.0;
 
     double px(double x) const noexcept { return margin + x * scale; }
     double py(double y) const noexcept { return margin + (box_height - y) * scale; }
