@@ -35,7 +35,7 @@ void add_voronoi_options(CLI::App& cmd, VoronoiArgs& a) {
 int run_voronoi(const VoronoiArgs& a) {
     // The zone as analyze takes it (the same check and message), checked
     // before anything is read: --zone, else the run's, else 4.
-    const AnalyzeOptions texts{a.zone, "0.5"};
+    const AnalyzeOptions texts{a.zone, "0.5", "0.25"};
     make_analysis_options(texts);
     const LoadedInput in = load_input(a.dir, a.input, a.json ? stderr : stdout);
     const LoadedFolder& loaded = in.loaded;
@@ -70,11 +70,19 @@ int run_voronoi(const VoronoiArgs& a) {
     const bool spheres = r.dimension == 3;
     std::printf("%s", format("cells                      %zu   (%s, %s)\n", r.n,
                              spheres ? "radical tessellation, voro++" : "Laguerre diagram, CGAL",
-                             r.periodic ? (spheres ? "periodic in x and y" : "periodic in x") : "clipped to the walls")
+                             r.periodic   ? (spheres ? "periodic in x and y" : "periodic in x")
+                             : r.cylinder ? "clipped to the floor, the lid and the cylinder"
+                                          : "clipped to the walls")
                           .c_str());
-    std::printf("%s", format("tiling                     sum of %s %.10g, box %.10g (relative %.2g)\n",
-                             spheres ? "volumes" : "areas", r.measure_sum, r.box_measure, r.tiling_error)
-                          .c_str());
+    if (r.cylinder)
+        std::printf("%s", format("tiling                     sum of volumes %.10g, cylinder pi %g^2 x %g = %.10g (relative "
+                                 "%.2g: approximate, voro++ cuts each cell by one tangent plane of the wall)\n",
+                                 r.measure_sum, r.cyl_radius, r.height, r.box_measure, r.tiling_error)
+                              .c_str());
+    else
+        std::printf("%s", format("tiling                     sum of %s %.10g, box %.10g (relative %.2g)\n",
+                                 spheres ? "volumes" : "areas", r.measure_sum, r.box_measure, r.tiling_error)
+                              .c_str());
     std::printf("%s", format("interior neighbours        mean %.3f  std %.3f  range %u..%u  over %zu %s (zone %g Rmax)\n",
                              r.neighbour_stats.mean, r.neighbour_stats.std, r.neighbour_stats.min, r.neighbour_stats.max,
                              r.interior_n, spheres ? "spheres" : "discs", r.zone)

@@ -73,7 +73,12 @@ struct VoronoiResult {
     std::size_t n = 0;
     bool periodic = false;
     double width = 0.0, depth = 0.0, height = 0.0;  ///< the box tessellated (height: lid or highest top)
-    double box_measure = 0.0;   ///< its area (volume)
+    double box_measure = 0.0;   ///< its area (volume); a cylinder's: pi Rc^2 H
+    /// A cylindrical container (3D): voro++ cuts each cell by one tangent
+    /// plane of the wall, so the cells cover a little more than the cylinder
+    /// and tiling_error is that excess, not rounding.
+    bool cylinder = false;
+    double cyl_radius = 0.0;
     double measure_sum = 0.0;   ///< sum of the cells' measures
     double tiling_error = 0.0;  ///< |measure_sum - box_measure| / box_measure
     double periodic_band = 0.0; ///< 2D periodic: width of the band of seam images used (0 otherwise)

@@ -2,7 +2,11 @@
 // the box's walls (cells clipped to them) or, along x and y of a periodic
 // box, periodic. voro++ decides "on a plane" with an absolute tolerance
 // (1e-11), so the packing is tessellated in units of Rmax and the results
-// scaled back.
+// scaled back. In a cylinder the container is its bounding box with voro++'s
+// wall_cylinder added: that wall cuts each cell by one plane, the tangent
+// plane of the cylinder at the point nearest the cell's particle, so the
+// cells cover a polyhedral shell around the cylinder and the tiling is
+// approximate (VoronoiResult::tiling_error reports by how much).
 #include <voro++/voro++.hh>
 
 #include <algorithm>
@@ -15,9 +19,13 @@ namespace pourpack::voronoi_detail {
 
 namespace {
 
-// voro++'s wall ids: -1 x = ax, -2 x = bx, -3 y = ay, -4 y = by, -5 z = az, -6 z = bz.
+// voro++'s wall ids: -1 x = ax, -2 x = bx, -3 y = ay, -4 y = by, -5 z = az, -6 z = bz,
+// and the id we give the wall_cylinder.
+constexpr int kCylinderId = -7;
+
 std::int64_t wall_of_voro(int id) {
     switch (id) {
+        case kCylinderId: return wall_neighbour(Wall::Left);  // the curved wall is node n+2
         case -1: return wall_neighbour(Wall::Left);
         case -2: return wall_neighbour(Wall::Right);
         case -3: return wall_neighbour(Wall::Front);
@@ -38,6 +46,10 @@ void radical_3d(const Packing& p, double height, bool keep_vertices, CellOutput&
     const double side = std::cbrt(L * W * H * 5.0 / static_cast<double>(n));
     auto blocks = [&](double extent) { return static_cast<int>(std::clamp(std::floor(extent / side), 1.0, 1000.0)); };
     voro::container_poly con(0.0, L, 0.0, W, 0.0, H, blocks(L), blocks(W), blocks(H), periodic, periodic, false, 8);
+    // Vertical, through (Rc, Rc); voro++ keeps a pointer: it lives as long as con.
+    const double rc = p.box.cyl_radius * s;
+    voro::wall_cylinder cylinder(rc, rc, 0.0, 0.0, 0.0, 1.0, rc, kCylinderId);
+    if (p.box.cylinder) con.add_wall(cylinder);
     for (std::size_t i = 0; i < n; ++i)
         con.put(static_cast<int>(i), p.x[i] * s, p.y[i] * s, p.z[i] * s, p.r[i] * s);
 

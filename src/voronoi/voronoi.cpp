@@ -85,7 +85,10 @@ void VoronoiTessellation::compute(const Packing& p, const ContactGraph& g) {
     res.width = p.box.width;
     res.depth = dim == 3 ? p.box.depth : 0.0;
     res.height = p.box.has_lid() ? p.box.height : p.top();
-    res.box_measure = res.width * res.height * (dim == 3 ? res.depth : 1.0);
+    res.cylinder = dim == 3 && p.box.cylinder;
+    res.cyl_radius = res.cylinder ? p.box.cyl_radius : 0.0;
+    res.box_measure = res.cylinder ? std::numbers::pi * res.cyl_radius * res.cyl_radius * res.height
+                                   : res.width * res.height * (dim == 3 ? res.depth : 1.0);
     res.zone = options_.zone;
 
     voronoi_detail::CellOutput out;

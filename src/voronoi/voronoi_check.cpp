@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdio>
 #include <cmath>
+#include <numbers>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -158,7 +159,15 @@ VoronoiCheck check_voronoi_files(const std::string& voronoi_csv, const std::stri
     const double box = p.box.width * height * (dim == 3 ? p.box.depth : 1.0);
     double sum = 0.0;
     for (double m : measure) sum += std::max(0.0, m);
-    if (!(std::abs(sum - box) <= 1e-9 * box))
+    if (dim == 3 && p.box.cylinder) {
+        // Each cell is cut by a tangent plane of the wall, a half-space that
+        // holds the whole cylinder: the cells cover the cylinder and stay in
+        // the bounding box, so pi Rc^2 H <= sum <= the box's volume.
+        const double rc = p.box.cyl_radius, cylinder = std::numbers::pi * rc * rc * height;
+        if (!(sum >= cylinder * (1.0 - 1e-9) && sum <= box * (1.0 + 1e-9)))
+            fail.add("the cells' volumes sum to " + text_10g(sum) + ", outside [" + text_10g(cylinder) + ", " +
+                     text_10g(box) + "] (the cylinder pi Rc^2 H and its bounding box)");
+    } else if (!(std::abs(sum - box) <= 1e-9 * box))
         fail.add("the cells' measures sum to " + text_10g(sum) + ", the box's is " + text_10g(box) + " (relative " +
                  text_10g(std::abs(sum - box) / box) + ")");
     const std::vector<std::uint32_t> f = g.coordination();

@@ -12,9 +12,12 @@ namespace {
 
 std::uint64_t id_of(const std::vector<std::uint64_t>& ids, std::size_t i) { return ids.empty() ? i + 1 : ids[i]; }
 
-void put_neighbour(io::detail::AtomicFile& f, std::int64_t j, const std::vector<std::uint64_t>& ids) {
+// A wall by its name in the container: a cylinder's curved wall is "cylinder".
+void put_neighbour(io::detail::AtomicFile& f, std::int64_t j, const std::vector<std::uint64_t>& ids, bool cylinder) {
     if (j >= 0)
         f.put_uint(id_of(ids, static_cast<std::size_t>(j)));
+    else if (cylinder && static_cast<Wall>(-1 - j) == Wall::Left)
+        f.append("cylinder");
     else
         f.append(wall_name(static_cast<Wall>(-1 - j)));
 }
@@ -59,7 +62,7 @@ void write_cells_csv(const std::string& path, const VoronoiResult& r, const std:
                 f.put(',');
                 f.put_uint(face - c.cell_faces[i] + 1);
                 f.put(',');
-                put_neighbour(f, c.face_neighbour[face], ids);
+                put_neighbour(f, c.face_neighbour[face], ids, r.cylinder);
                 for (int a = 0; a < dim; ++a) {
                     f.put(',');
                     f.put_double(c.vertices[static_cast<std::size_t>(dim) * v + static_cast<std::size_t>(a)]);
@@ -77,6 +80,10 @@ std::string voronoi_json(const VoronoiResult& r) {
     j["periodic"] = r.periodic;
     j["box"] = r.dimension == 3 ? json{{"width", r.width}, {"depth", r.depth}, {"height", r.height}}
                                 : json{{"width", r.width}, {"height", r.height}};
+    if (r.cylinder) {
+        j["container"] = "cylinder";
+        j["cyl_radius"] = r.cyl_radius;
+    }
     j["tessellation"] = r.dimension == 2 ? "Laguerre (power) diagram, CGAL regular triangulation"
                                          : "radical (Laguerre) tessellation, voro++ container_poly";
     if (r.dimension == 2 && r.periodic) j["periodic_band"] = r.periodic_band;
@@ -85,6 +92,11 @@ std::string voronoi_json(const VoronoiResult& r) {
                    {"relative_error", r.tiling_error},
                    {"empty_cells", r.empty_cells},
                    {"centres_outside", r.centres_outside}};
+    if (r.cylinder) {
+        // voro++'s wall_cylinder: one tangent plane per cell, the cells overshoot the wall.
+        j["tiling"]["approximate"] = true;
+        j["tiling"]["container"] = "cylinder pi Rc^2 H";
+    }
     j["zone"] = r.zone;
     j["interior_n"] = r.interior_n;
     json hist = json::object();
