@@ -27,7 +27,12 @@ void write_lammps_data(const std::string& path, const Packing& packing, const Co
     std::string head = "LAMMPS data file (atom_style sphere) written by pourpack ";
     head += version;
     head += three ? ": spheres, 3D" : ": discs, 2D (use dimension 2)";
-    head += box.periodic ? (three ? ", periodic in x and y" : ", periodic in x") : ", walls on every side";
+    // LAMMPS knows no cylindrical box: the header says so, the box is its bounding box.
+    if (three && box.cylinder)
+        head += ", container cylinder of radius " + shortest(box.cyl_radius) + " about the vertical axis x = y = " +
+                shortest(box.cyl_radius) + " (the box below is its bounding box)";
+    else
+        head += box.periodic ? (three ? ", periodic in x and y" : ", periodic in x") : ", walls on every side";
     if (!box.has_lid()) head += ", open top closed at the highest particle";
     head += ", eps " + shortest(metadata.eps) + "\n\n";
     head += std::to_string(packing.size()) + " atoms\n1 atom types\n\n";

@@ -152,7 +152,7 @@ void write_mat(const std::string& path, const Packing& packing, const ContactGra
         Var cell = check(Mat_VarCreate("walls", MAT_C_CELL, MAT_T_CELL, 2, dims, nullptr, 0), file);
         std::vector<double> wall_nodes;
         for (std::size_t k = 0; k < walls.size(); ++k) {
-            Mat_VarSetCell(cell.get(), static_cast<int>(k), text(wall_name(walls[k]), file).release());
+            Mat_VarSetCell(cell.get(), static_cast<int>(k), text(box.name_of(walls[k]), file).release());
             wall_nodes.push_back(static_cast<double>(graph.wall_node(walls[k])) + 1.0);
         }
         vars.push_back(std::move(cell));
@@ -165,6 +165,11 @@ void write_mat(const std::string& path, const Packing& packing, const ContactGra
         fields.emplace_back("width", scalar(box.width, file));
         fields.emplace_back("height", scalar(box.height, file));  // Inf: an open top
         if (d == 3) fields.emplace_back("depth", scalar(box.depth, file));
+        // A cylinder (width = depth: its bounding box); a box has no such fields.
+        if (d == 3 && box.cylinder) {
+            fields.emplace_back("container", text("cylinder", file));
+            fields.emplace_back("cyl_radius", scalar(box.cyl_radius, file));
+        }
         {
             size_t dims[2] = {1, 1};
             mat_uint8_t periodic = box.periodic ? 1 : 0;

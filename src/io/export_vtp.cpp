@@ -72,11 +72,14 @@ void write_vtp(const std::string& path, const Packing& packing, const ContactGra
     head += "; point data: id, radius, coordination (particle-particle contacts), walls (bit mask of the walls touched: ";
     int bit = 1;
     for (const Wall w : box.walls()) {
-        head += (bit > 1 ? ", " : "") + std::to_string(bit) + " " + wall_name(w);
+        head += (bit > 1 ? ", " : "") + std::to_string(bit) + " " + box.name_of(w);
         bit *= 2;
     }
     head += "); lines: the particle-particle contacts";
     if (box.periodic) head += " (those across a periodic side span the box)";
+    if (three && box.cylinder)
+        head += "; container: cylinder of radius " + detail::shortest(box.cyl_radius) + " about the vertical axis x = y = " +
+                detail::shortest(box.cyl_radius) + " (right, front and back touch nothing)";
     head += " -->\n";
     head += std::string("<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"") +
             (std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian") +

@@ -30,7 +30,10 @@ void write_xyz(const std::string& path, const Packing& packing, const ContactGra
     header += " Origin=\"0 0 " + (three ? zero : shortest(-t)) + "\"";
     header += " Properties=id:I:1:pos:R:3:radius:R:1";
     header += std::string(" pbc=\"") + (box.wraps(0) ? "T" : "F") + " " + (three && box.wraps(1) ? "T" : "F") + " F\"";
-    header += " dimension=" + std::to_string(box.dimension) + "\n";
+    header += " dimension=" + std::to_string(box.dimension);
+    // A cylinder: the Lattice is its bounding box; the container itself as keys.
+    if (three && box.cylinder) header += " container=cylinder cyl_radius=" + shortest(box.cyl_radius);
+    header += "\n";
     out.append(header);
     for (std::size_t i = 0; i < packing.size(); ++i) {
         out.put_uint(i + 1);
