@@ -179,6 +179,18 @@ int run_percolate(const PercolateArgs& a) {
             threads = checked_threads(a.threads);
             loaded.emplace(load_input(a));
             settings.percolation.directions = resolve_directions(settings.directions, loaded->graph.dimension(), a.input);
+            if (loaded->packing && loaded->packing->box.cylinder) {
+                // A cylinder has one side wall, the curved one (node n+2); the
+                // nodes of right, front and back touch nothing, so only the
+                // vertical direction can span ("all" is that one).
+                auto& dirs = settings.percolation.directions;
+                const bool all = settings.directions.size() == 1 && settings.directions[0] == "all";
+                for (const SpanDirection d : dirs)
+                    if (d != SpanDirection::Vertical && !all)
+                        throw InputError(std::string("--direction: '") + direction_name(d) + "' needs walls at both ends, and '" +
+                                         a.input + "' is a cylinder (its one side wall is the curved one): only vertical");
+                dirs.assign(1, SpanDirection::Vertical);
+            }
             if (settings.top_zone > 0.0 && !loaded->packing)
                 throw InputError("--top-zone: '" + a.top_zone + "' needs disc positions, and '" + a.input +
                                  "' has no particles.csv (give --particles FILE)");
