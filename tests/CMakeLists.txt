@@ -13,6 +13,7 @@ set(POURPACK_TEST_FILES
   test_rolling_friction
   test_calibration
   test_cylinder
+  test_cylinder_commands
   test_sphere_engine
   test_sphere_stepped
   test_contacts
@@ -80,7 +81,7 @@ endforeach()
 # test (its packing files against tests/data/packing-checksums.txt) names its
 # tests from that file: a change there rebuilds it and lists them again.
 foreach(name IN ITEMS test_cli test_cli_3d test_streaming test_validate_streamed test_exact_engine test_packing_checksums test_export test_foreign_packings test_voronoi_cli
-                     test_rsa test_tapping test_rdf test_shards test_sweep test_mpi)
+                     test_cylinder_commands test_rsa test_tapping test_rdf test_shards test_sweep test_mpi)
   if(TARGET ${name})
     add_dependencies(${name} pourpack_cli)
   endif()
