@@ -185,6 +185,27 @@ TEST(CylinderAnalysis, ColumnOnTheAxisHasTheHandComputedWindow) {
     const auto inside = [](double a_) { return 4.0 / 3.0 * kPi * (1.0 - std::pow(std::max(0.0, 1.0 - a_ * a_), 1.5)); };
     const double ring = L * (inside(1.0) - inside(0.75)) / (kPi * (1.0 - 0.5625) * (2.0 * L - 0.5));
     EXPECT_NEAR(a.radial_profile[2].packing_fraction, ring, 1e-12);
+    // The wall profiles: against the distance to the nearest of floor and
+    // curved wall, Region(d) the cylinder of radius 1.5 - d from d to the
+    // window's top. Out to the axis the bands add up to all the sphere volume
+    // below the top: the spheres less the last one's cap of 0.25.
+    ASSERT_EQ(a.profiles.size(), 3u);  // bins of 0.5 out to 1.5
+    const double top = a.window[5];
+    const auto region = [&](double d) { return kPi * (1.5 - d) * (1.5 - d) * (top - d); };
+    double volume = 0.0;
+    std::size_t centres = 0;
+    for (const ProfileBin& b : a.profiles) {
+        volume += b.packing_fraction * (region(b.d_lo) - region(b.d_hi));
+        centres += b.count;
+    }
+    EXPECT_NEAR(volume, L * 4.0 / 3.0 * kPi - cap, 1e-12 * volume);
+    EXPECT_EQ(centres, static_cast<std::size_t>(L));
+    // Every centre 1.5 from the wall, and the first 1 from the floor: all in [1, 1.5].
+    EXPECT_EQ(a.profiles[2].count, static_cast<std::size_t>(L));
+    // Nearer than 0.5 to the wall or the floor (the cylinder of radius 1
+    // holds every sphere but the first's bottom): only the caps of height 0.5.
+    const double cap05 = kPi * 0.25 * (3.0 - 0.5) / 3.0;
+    EXPECT_NEAR(a.profiles[0].packing_fraction * (region(0.0) - region(0.5)), cap05, 1e-12);
 }
 
 TEST(CylinderAnalysis, RingAgainstTheWallHasItsKnownProfile) {
