@@ -313,6 +313,13 @@ TEST(CylinderCommands, AnalyzeReportsTheCylinderWindowAndTheRadialProfile) {
     }
     EXPECT_NEAR(inner_v, kPi * 4.0 * (z1 - z0), 1e-9 * inner_v);
     EXPECT_NEAR(inner / inner_v, j["packing_fraction_interior"].get<double>(), 1e-9);
+    // So for the wall profiles (distance to the nearest of floor and wall).
+    const std::vector<double> p_hi = j["profiles"]["d_hi"];
+    const std::vector<std::size_t> p_count = j["profiles"]["count"];
+    for (std::size_t k = 0; k < p_hi.size(); ++k)
+        if (p_hi[k] <= 1.0 + 1e-12) {
+            EXPECT_EQ(p_count[k], 0u) << p_hi[k];
+        }
     // The first bin touches the wall: spheres there; the next centres at r.
     EXPECT_GT(eta[0], 0.0);
     EXPECT_GT(count[4], 0u);

@@ -124,6 +124,9 @@ std::vector<ProfileBin> profiles(const Packing& p, const std::vector<std::uint32
         }
         for (; k <= bins && edge[k] < d_none; ++k) partial[k] += boundary.inside(i, edge[k], y_top);
         if (y <= y_top) {
+            // A sphere touching the curved wall may come out a hair nearer
+            // than r by rounding (radial_profile.cpp): it belongs at r.
+            if (p.box.cylinder && d_centre < r && d_centre > r - 1e-9 * std::max(r, p.box.cyl_radius)) d_centre = r;
             const auto b = std::min(bins - 1, static_cast<std::size_t>(d_centre / bin));
             fsum[b] += f[i];
             ++count[b];
