@@ -920,7 +920,7 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         if (cs.floor) return finish(false);
         m = decide(cs, coins, out.balances);
         if (m.kind == Motion::Rest) return finish(false);
-        if (m.kind == Motion::Locked) return finish(true);;
+        if (m.kind == Motion::Locked) return finish(true);
     }
     rolls_off = out.balances != 0;
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
@@ -941,18 +941,18 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         } else if (cyl_ && m.kind == Motion::Circle && m.b == kLeft) {
             // On one sphere against the cylinder wall: along their curve.
             WallCurve k;
-            if (!make_wall_curve(m, p, r, rho, k)) return finish(true);;
+            if (!make_wall_curve(m, p, r, rho, k)) return finish(true);
             const ArcEnd end = roll_wall_curve(k, m, r, rho, near);
             if (end.t == 0.0 && end.touching && end.kind == ArcEnd::Sphere) {
                 // A touching sphere the curve enters at once: if the three
                 // hold the sphere, a balance on them, decided as one.
                 GravityProjection g3;
-                if (!balance_on(cs, m.a, m.b, end.id, g3)) return finish(true);;
+                if (!balance_on(cs, m.a, m.b, end.id, g3)) return finish(true);
                 const std::uint32_t balances = out.balances;
                 m = balance(cs, g3, coins, out.balances);
                 rolls_off = out.balances != balances;
                 if (m.kind == Motion::Rest) return finish(false);
-                if (m.kind == Motion::Locked) return finish(true);;
+                if (m.kind == Motion::Locked) return finish(true);
                 continue;
             }
             p = k.at(end.t);
@@ -965,7 +965,7 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
             if (end.kind == ArcEnd::Release && k.equator) p.z = k.c.z;
         } else {
             Arc arc;
-            if (!make_arc<Periodic>(m, p, r, rho, arc)) return finish(true);;
+            if (!make_arc<Periodic>(m, p, r, rho, arc)) return finish(true);
             // A roll-off that climbs: the balance was one by the tolerance
             // only, on the slope of the two supports' circle just short of
             // its top (|v| <= tol), and the direction drawn is free by the
@@ -1033,10 +1033,10 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
                     m = balance(cs, g3, coins, out.balances);
                     rolls_off = out.balances != balances;
                     if (m.kind == Motion::Rest) return finish(false);
-                    if (m.kind == Motion::Locked) return finish(true);;
+                    if (m.kind == Motion::Locked) return finish(true);
                     continue;
                 }
-                return finish(true);;
+                return finish(true);
             }
             if constexpr (Trace) trace_roll(arc, end.t, p, m, end.kind == ArcEnd::Floor);
             p = arc.at(end.t);
@@ -1054,9 +1054,9 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         m = decide(cs, coins, out.balances);
         rolls_off = out.balances != balances;
         if (m.kind == Motion::Rest) return finish(false);
-        if (m.kind == Motion::Locked) return finish(true);;
+        if (m.kind == Motion::Locked) return finish(true);
     }
-    return finish(true);;
+    return finish(true);
 }
 
 SpherePour pour_spheres(const DepositionOptions& o) {
