@@ -923,6 +923,17 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
         if (m.kind == Motion::Locked) return finish(true);
     }
     rolls_off = out.balances != 0;
+    // A contact the motion on two supports enters at once: if the three hold
+    // the sphere (all forces positive), a balance on them, decided as one.
+    enum class Next { NotHeld, Continue, Rest, Locked };
+    auto balance_with = [&](std::int32_t third) {
+        GravityProjection g3;
+        if (!balance_on(cs, m.a, m.b, third, g3)) return Next::NotHeld;
+        const std::uint32_t before = out.balances;
+        m = balance(cs, g3, coins, out.balances);
+        rolls_off = out.balances != before;
+        return m.kind == Motion::Rest ? Next::Rest : m.kind == Motion::Locked ? Next::Locked : Next::Continue;
+    };
     for (std::uint32_t segment = 1; segment <= kMaxSegments; ++segment) {
         out.events = segment;
         Near near;
@@ -946,14 +957,9 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
             if (end.t == 0.0 && end.touching && end.kind == ArcEnd::Sphere) {
                 // A touching sphere the curve enters at once: if the three
                 // hold the sphere, a balance on them, decided as one.
-                GravityProjection g3;
-                if (!balance_on(cs, m.a, m.b, end.id, g3)) return finish(true);
-                const std::uint32_t balances = out.balances;
-                m = balance(cs, g3, coins, out.balances);
-                rolls_off = out.balances != balances;
-                if (m.kind == Motion::Rest) return finish(false);
-                if (m.kind == Motion::Locked) return finish(true);
-                continue;
+                const Next next = balance_with(end.id);
+                if (next == Next::Continue) continue;
+                return finish(next != Next::Rest);
             }
             p = k.at(end.t);
             if (end.kind == ArcEnd::Floor) {
@@ -1026,15 +1032,10 @@ SpherePlacement SphereEngine::drop_in(double r, double x0, double y0, SplitMix64
                 // circle then enters at once. If the three hold the sphere
                 // (all forces positive), it is a balance on them, decided as
                 // one: a rest, or a roll-off.
-                GravityProjection g3;
-                if (m.kind == Motion::Circle && (end.kind == ArcEnd::Sphere || end.kind == ArcEnd::Wall) &&
-                    balance_on(cs, m.a, m.b, end.id, g3)) {
-                    const std::uint32_t balances = out.balances;
-                    m = balance(cs, g3, coins, out.balances);
-                    rolls_off = out.balances != balances;
-                    if (m.kind == Motion::Rest) return finish(false);
-                    if (m.kind == Motion::Locked) return finish(true);
-                    continue;
+                if (m.kind == Motion::Circle && (end.kind == ArcEnd::Sphere || end.kind == ArcEnd::Wall)) {
+                    const Next next = balance_with(end.id);
+                    if (next == Next::Continue) continue;
+                    return finish(next != Next::Rest);
                 }
                 return finish(true);
             }
